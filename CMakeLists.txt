@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(swarm VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Every dependency comes from Debian's packages (see scripts/common.sh).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# Warnings on every target of ours, applied through this interface target.
+add_library(swarm_warnings INTERFACE)
+add_library(swarm::warnings ALIAS swarm_warnings)
+target_compile_options(swarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# The git commit goes into model files, so a model names the code that made it.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SWARM_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SWARM_GIT_COMMIT)
+  set(SWARM_GIT_COMMIT "unknown")
+endif()
+
+enable_testing()
+
+add_subdirectory(world)
+add_subdirectory(policy)
+add_subdirectory(trainer)
+add_subdirectory(idl)
+add_subdirectory(onboard)
+add_subdirectory(groundstation)
+add_subdirectory(tests)

@@ -1,0 +1,72 @@
+// YAML configuration: one reader that every program uses, so that unknown keys and
+// out-of-range values are errors naming the file, the key and the line.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "swarm/world/world.hpp"
+
+namespace swarm::world {
+
+// Message form: "FILE:LINE: KEY: what is wrong".
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads one YAML map. Every getter records its key; finish() rejects the keys nobody read.
+class MapReader {
+ public:
+  // `where` is the dotted path of this map inside the file ("" for the top level).
+  MapReader(const YAML::Node& node, std::string file, std::string where = "");
+
+  bool has(const std::string& key) const;
+  double get_double(const std::string& key, double def, double lo, double hi);
+  int get_int(const std::string& key, int def, int lo, int hi);
+  bool get_bool(const std::string& key, bool def);
+  std::string get_string(const std::string& key, const std::string& def);
+  // One of `allowed`; the error lists them.
+  std::string get_choice(const std::string& key, const std::string& def,
+                         const std::vector<std::string>& allowed);
+  std::vector<double> get_doubles(const std::string& key);
+  // A child map (empty reader when absent); the key counts as read.
+  MapReader child(const std::string& key);
+  // The raw node (null when absent); the key counts as read.
+  YAML::Node raw(const std::string& key);
+  // Throws ConfigError for the first key that no getter asked for.
+  void finish() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  const std::string& file() const { return file_; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  std::string full_key(const std::string& key) const;
+  YAML::Node get_node(const std::string& key);
+
+  YAML::Node node_;
+  std::string file_;
+  std::string where_;
+  std::vector<std::string> read_;
+};
+
+// Loads a YAML file; a syntax error becomes a ConfigError with file and line.
+YAML::Node load_yaml_file(const std::string& path);
+
+// The `world:` section of a mission file (defaults from default_params(mission)).
+MissionParams parse_world(MapReader& world, Mission mission);
+
+// A mission file: top-level `mission` (navigate|roundup), `world` (the physics and counts)
+// and `run` (read by the program that runs the mission, e.g. the ground station).
+struct MissionFile {
+  std::string path;
+  MissionParams params;
+  YAML::Node run;  // null when absent
+};
+MissionFile load_mission_file(const std::string& path);
+
+}  // namespace swarm::world

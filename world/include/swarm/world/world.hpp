@@ -1,0 +1,122 @@
+// The simulated world: MPE2 / PettingZoo v3 particle physics for the two missions
+// (specification: shared spec world.md). Plain data plus free functions; the caller
+// owns the loop and the RNG. Shared by the trainer, the ground station and the
+// onboard process (observation building). No DDS here.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarm/world/rng.hpp"
+#include "swarm/world/vec2.hpp"
+
+namespace swarm::world {
+
+enum class Mission { kNavigate, kRoundup };
+enum class RewardScheme { kStandard, kPaper };
+// Navigate: every agent is a kUav. Roundup: agents 0..P-1 are kPursuer, then kTarget.
+enum class Role { kUav, kPursuer, kTarget };
+
+const char* to_string(Mission m);
+const char* to_string(RewardScheme r);
+const char* to_string(Role r);
+// Throw std::invalid_argument on an unknown name.
+Mission mission_from_string(const std::string& s);
+RewardScheme reward_scheme_from_string(const std::string& s);
+Role role_from_string(const std::string& s);
+
+// Physical parameters of one kind of agent. Sizes in m (radius), accel in m/s^2 per unit
+// action, max_speed in m/s (0 = no cap).
+struct AgentKind {
+  double size = 0.15;
+  double accel = 5.0;
+  double max_speed = 0.0;
+};
+
+// Every parameter of a mission. Defaults are the standard MPE values (spec section 1, 2).
+struct MissionParams {
+  Mission mission = Mission::kNavigate;
+  int num_uavs = 3;        // navigate: agents; roundup: pursuers
+  int num_landmarks = 3;   // navigate only
+  int num_targets = 1;     // roundup only
+  int num_obstacles = 2;   // roundup only
+  AgentKind uav{0.15, 5.0, 0.0};
+  AgentKind target{0.05, 4.0, 1.3};
+  double landmark_size = 0.05;   // m; navigate landmarks never collide
+  double obstacle_size = 0.2;    // m; roundup obstacles collide and are immovable
+  double occupy_radius = 0.1;    // m; a landmark is occupied when its nearest UAV is closer
+  double dt = 0.1;               // s
+  double damping = 0.25;         // fraction of velocity lost per step
+  double contact_force = 100.0;  // N
+  double contact_margin = 0.001; // m
+  double agent_spawn = 1.0;      // agents spawn in U[-a, a]^2
+  double landmark_spawn = 1.0;   // navigate landmarks spawn in U[-a, a]^2
+  double obstacle_spawn = 0.9;   // roundup obstacles spawn in U[-a, a]^2
+  int episode_length = 25;       // steps, then truncation
+  RewardScheme reward = RewardScheme::kStandard;
+};
+
+// Roundup pursuers get these parameters when a mission file does not say otherwise.
+MissionParams default_params(Mission m);
+// Throws std::invalid_argument naming the field when a value is out of range.
+void validate(const MissionParams& p);
+
+int num_agents(const MissionParams& p);          // navigate: N; roundup: P + T
+int num_fixed(const MissionParams& p);           // landmarks (navigate) or obstacles (roundup)
+Role role_of(const MissionParams& p, int agent);
+const AgentKind& kind_of(const MissionParams& p, int agent);
+int obs_dim(const MissionParams& p, int agent);  // spec section 6
+constexpr int kActDim = 2;
+
+// The world state. Agents in index order; `fixed` holds the landmarks (navigate) or the
+// obstacles (roundup), which never move.
+struct State {
+  std::vector<Vec2> p;      // m
+  std::vector<Vec2> v;      // m/s
+  std::vector<Vec2> fixed;  // m
+  int t = 0;                // steps taken since reset
+};
+
+State reset(const MissionParams& p, Rng& rng);
+
+// One step of the world. `u` holds num_agents actions in [-1,1]^2. A non-finite component
+// is replaced by 0 and components are clamped to [-1,1]; the count of such repairs is
+// returned so callers can report it (the ground station rejects them before this).
+int step(const MissionParams& p, State& s, const Vec2* u);
+
+// What one agent knows when it builds its observation: its own index, every agent's
+// position and velocity as that agent last learned them (index order, its own included),
+// and the fixed entities of the mission. The world passes its own state; the onboard
+// process passes the states it received over DDS. `out` has obs_dim(p, agent) floats.
+struct AgentsView {
+  const Vec2* p;
+  const Vec2* v;
+  const Vec2* fixed;
+};
+void observe(const MissionParams& p, int agent, const AgentsView& view, float* out);
+// Convenience: all agents' observations from the world state, concatenated in agent order.
+void observe_all(const MissionParams& p, const State& s, std::vector<float>& out);
+
+// Rewards after a step, one per agent, under the mission's reward scheme (spec section 7
+// for kStandard; the paper's Eq. 3, 5, 7 for kPaper, see docs/world.md).
+void rewards(const MissionParams& p, const State& s, RewardScheme scheme, double* out);
+inline void rewards(const MissionParams& p, const State& s, double* out) {
+  rewards(p, s, p.reward, out);
+}
+
+// Per-step metrics, computed from the positions after a step.
+struct StepMetrics {
+  int uav_collisions = 0;     // overlapping UAV-UAV pairs (roundup: pursuer pairs)
+  int obstacle_contacts = 0;  // overlapping (agent, obstacle) pairs
+  int captures = 0;           // overlapping (pursuer, target) pairs
+  int landmarks_occupied = 0; // landmarks whose nearest UAV is closer than occupy_radius
+  double nearest_sum = 0.0;   // D_t: sum over landmarks of the nearest UAV's distance, m
+  double literature_reward = 0.0;  // this step's share of the literature-scale return R
+};
+StepMetrics metrics(const MissionParams& p, const State& s);
+
+// Maps an MPE continuous action [noop, left, right, down, up] to the project's u (spec 3).
+Vec2 mpe_action_to_u(const double* a5);
+
+}  // namespace swarm::world
