@@ -32,9 +32,10 @@ class Rng {
   // Uniform in [0, 1).
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  // Uniform integer in [0, n), n > 0 (Lemire's multiply-shift; bias below 2^-32 for n < 2^32).
+  // Uniform integer in [0, n), 0 < n < 2^53 (from the 53-bit uniform; bias below n/2^53).
   std::uint64_t below(std::uint64_t n) {
-    return static_cast<std::uint64_t>((static_cast<unsigned __int128>(next_u64()) * n) >> 64);
+    const auto k = static_cast<std::uint64_t>(uniform() * static_cast<double>(n));
+    return k < n ? k : n - 1;
   }
   double normal();  // standard normal, defined in rng.cpp
 

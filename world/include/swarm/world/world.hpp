@@ -76,6 +76,7 @@ struct State {
   std::vector<Vec2> v;      // m/s
   std::vector<Vec2> fixed;  // m
   int t = 0;                // steps taken since reset
+  std::vector<Vec2> force;  // scratch for step(), sized by reset() so step() never allocates
 };
 
 State reset(const MissionParams& p, Rng& rng);

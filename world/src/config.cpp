@@ -1,0 +1,217 @@
+#include "swarm/world/config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace swarm::world {
+namespace {
+
+std::string line_of(const YAML::Mark& mark) {
+  return mark.line >= 0 ? std::to_string(mark.line + 1) : "?";
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+}  // namespace
+
+MapReader::MapReader(const YAML::Node& node, std::string file, std::string where)
+    : node_(node), file_(std::move(file)), where_(std::move(where)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap()) {
+    throw ConfigError(file_ + ":" + line_of(node_.Mark()) + ": " +
+                      (where_.empty() ? std::string("top level") : where_) +
+                      ": expected a map of key: value");
+  }
+}
+
+std::string MapReader::full_key(const std::string& key) const {
+  return where_.empty() ? key : where_ + "." + key;
+}
+
+void MapReader::fail(const std::string& key, const std::string& what) const {
+  YAML::Mark mark = node_ ? node_.Mark() : YAML::Mark::null_mark();
+  if (node_ && node_.IsMap()) {
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      if (it->first.as<std::string>() == key) {
+        mark = it->second.Mark();
+        break;
+      }
+    }
+  }
+  throw ConfigError(file_ + ":" + line_of(mark) + ": " + full_key(key) + ": " + what);
+}
+
+bool MapReader::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YAML::Node MapReader::get_node(const std::string& key) {
+  read_.push_back(key);
+  if (!has(key)) return YAML::Node();
+  return node_[key];
+}
+
+double MapReader::get_double(const std::string& key, double def, double lo, double hi) {
+  const YAML::Node n = get_node(key);
+  if (!n) return def;
+  double v = 0.0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(key, "expected a number");
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream os;
+    os << "value " << n.Scalar() << " is out of range [" << lo << ", " << hi << "]";
+    fail(key, os.str());
+  }
+  return v;
+}
+
+int MapReader::get_int(const std::string& key, int def, int lo, int hi) {
+  const YAML::Node n = get_node(key);
+  if (!n) return def;
+  long long v = 0;
+  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
+    fail(key, "expected an integer");
+  }
+  if (v < lo || v > hi) {
+    fail(key, "value " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " +
+                  std::to_string(hi) + "]");
+  }
+  return static_cast<int>(v);
+}
+
+bool MapReader::get_bool(const std::string& key, bool def) {
+  const YAML::Node n = get_node(key);
+  if (!n) return def;
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false");
+  return v;
+}
+
+std::string MapReader::get_string(const std::string& key, const std::string& def) {
+  const YAML::Node n = get_node(key);
+  if (!n) return def;
+  if (!n.IsScalar()) fail(key, "expected a string");
+  return n.Scalar();
+}
+
+std::string MapReader::get_choice(const std::string& key, const std::string& def,
+                                  const std::vector<std::string>& allowed) {
+  const std::string v = get_string(key, def);
+  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    fail(key, "'" + v + "' is not one of: " + join(allowed));
+  }
+  return v;
+}
+
+std::vector<double> MapReader::get_doubles(const std::string& key) {
+  const YAML::Node n = get_node(key);
+  std::vector<double> out;
+  if (!n) return out;
+  if (!n.IsSequence()) fail(key, "expected a list of numbers");
+  for (const auto& item : n) {
+    double v = 0.0;
+    if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
+      fail(key, "expected a list of finite numbers");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+MapReader MapReader::child(const std::string& key) {
+  return MapReader(get_node(key), file_, full_key(key));
+}
+
+YAML::Node MapReader::raw(const std::string& key) { return get_node(key); }
+
+void MapReader::finish() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    if (std::find(read_.begin(), read_.end(), key) == read_.end()) {
+      throw ConfigError(file_ + ":" + line_of(it->first.Mark()) + ": " + full_key(key) +
+                        ": unknown key");
+    }
+  }
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open file");
+  try {
+    return YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ":" + line_of(e.mark) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+namespace {
+
+void read_kind(MapReader& r, AgentKind& k) {
+  k.size = r.get_double("size", k.size, 1e-6, 10.0);
+  k.accel = r.get_double("accel", k.accel, 0.0, 1000.0);
+  k.max_speed = r.get_double("max_speed", k.max_speed, 0.0, 1000.0);
+  r.finish();
+}
+
+}  // namespace
+
+MissionParams parse_world(MapReader& w, Mission mission) {
+  MissionParams p = default_params(mission);
+  p.num_uavs = w.get_int(mission == Mission::kNavigate ? "uavs" : "pursuers", p.num_uavs, 1,
+                         1000);
+  if (mission == Mission::kNavigate) {
+    p.num_landmarks = w.get_int("landmarks", p.num_uavs, 1, 1000);
+    p.landmark_size = w.get_double("landmark_size", p.landmark_size, 1e-6, 10.0);
+    p.landmark_spawn = w.get_double("landmark_spawn", p.landmark_spawn, 1e-6, 100.0);
+    p.occupy_radius = w.get_double("occupy_radius", p.occupy_radius, 1e-6, 10.0);
+    MapReader uav = w.child("uav");
+    read_kind(uav, p.uav);
+  } else {
+    p.num_targets = w.get_int("targets", p.num_targets, 1, 100);
+    p.num_obstacles = w.get_int("obstacles", p.num_obstacles, 0, 1000);
+    p.obstacle_size = w.get_double("obstacle_size", p.obstacle_size, 1e-6, 10.0);
+    p.obstacle_spawn = w.get_double("obstacle_spawn", p.obstacle_spawn, 1e-6, 100.0);
+    MapReader pursuer = w.child("pursuer");
+    read_kind(pursuer, p.uav);
+    MapReader target = w.child("target");
+    read_kind(target, p.target);
+  }
+  p.agent_spawn = w.get_double("agent_spawn", p.agent_spawn, 1e-6, 100.0);
+  p.dt = w.get_double("dt", p.dt, 1e-6, 1.0);
+  p.damping = w.get_double("damping", p.damping, 0.0, 0.999);
+  p.contact_force = w.get_double("contact_force", p.contact_force, 0.0, 1e6);
+  p.contact_margin = w.get_double("contact_margin", p.contact_margin, 1e-9, 1.0);
+  p.episode_length = w.get_int("episode_length", p.episode_length, 1, 1000000);
+  p.reward = reward_scheme_from_string(
+      w.get_choice("reward", to_string(p.reward), {"standard", "paper"}));
+  w.finish();
+  try {
+    validate(p);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(w.file() + ": world." + e.what());
+  }
+  return p;
+}
+
+MissionFile load_mission_file(const std::string& path) {
+  const YAML::Node root = load_yaml_file(path);
+  if (!root || root.IsNull()) throw ConfigError(path + ": the file is empty");
+  MapReader top(root, path);
+  if (!top.has("mission")) top.fail("mission", "missing (navigate or roundup)");
+  const Mission mission =
+      mission_from_string(top.get_choice("mission", "navigate", {"navigate", "roundup"}));
+  MapReader world = top.child("world");
+  MissionFile out;
+  out.path = path;
+  out.params = parse_world(world, mission);
+  out.run = top.raw("run");
+  top.finish();
+  return out;
+}
+
+}  // namespace swarm::world

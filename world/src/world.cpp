@@ -1,0 +1,390 @@
+// MPE2 / PettingZoo v3 physics, observations, rewards and metrics (spec: world.md).
+// Floating-point operations follow the reference's order wherever it matters, so golden
+// episodes agree to ~1e-15.
+#include "swarm/world/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace swarm::world {
+namespace {
+
+// exp(z) underflows to exactly 0 for z below about -745.13, so softplus(z) is exactly 0
+// there and the pair can be skipped without changing a bit of the result.
+constexpr double kSoftplusZeroBelow = -746.0;
+
+// Stable softplus, the same branches as numpy's logaddexp(0, z).
+inline double softplus(double z) {
+  if (z > 0.0) return z + std::log1p(std::exp(-z));
+  return std::log1p(std::exp(z));
+}
+
+// Adds the contact force between entities at pa and pb (radii sum dmin) to fa and fb
+// (either may be null when that entity is immovable). Coincident centres (dist == 0) give
+// 0/0 in the reference; here they give no force, so no NaN can enter the state.
+inline void contact(const MissionParams& prm, Vec2 pa, Vec2 pb, double dmin, Vec2* fa,
+                    Vec2* fb) {
+  const Vec2 d = pa - pb;
+  const double dist = norm(d);
+  const double k = prm.contact_margin;
+  const double z = -(dist - dmin) / k;
+  if (z < kSoftplusZeroBelow || dist == 0.0) return;
+  const double pen = softplus(z) * k;
+  const Vec2 f{((prm.contact_force * d.x) / dist) * pen, ((prm.contact_force * d.y) / dist) * pen};
+  if (fa) *fa = f + *fa;
+  if (fb) *fb = Vec2{-f.x, -f.y} + *fb;
+}
+
+inline bool overlap(Vec2 a, Vec2 b, double dmin) { return norm(a - b) < dmin; }
+
+// MPE's bound() penalty for leaving the arena, per coordinate magnitude x.
+inline double bound_penalty(double x) {
+  if (x < 0.9) return 0.0;
+  if (x < 1.0) return (x - 0.9) * 10.0;
+  return std::min(std::exp(2.0 * x - 2.0), 10.0);
+}
+
+inline float* put(float* out, Vec2 a) {
+  out[0] = static_cast<float>(a.x);
+  out[1] = static_cast<float>(a.y);
+  return out + 2;
+}
+
+}  // namespace
+
+const char* to_string(Mission m) { return m == Mission::kNavigate ? "navigate" : "roundup"; }
+const char* to_string(RewardScheme r) {
+  return r == RewardScheme::kStandard ? "standard" : "paper";
+}
+const char* to_string(Role r) {
+  switch (r) {
+    case Role::kUav: return "uav";
+    case Role::kPursuer: return "pursuer";
+    case Role::kTarget: return "target";
+  }
+  return "?";
+}
+Mission mission_from_string(const std::string& s) {
+  if (s == "navigate") return Mission::kNavigate;
+  if (s == "roundup") return Mission::kRoundup;
+  throw std::invalid_argument("unknown mission '" + s + "' (navigate, roundup)");
+}
+RewardScheme reward_scheme_from_string(const std::string& s) {
+  if (s == "standard") return RewardScheme::kStandard;
+  if (s == "paper") return RewardScheme::kPaper;
+  throw std::invalid_argument("unknown reward scheme '" + s + "' (standard, paper)");
+}
+Role role_from_string(const std::string& s) {
+  if (s == "uav") return Role::kUav;
+  if (s == "pursuer") return Role::kPursuer;
+  if (s == "target") return Role::kTarget;
+  throw std::invalid_argument("unknown role '" + s + "' (uav, pursuer, target)");
+}
+
+MissionParams default_params(Mission m) {
+  MissionParams p;
+  p.mission = m;
+  if (m == Mission::kRoundup) {
+    p.num_uavs = 3;
+    p.num_targets = 1;
+    p.num_obstacles = 2;
+    p.num_landmarks = 0;
+    p.uav = AgentKind{0.075, 3.0, 1.0};
+    p.target = AgentKind{0.05, 4.0, 1.3};
+  } else {
+    p.num_uavs = 3;
+    p.num_landmarks = 3;
+    p.num_targets = 0;
+    p.num_obstacles = 0;
+  }
+  return p;
+}
+
+void validate(const MissionParams& p) {
+  auto check = [](bool ok, const char* field, const char* rule) {
+    if (!ok) throw std::invalid_argument(std::string(field) + ": must be " + rule);
+  };
+  auto kind_ok = [](const AgentKind& k) {
+    return std::isfinite(k.size) && k.size > 0 && std::isfinite(k.accel) && k.accel >= 0 &&
+           std::isfinite(k.max_speed) && k.max_speed >= 0;
+  };
+  check(p.num_uavs >= 1 && p.num_uavs <= 1000, "uavs", "in [1, 1000]");
+  if (p.mission == Mission::kNavigate) {
+    check(p.num_landmarks >= 1 && p.num_landmarks <= 1000, "landmarks", "in [1, 1000]");
+  } else {
+    check(p.num_targets >= 1 && p.num_targets <= 100, "targets", "in [1, 100]");
+    check(p.num_obstacles >= 0 && p.num_obstacles <= 1000, "obstacles", "in [0, 1000]");
+  }
+  check(kind_ok(p.uav), "uav", "size > 0, accel >= 0, max_speed >= 0");
+  check(kind_ok(p.target), "target", "size > 0, accel >= 0, max_speed >= 0");
+  check(p.landmark_size > 0 && p.obstacle_size > 0, "landmark_size/obstacle_size", "> 0");
+  check(p.occupy_radius > 0, "occupy_radius", "> 0");
+  check(p.dt > 0 && p.dt <= 1.0, "dt", "in (0, 1] s");
+  check(p.damping >= 0 && p.damping < 1.0, "damping", "in [0, 1)");
+  check(p.contact_force >= 0, "contact_force", ">= 0");
+  check(p.contact_margin > 0, "contact_margin", "> 0");
+  check(p.agent_spawn > 0 && p.landmark_spawn > 0 && p.obstacle_spawn > 0, "spawn", "> 0");
+  check(p.episode_length >= 1 && p.episode_length <= 1000000, "episode_length",
+        "in [1, 1000000]");
+}
+
+int num_agents(const MissionParams& p) {
+  return p.mission == Mission::kNavigate ? p.num_uavs : p.num_uavs + p.num_targets;
+}
+int num_fixed(const MissionParams& p) {
+  return p.mission == Mission::kNavigate ? p.num_landmarks : p.num_obstacles;
+}
+Role role_of(const MissionParams& p, int agent) {
+  if (p.mission == Mission::kNavigate) return Role::kUav;
+  return agent < p.num_uavs ? Role::kPursuer : Role::kTarget;
+}
+const AgentKind& kind_of(const MissionParams& p, int agent) {
+  return role_of(p, agent) == Role::kTarget ? p.target : p.uav;
+}
+
+int obs_dim(const MissionParams& p, int agent) {
+  const int n = num_agents(p);
+  const int base = 4 + 2 * num_fixed(p) + 2 * (n - 1);
+  if (p.mission == Mission::kNavigate) return base + 2 * (n - 1);  // + comm of others
+  // Roundup: + velocity of every other target (MPE: every other non-adversary).
+  const int other_targets = p.num_targets - (role_of(p, agent) == Role::kTarget ? 1 : 0);
+  return base + 2 * other_targets;
+}
+
+State reset(const MissionParams& p, Rng& rng) {
+  State s;
+  const int n = num_agents(p);
+  const int f = num_fixed(p);
+  s.p.resize(n);
+  s.v.assign(n, Vec2{});
+  s.fixed.resize(f);
+  for (auto& a : s.p) {
+    a.x = rng.uniform(-p.agent_spawn, p.agent_spawn);
+    a.y = rng.uniform(-p.agent_spawn, p.agent_spawn);
+  }
+  const double r = p.mission == Mission::kNavigate ? p.landmark_spawn : p.obstacle_spawn;
+  for (auto& l : s.fixed) {
+    l.x = rng.uniform(-r, r);
+    l.y = rng.uniform(-r, r);
+  }
+  s.force.assign(n, Vec2{});
+  s.t = 0;
+  return s;
+}
+
+int step(const MissionParams& p, State& s, const Vec2* u) {
+  const int n = num_agents(p);
+  if (static_cast<int>(s.force.size()) != n) s.force.assign(n, Vec2{});
+  int repaired = 0;
+  // Action forces: F = u * accel, u clamped to [-1,1]; non-finite components become 0.
+  for (int i = 0; i < n; ++i) {
+    double ux = u[i].x;
+    double uy = u[i].y;
+    if (!std::isfinite(ux)) ux = 0.0, ++repaired;
+    if (!std::isfinite(uy)) uy = 0.0, ++repaired;
+    if (ux > 1.0 || ux < -1.0) ux = std::clamp(ux, -1.0, 1.0), ++repaired;
+    if (uy > 1.0 || uy < -1.0) uy = std::clamp(uy, -1.0, 1.0), ++repaired;
+    const double accel = kind_of(p, i).accel;
+    s.force[i] = Vec2{ux * accel, uy * accel};
+  }
+  // Contact forces, pairs (a, b), a < b in entity order: agents, then fixed entities.
+  // Navigate landmarks do not collide; roundup obstacles do but never move.
+  const bool obstacles_collide = p.mission == Mission::kRoundup;
+  const int f = num_fixed(p);
+  for (int a = 0; a < n; ++a) {
+    const double size_a = kind_of(p, a).size;
+    for (int b = a + 1; b < n; ++b) {
+      contact(p, s.p[a], s.p[b], size_a + kind_of(p, b).size, &s.force[a], &s.force[b]);
+    }
+    if (obstacles_collide) {
+      for (int k = 0; k < f; ++k) {
+        contact(p, s.p[a], s.fixed[k], size_a + p.obstacle_size, &s.force[a], nullptr);
+      }
+    }
+  }
+  // Integration, PettingZoo v3 order: position from the old velocity, then damping, force,
+  // speed cap. Mass is 1 for every entity.
+  for (int i = 0; i < n; ++i) {
+    Vec2& pos = s.p[i];
+    Vec2& vel = s.v[i];
+    pos += vel * p.dt;
+    vel = vel * (1.0 - p.damping);
+    vel += s.force[i] * p.dt;
+    const double max_speed = kind_of(p, i).max_speed;
+    if (max_speed > 0.0) {
+      const double speed = std::sqrt(vel.x * vel.x + vel.y * vel.y);
+      if (speed > max_speed) vel = Vec2{vel.x / speed * max_speed, vel.y / speed * max_speed};
+    }
+  }
+  ++s.t;
+  return repaired;
+}
+
+void observe(const MissionParams& p, int agent, const AgentsView& view, float* out) {
+  const int n = num_agents(p);
+  const int f = num_fixed(p);
+  const Vec2 own = view.p[agent];
+  out = put(out, view.v[agent]);
+  out = put(out, own);
+  for (int k = 0; k < f; ++k) out = put(out, view.fixed[k] - own);
+  for (int j = 0; j < n; ++j) {
+    if (j != agent) out = put(out, view.p[j] - own);
+  }
+  if (p.mission == Mission::kNavigate) {
+    // Communication channels of the others: always silent in this mission.
+    std::fill(out, out + 2 * (n - 1), 0.0f);
+    return;
+  }
+  for (int j = p.num_uavs; j < n; ++j) {
+    if (j != agent) out = put(out, view.v[j]);
+  }
+}
+
+void observe_all(const MissionParams& p, const State& s, std::vector<float>& out) {
+  const int n = num_agents(p);
+  std::size_t total = 0;
+  for (int i = 0; i < n; ++i) total += obs_dim(p, i);
+  out.resize(total);
+  const AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};
+  float* dst = out.data();
+  for (int i = 0; i < n; ++i) {
+    observe(p, i, view, dst);
+    dst += obs_dim(p, i);
+  }
+}
+
+namespace {
+
+void navigate_rewards(const MissionParams& p, const State& s, RewardScheme scheme,
+                      double* out) {
+  const int n = p.num_uavs;
+  const double dmin = 2.0 * p.uav.size;
+  if (scheme == RewardScheme::kStandard) {
+    double g = 0.0;
+    for (const Vec2& lm : s.fixed) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < n; ++i) best = std::min(best, norm(s.p[i] - lm));
+      g -= best;
+    }
+    for (int i = 0; i < n; ++i) {
+      double local = 0.0;
+      for (int j = 0; j < n; ++j) {
+        if (j != i && overlap(s.p[j], s.p[i], dmin)) local -= 1.0;
+      }
+      out[i] = g * 0.5 + local * 0.5;
+    }
+    return;
+  }
+  // Paper, Eq. 3 per UAV plus -10 per collision with another UAV.
+  for (int i = 0; i < n; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2& lm : s.fixed) best = std::min(best, norm(s.p[i] - lm));
+    double r = best >= p.occupy_radius ? -0.1 * best : 10.0;
+    for (int j = 0; j < n; ++j) {
+      if (j != i && overlap(s.p[j], s.p[i], dmin)) r -= 10.0;
+    }
+    out[i] = r;
+  }
+}
+
+void roundup_rewards(const MissionParams& p, const State& s, RewardScheme scheme,
+                     double* out) {
+  const int np = p.num_uavs;
+  const int n = num_agents(p);
+  const double capture_dist = p.uav.size + p.target.size;
+  int capture_pairs = 0;
+  for (int t = np; t < n; ++t) {
+    for (int a = 0; a < np; ++a) capture_pairs += overlap(s.p[t], s.p[a], capture_dist);
+  }
+  for (int t = np; t < n; ++t) {
+    double r = 0.0;
+    for (int a = 0; a < np; ++a) {
+      if (overlap(s.p[a], s.p[t], capture_dist)) r -= 10.0;
+      // Paper Eq. 5: the target gains 0.1 x its distance to each pursuer.
+      if (scheme == RewardScheme::kPaper) r += 0.1 * norm(s.p[t] - s.p[a]);
+    }
+    r -= bound_penalty(std::abs(s.p[t].x));
+    r -= bound_penalty(std::abs(s.p[t].y));
+    out[t] = r;
+  }
+  for (int a = 0; a < np; ++a) {
+    if (scheme == RewardScheme::kStandard) {
+      out[a] = 10.0 * capture_pairs;  // shared team reward, as MPE's simple_tag
+      continue;
+    }
+    // Paper Eq. 7: +1/distance to each target, or +10 when touching it; -10 per
+    // collision with another pursuer or with an obstacle.
+    double r = 0.0;
+    for (int t = np; t < n; ++t) {
+      const double d = norm(s.p[a] - s.p[t]);
+      r += d < capture_dist ? 10.0 : 1.0 / d;
+    }
+    for (int b = 0; b < np; ++b) {
+      if (b != a && overlap(s.p[a], s.p[b], 2.0 * p.uav.size)) r -= 10.0;
+    }
+    for (const Vec2& o : s.fixed) {
+      if (overlap(s.p[a], o, p.uav.size + p.obstacle_size)) r -= 10.0;
+    }
+    out[a] = r;
+  }
+}
+
+}  // namespace
+
+void rewards(const MissionParams& p, const State& s, RewardScheme scheme, double* out) {
+  if (p.mission == Mission::kNavigate) {
+    navigate_rewards(p, s, scheme, out);
+  } else {
+    roundup_rewards(p, s, scheme, out);
+  }
+}
+
+StepMetrics metrics(const MissionParams& p, const State& s) {
+  StepMetrics m;
+  const int np = p.num_uavs;
+  const double uav_dmin = 2.0 * p.uav.size;
+  for (int a = 0; a < np; ++a) {
+    for (int b = a + 1; b < np; ++b) m.uav_collisions += overlap(s.p[a], s.p[b], uav_dmin);
+  }
+  if (p.mission == Mission::kNavigate) {
+    for (const Vec2& lm : s.fixed) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < np; ++i) best = std::min(best, norm(s.p[i] - lm));
+      m.nearest_sum += best;
+      m.landmarks_occupied += best < p.occupy_radius;
+    }
+    // Original MPE reward summed over agents: each gets -D_t - c_i, with c_i counting
+    // itself among the agents it overlaps (spec section 8).
+    m.literature_reward = -np * m.nearest_sum - np - 2.0 * m.uav_collisions;
+    return m;
+  }
+  const int n = num_agents(p);
+  const double capture_dist = p.uav.size + p.target.size;
+  for (int a = 0; a < np; ++a) {
+    for (const Vec2& o : s.fixed) {
+      m.obstacle_contacts += overlap(s.p[a], o, p.uav.size + p.obstacle_size);
+    }
+  }
+  for (int t = np; t < n; ++t) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < np; ++a) {
+      const double d = norm(s.p[a] - s.p[t]);
+      best = std::min(best, d);
+      m.captures += d < capture_dist;
+    }
+    m.nearest_sum += best;
+  }
+  // The pursuers' standard (MPE simple_tag) reward, summed over the pursuers.
+  m.literature_reward = 10.0 * m.captures * np;
+  return m;
+}
+
+Vec2 mpe_action_to_u(const double* a5) {
+  double c[5];
+  for (int i = 0; i < 5; ++i) c[i] = std::clamp(a5[i], 0.0, 1.0);
+  return Vec2{c[2] - c[1], c[4] - c[3]};
+}
+
+}  // namespace swarm::world

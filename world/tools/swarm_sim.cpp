@@ -1,0 +1,286 @@
+// swarm-sim: the world on its own. `replay` runs a golden MPE episode through the world
+// (and checks it), `bench` measures env steps per second, `rollout` runs one seeded
+// episode of a mission file with random actions and prints what happened.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "swarm/world/config.hpp"
+#include "swarm/world/world.hpp"
+
+namespace sw = swarm::world;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kStateTolerance = 1e-9;  // positions, velocities, rewards (double)
+constexpr double kObsTolerance = 1e-6;    // observations (MPE casts them to float32)
+
+int count_from(const std::string& env, const std::string& key, int def) {
+  std::smatch m;
+  if (std::regex_search(env, m, std::regex(key + "=(\\d+)"))) return std::stoi(m[1]);
+  return def;
+}
+
+struct Golden {
+  sw::MissionParams params;
+  sw::State init;
+  std::vector<std::vector<sw::Vec2>> actions;  // per step, per agent: u
+  json doc;
+};
+
+Golden load_golden(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  Golden g;
+  try {
+    g.doc = json::parse(in);
+    const std::string scenario = g.doc.at("scenario").get<std::string>();
+    const std::string env = g.doc.value("pettingzoo_env", std::string());
+    const auto& agents = g.doc.at("init").at("agents");
+    const auto& fixed = g.doc.at("init").at("landmarks");
+    const int n = static_cast<int>(agents.size());
+    if (scenario == "spread") {
+      g.params = sw::default_params(sw::Mission::kNavigate);
+      g.params.num_uavs = n;
+      g.params.num_landmarks = static_cast<int>(fixed.size());
+    } else if (scenario == "tag") {
+      g.params = sw::default_params(sw::Mission::kRoundup);
+      g.params.num_uavs = count_from(env, "num_adversaries", 3);
+      g.params.num_targets = n - g.params.num_uavs;
+      g.params.num_obstacles = static_cast<int>(fixed.size());
+    } else {
+      throw std::runtime_error("scenario '" + scenario + "' is neither spread nor tag");
+    }
+    sw::validate(g.params);
+    if (sw::num_agents(g.params) != n) throw std::runtime_error("agent count mismatch");
+    for (const auto& a : agents) {
+      g.init.p.push_back({a.at("p").at(0).get<double>(), a.at("p").at(1).get<double>()});
+      g.init.v.push_back({a.at("v").at(0).get<double>(), a.at("v").at(1).get<double>()});
+    }
+    for (const auto& l : fixed) g.init.fixed.push_back({l.at(0).get<double>(), l.at(1).get<double>()});
+    for (const auto& step : g.doc.at("actions")) {
+      if (static_cast<int>(step.size()) != n) throw std::runtime_error("actions: wrong agent count");
+      std::vector<sw::Vec2> u;
+      for (const auto& a : step) {
+        const std::vector<double> a5 = a.get<std::vector<double>>();
+        if (a5.size() != 5) throw std::runtime_error("actions: expected 5 floats per agent");
+        u.push_back(sw::mpe_action_to_u(a5.data()));
+      }
+      g.actions.push_back(std::move(u));
+    }
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path + ": not a golden episode file: " + e.what());
+  }
+  return g;
+}
+
+json vecs(const std::vector<sw::Vec2>& xs) {
+  json out = json::array();
+  for (const auto& x : xs) out.push_back({x.x, x.y});
+  return out;
+}
+
+// Tracks the worst disagreement with the golden file, relative to each field's tolerance.
+struct Worst {
+  double err = 0.0;
+  double tol = 1.0;
+  std::string where = "none";
+  void see(double got, double want, double tolerance, const std::string& what) {
+    double e = std::abs(got - want);
+    if (!std::isfinite(e)) e = INFINITY;
+    if (e / tolerance > err / tol) {
+      err = e;
+      tol = tolerance;
+      where = what;
+    }
+  }
+  bool ok() const { return err <= tol; }
+};
+
+int run_replay(const std::string& path, bool check) {
+  const Golden g = load_golden(path);
+  const sw::MissionParams& p = g.params;
+  sw::State s = g.init;
+  s.force.assign(s.p.size(), sw::Vec2{});
+  const int n = sw::num_agents(p);
+  std::vector<float> obs;
+  std::vector<double> rew(n);
+  Worst worst;
+  const json* steps = check ? &g.doc.at("steps") : nullptr;
+  if (check && steps->size() != g.actions.size()) {
+    std::cerr << path << ": steps and actions differ in length\n";
+    return 2;
+  }
+  std::cout.precision(17);
+  for (std::size_t k = 0; k < g.actions.size(); ++k) {
+    sw::step(p, s, g.actions[k].data());
+    sw::observe_all(p, s, obs);
+    sw::rewards(p, s, sw::RewardScheme::kStandard, rew.data());
+    json row;
+    row["t"] = k + 1;
+    row["p"] = vecs(s.p);
+    row["v"] = vecs(s.v);
+    json obs_rows = json::array();
+    std::size_t off = 0;
+    for (int i = 0; i < n; ++i) {
+      const int d = sw::obs_dim(p, i);
+      obs_rows.push_back(std::vector<double>(obs.begin() + off, obs.begin() + off + d));
+      off += d;
+    }
+    row["obs"] = obs_rows;
+    row["rew"] = rew;
+    std::cout << row.dump() << "\n";
+    if (!check) continue;
+    const json& want = (*steps)[k];
+    const std::string at = "step " + std::to_string(k + 1) + " ";
+    for (int i = 0; i < n; ++i) {
+      const std::string ag = "agent " + std::to_string(i) + " ";
+      for (int c = 0; c < 2; ++c) {
+        const std::string axis = c == 0 ? "x" : "y";
+        worst.see(c == 0 ? s.p[i].x : s.p[i].y, want.at("p").at(i).at(c).get<double>(),
+                  kStateTolerance, at + ag + "p." + axis);
+        worst.see(c == 0 ? s.v[i].x : s.v[i].y, want.at("v").at(i).at(c).get<double>(),
+                  kStateTolerance, at + ag + "v." + axis);
+      }
+      worst.see(rew[i], want.at("rew").at(i).get<double>(), kStateTolerance, at + ag + "rew");
+      const auto& wobs = want.at("obs").at(i);
+      if (static_cast<int>(wobs.size()) != sw::obs_dim(p, i)) {
+        std::cerr << path << ": " << at << ag << "obs has " << wobs.size()
+                  << " values, the world builds " << sw::obs_dim(p, i) << "\n";
+        return 1;
+      }
+      for (std::size_t j = 0; j < wobs.size(); ++j) {
+        worst.see(obs_rows[i][j].get<double>(), wobs[j].get<double>(), kObsTolerance,
+                  at + ag + "obs[" + std::to_string(j) + "]");
+      }
+    }
+  }
+  if (!check) return 0;
+  std::fprintf(stderr, "%s: %s, worst error %.3g at %s (tolerance %.0e)\n", path.c_str(),
+               worst.ok() ? "PASS" : "FAIL", worst.err, worst.where.c_str(), worst.tol);
+  return worst.ok() ? 0 : 1;
+}
+
+// Env steps per second on one core: reset every episode_length steps, observations and
+// standard rewards every step, actions drawn beforehand so the RNG is not measured.
+double bench_case(const sw::MissionParams& p, double seconds) {
+  sw::Rng rng(42);
+  const int n = sw::num_agents(p);
+  constexpr int kActionSets = 64;
+  std::vector<sw::Vec2> actions(kActionSets * n);
+  for (auto& a : actions) a = {rng.uniform(-1, 1), rng.uniform(-1, 1)};
+  std::vector<float> obs;
+  std::vector<double> rew(n);
+  sw::State s = sw::reset(p, rng);
+  sw::observe_all(p, s, obs);
+  double sink = 0.0;
+  long long steps = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double elapsed = 0.0;
+  while (elapsed < seconds) {
+    for (int i = 0; i < 1000; ++i) {
+      if (s.t == p.episode_length) s = sw::reset(p, rng);
+      sw::step(p, s, &actions[(steps % kActionSets) * n]);
+      sw::observe_all(p, s, obs);
+      sw::rewards(p, s, sw::RewardScheme::kStandard, rew.data());
+      sink += rew[0] + obs[0];
+      ++steps;
+    }
+    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  if (sink == 12345.678) std::cerr << "";  // keeps the work observable to the optimiser
+  return steps / elapsed;
+}
+
+int run_bench(double seconds) {
+  struct Case {
+    std::string name;
+    sw::MissionParams params;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"navigate N=3", sw::default_params(sw::Mission::kNavigate)});
+  cases.push_back({"roundup 3+1+2", sw::default_params(sw::Mission::kRoundup)});
+  for (int n : {30, 100}) {
+    sw::MissionParams p = sw::default_params(sw::Mission::kNavigate);
+    p.num_uavs = p.num_landmarks = n;
+    cases.push_back({"navigate N=" + std::to_string(n), p});
+  }
+  for (const auto& c : cases) {
+    std::printf("%s: %.0f steps/s\n", c.name.c_str(), bench_case(c.params, seconds));
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+int run_rollout(const std::string& path, std::uint64_t seed) {
+  const sw::MissionFile mf = sw::load_mission_file(path);
+  const sw::MissionParams& p = mf.params;
+  sw::Rng rng(seed);
+  sw::State s = sw::reset(p, rng);
+  const int n = sw::num_agents(p);
+  std::vector<sw::Vec2> u(n);
+  std::vector<double> rew(n);
+  std::printf("%s: mission %s, %d agents, %d %s, seed %llu, random actions\n", path.c_str(),
+              sw::to_string(p.mission), n, sw::num_fixed(p),
+              p.mission == sw::Mission::kNavigate ? "landmarks" : "obstacles",
+              static_cast<unsigned long long>(seed));
+  double total_r = 0.0;
+  for (int k = 0; k < p.episode_length; ++k) {
+    for (auto& a : u) a = {rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    sw::step(p, s, u.data());
+    sw::rewards(p, s, rew.data());
+    const sw::StepMetrics m = sw::metrics(p, s);
+    total_r += m.literature_reward;
+    std::printf("step %2d  D=%.3f  uav_collisions=%d  obstacle_contacts=%d  captures=%d  "
+                "occupied=%d  r0=%.3f\n",
+                s.t, m.nearest_sum, m.uav_collisions, m.obstacle_contacts, m.captures,
+                m.landmarks_occupied, rew[0]);
+  }
+  std::printf("episode return R (literature scale) = %.3f\n", total_r);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-sim: the simulated world (MPE2 physics) on its own"};
+  app.require_subcommand(1);
+
+  auto* replay = app.add_subcommand("replay", "Replay a golden MPE episode (JSON) through the world");
+  std::string file;
+  bool check = false;
+  replay->add_option("FILE", file, "golden episode file")->required();
+  replay->add_flag("--check", check,
+                   "compare with the file's steps; non-zero exit with the worst field if "
+                   "p, v, rew differ by > 1e-9 or obs by > 1e-6");
+
+  auto* bench = app.add_subcommand("bench", "Env steps per second, one core");
+  double seconds = 1.0;
+  bench->add_option("--seconds", seconds, "time per case, s")->check(CLI::Range(0.05, 60.0));
+
+  auto* rollout = app.add_subcommand("rollout", "One seeded episode of a mission with random actions");
+  std::string mission;
+  std::uint64_t seed = 1;
+  rollout->add_option("--mission", mission, "mission YAML file")->required();
+  rollout->add_option("--seed", seed, "reset and action seed");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*replay) return run_replay(file, check);
+    if (*bench) return run_bench(seconds);
+    if (*rollout) return run_rollout(mission, seed);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm-sim: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
