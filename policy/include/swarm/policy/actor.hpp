@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -13,19 +14,23 @@
 namespace swarm::policy {
 
 enum class Activation : std::uint8_t { kLinear = 0, kRelu = 1, kTanh = 2 };
+const char* to_string(Activation a);
 
 // out = act(w * in + b); w is (out x in).
 struct Layer {
   Eigen::MatrixXf w;
   Eigen::VectorXf b;
   Activation act = Activation::kLinear;
+
+  int in_dim() const { return static_cast<int>(w.cols()); }
+  int out_dim() const { return static_cast<int>(w.rows()); }
 };
 
 // What a model file says about itself.
 struct ActorMeta {
   std::string mission;        // "navigate" | "roundup"
   std::string role;           // "uav" | "pursuer" | "target"
-  int agent_index = 0;        // index in the world's agent order
+  int agent_index = 0;        // index in the world's agent order, in [0, num_agents)
   int num_agents = 0;         // agents in the mission it was trained for
   int obs_dim = 0;
   int act_dim = 2;
@@ -43,34 +48,65 @@ struct Actor {
   std::vector<Layer> layers;
 };
 
+// Message form: "WHAT: problem", WHAT being the file path (or a name for in-memory bytes).
 class ModelError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
+// Limits the reader enforces before it allocates anything, so a corrupt length field can
+// never make it allocate gigabytes. Generous for actors (the paper's is 128 x 128).
+constexpr std::size_t kMaxStringBytes = 1u << 20;  // 1 MiB per text field
+constexpr int kMaxLayerDim = 4096;                 // per layer input or output size
+constexpr int kMaxLayers = 64;
+
 // Preallocated forward pass: configure once (may allocate), then run() never allocates.
+// The runner keeps its own copy of the weights, so the Actor may go away afterwards.
 class ActorRunner {
  public:
   explicit ActorRunner(const Actor& actor);
-  // obs has obs_dim floats; act receives act_dim floats in [-1,1] (tanh output).
+  // obs has obs_dim floats; act receives act_dim floats (in [-1,1] for a tanh output).
   void run(const float* obs, float* act);
-  int obs_dim() const;
-  int act_dim() const;
+  int obs_dim() const { return obs_dim_; }
+  int act_dim() const { return act_dim_; }
 
  private:
-  const Actor* actor_;
-  std::vector<Eigen::VectorXf> buffers_;
+  std::vector<Layer> layers_;
+  std::vector<Eigen::VectorXf> buffers_;  // buffers_[i] is the input of layer i
+  int obs_dim_ = 0;
+  int act_dim_ = 0;
 };
+
+// Allocating forward pass for tools and tests (the trainer has its own batched one).
+std::vector<float> forward(const Actor& actor, const std::vector<float>& obs);
+
+// Sets example_input to `input` and example_output to forward(input). The trainer calls it
+// with a real observation just before save_actor.
+void set_example(Actor& actor, const std::vector<float>& input);
+
+// A freshly initialised actor: obs_dim -> hidden... -> act_dim, ReLU hidden layers, tanh
+// output, weights U[-1/sqrt(in), 1/sqrt(in)] from `seed`, and an example already set.
+// For tests and tools that need a valid model file before any training.
+Actor make_actor(ActorMeta meta, const std::vector<int>& hidden, std::uint64_t seed);
+
+// Throws ModelError ("what: problem") if the actor is not one a model file may hold: dims
+// that do not chain obs_dim -> ... -> act_dim, non-finite weights, unknown mission or role,
+// agent index out of range, example output not reproduced within 1e-5.
+void validate_actor(const Actor& actor, const std::string& what);
 
 // Throws ModelError naming the file and what is wrong (magic, version, truncation,
 // checksum, dims, example output mismatch).
 Actor load_actor(const std::string& path);
-// Also verifies the example: forward(example_input) == example_output within 1e-5.
+// Validates first (as validate_actor), then writes a temp file beside `path` and renames
+// it over `path`, so a reader never sees half a file.
 void save_actor(const std::string& path, const Actor& actor);
 // Encode/decode to bytes (the same bytes as the file), for sending a model over DDS.
 std::vector<std::uint8_t> encode_actor(const Actor& actor);
 Actor decode_actor(const std::vector<std::uint8_t>& bytes, const std::string& what);
-// Checksum stored in the file (FNV-1a 64 over the bytes before it), as hex.
+// The checksum of an encoded model (FNV-1a 64 over every byte before the 8-byte trailer)
+// as 16 lower-case hex digits; for a valid file it equals the stored trailer. Throws
+// ModelError if `bytes` is shorter than the smallest possible file.
 std::string actor_checksum(const std::vector<std::uint8_t>& bytes);
+std::uint64_t fnv1a64(const std::uint8_t* data, std::size_t n);
 
 }  // namespace swarm::policy
