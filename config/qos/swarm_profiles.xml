@@ -1,0 +1,256 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  QoS profiles of the swarm programs (Fast DDS 2.9 XML). Every program loads this file
+  explicitly: from its option, dash-dash qos FILE, else from $FASTRTPS_DEFAULT_PROFILES_FILE,
+  else from config/qos/swarm_profiles.xml relative to build/bin.
+
+  Network rule: the default participant profile keeps ALL traffic on this host. UDP is
+  restricted to the loopback interface (interface whitelist 127.0.0.1, so discovery
+  multicast never leaves through a real interface) and shared memory carries the data
+  between local processes. Built-in transports are off, so nothing else is opened.
+  A multi-host profile is below; it is never the default and must be chosen on purpose
+  (SWARM_DDS_PARTICIPANT_PROFILE=swarm_participant_multihost).
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>swarm_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <!-- Only the loopback interface: this machine may send to 127.0.0.1 only. -->
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>swarm_shm</transport_id>
+        <type>SHM</type>
+        <!-- 1 MiB segment: plenty for 128 UAV states per step (about 60 B each). -->
+        <segment_size>1048576</segment_size>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="swarm_participant" is_default_profile="true">
+      <rtps>
+        <!-- No built-in transports: only the two above, both local to this host. -->
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>swarm_shm</transport_id>
+          <transport_id>swarm_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <!-- Participant lease 3 s instead of 20 s: a killed process is unmatched
+                 (its writers removed) within a few seconds; the per-UAV loss is detected
+                 much earlier through writer liveliness (500 ms, below). -->
+            <leaseDuration>
+              <sec>3</sec>
+            </leaseDuration>
+            <!-- Announce three times per lease, so one lost announcement is harmless. -->
+            <leaseAnnouncement>
+              <sec>1</sec>
+            </leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Optional, never the default: UDP on every interface for UAVs on other hosts. -->
+    <participant profile_name="swarm_participant_multihost">
+      <rtps>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- UAV states (ground station -> UAVs), one instance per UAV.
+         RELIABLE + KEEP_LAST 1: in lockstep mode a lost state would stall the step until the
+         timeout, so losses are repaired; with keep-last the writer never blocks (a newer
+         sample replaces an unacknowledged one), so the realtime loop is never held up by a
+         slow reader, and on loopback/shared memory repairs are rare. A best-effort stream
+         would also do on this host; reliable keeps lockstep runs bit-exact under load.
+         VOLATILE: an old state is of no use to a UAV that joins later. -->
+    <data_writer profile_name="state_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <!-- 128 UAVs: the default of 10 keyed instances is too small for a swarm. -->
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+      <!-- Heartbeat 50 ms instead of 3 s, so a lost sample is repaired within one step. -->
+      <times>
+        <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="state_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- Action commands (UAV -> ground station), one instance per UAV: same reasoning as
+         the states. The ground station validates every sample before use. -->
+    <data_writer profile_name="action_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+      <times>
+        <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="action_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- The mission (ground station -> UAVs). RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1:
+         every sample is complete, so the last one is all that a UAV starting late needs,
+         and the writer keeps it for such late joiners. -->
+    <data_writer profile_name="mission_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="mission_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <!-- The reader must ask for transient-local to receive the kept sample. -->
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- Agent status (UAV -> ground station), one instance per UAV. TRANSIENT_LOCAL: a
+         ground station started after the UAVs still sees that they are ready.
+         Liveliness AUTOMATIC with a 500 ms lease (announced every 200 ms by the
+         participant): a killed onboard process is noticed within about 0.5 s, long before
+         the participant lease; the ground station flags it and flies it with the failsafe
+         action. -->
+    <data_writer profile_name="status_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <lease_duration><nanosec>500000000</nanosec></lease_duration>
+          <announcement_period><nanosec>200000000</nanosec></announcement_period>
+        </liveliness>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="status_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <!-- Requested lease: must be at least the offered 500 ms for the match. -->
+        <liveliness>
+          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <lease_duration><nanosec>500000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+    </data_reader>
+
+    <!-- Mission status (ground station -> operators). TRANSIENT_LOCAL + KEEP_LAST 1:
+         swarm-ctl status gets the latest status as soon as it matches. -->
+    <data_writer profile_name="mission_status_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="mission_status_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+    </data_reader>
+
+    <!-- Operator commands (swarm-ctl -> ground station). RELIABLE: a command must arrive.
+         VOLATILE: it is meant for the ground station running now, never for a later one.
+         KEEP_LAST 4: a few commands in quick succession are all delivered. -->
+    <data_writer profile_name="command_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="command_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,106 @@
+// What every swarm program shares on the DDS side: finding and loading the QoS profile
+// file, one participant with its publisher, subscriber and the five topics, and the
+// conversions between the generated types and the plain messages of swarm/link.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <stdexcept>
+#include <string>
+
+#include "swarm/link/messages.hpp"
+#include "swarm/msg/ActionCommand.h"
+#include "swarm/msg/AgentStatus.h"
+#include "swarm/msg/Mission.h"
+#include "swarm/msg/MissionStatus.h"
+#include "swarm/msg/UavState.h"
+
+namespace swarm::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The QoS file: `cli_value` when given, else $FASTRTPS_DEFAULT_PROFILES_FILE, else
+// <dir of the executable>/../../config/qos/swarm_profiles.xml (build/bin -> source tree).
+// Throws DdsError listing the places it looked.
+std::string find_qos_file(const std::string& cli_value);
+
+// Profile names in config/qos/swarm_profiles.xml. The participant profile can be changed
+// with $SWARM_DDS_PARTICIPANT_PROFILE (e.g. swarm_participant_multihost), never silently.
+inline constexpr const char* kParticipantProfile = "swarm_participant";
+inline constexpr const char* kStateWriterProfile = "state_writer";
+inline constexpr const char* kStateReaderProfile = "state_reader";
+inline constexpr const char* kActionWriterProfile = "action_writer";
+inline constexpr const char* kActionReaderProfile = "action_reader";
+inline constexpr const char* kMissionWriterProfile = "mission_writer";
+inline constexpr const char* kMissionReaderProfile = "mission_reader";
+inline constexpr const char* kStatusWriterProfile = "status_writer";
+inline constexpr const char* kStatusReaderProfile = "status_reader";
+inline constexpr const char* kMissionStatusWriterProfile = "mission_status_writer";
+inline constexpr const char* kMissionStatusReaderProfile = "mission_status_reader";
+// Operator commands (swarm-ctl -> ground station) are Mission samples on their own topic,
+// volatile: a command is meant for the ground station running now.
+inline constexpr const char* kCommandWriterProfile = "command_writer";
+inline constexpr const char* kCommandReaderProfile = "command_reader";
+
+struct Options {
+  int domain = 0;
+  std::string qos_file;              // resolved with find_qos_file()
+  std::string topic_prefix = "swarm";  // tests use their own prefix
+  std::string name = "swarm";        // participant name, shown by discovery tools
+};
+
+// One participant with a publisher, a subscriber and every topic registered. The
+// constructor throws DdsError on any failure; the destructor deletes all entities.
+class Participant {
+ public:
+  explicit Participant(const Options& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  enum class TopicId { kState, kAction, kMission, kAgentStatus, kMissionStatus, kCommand };
+
+  // Listener may be null; it must outlive the entity (the adapters own both).
+  eprosima::fastdds::dds::DataWriter* writer(TopicId topic, const char* profile,
+                                             eprosima::fastdds::dds::DataWriterListener* l =
+                                                 nullptr,
+                                             eprosima::fastdds::dds::StatusMask mask =
+                                                 eprosima::fastdds::dds::StatusMask::none());
+  eprosima::fastdds::dds::DataReader* reader(TopicId topic, const char* profile,
+                                             eprosima::fastdds::dds::DataReaderListener* l =
+                                                 nullptr,
+                                             eprosima::fastdds::dds::StatusMask mask =
+                                                 eprosima::fastdds::dds::StatusMask::none());
+  eprosima::fastdds::dds::DomainParticipant* get() { return participant_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* topic(TopicId id);
+
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::Topic* topics_[6] = {};
+};
+
+// Generated <-> plain conversions. from_msg() for a Mission throws DdsError on values
+// that do not fit (too many places, unknown enum).
+void to_msg(const link::StateMsg& in, msg::UavState& out);
+void from_msg(const msg::UavState& in, link::StateMsg& out);
+void to_msg(const link::ActionMsg& in, msg::ActionCommand& out);
+void from_msg(const msg::ActionCommand& in, link::ActionMsg& out);
+void to_msg(const link::MissionInfo& in, msg::Mission& out);
+void from_msg(const msg::Mission& in, link::MissionInfo& out);
+void to_msg(const link::AgentStatusMsg& in, msg::AgentStatus& out);
+void from_msg(const msg::AgentStatus& in, link::AgentStatusMsg& out);
+void to_msg(const link::MissionStatusMsg& in, msg::MissionStatus& out);
+void from_msg(const msg::MissionStatus& in, link::MissionStatusMsg& out);
+
+}  // namespace swarm::dds

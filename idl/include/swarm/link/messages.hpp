@@ -1,0 +1,101 @@
+// Plain C++ mirrors of the DDS messages (idl/swarm/msg/*.idl), so the core libraries of
+// the onboard process and the ground station never include Fast DDS. The DDS adapters
+// convert between these and the generated types (swarm/dds/convert.hpp). Units as in the IDL.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarm/world/vec2.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::link {
+
+enum class Command { kStart, kAbort, kReplace };
+enum class Lifecycle { kConfiguring, kReady, kActive, kFailsafe, kError };
+enum class Outcome { kWaiting, kRunning, kSucceeded, kFailed, kAborted };
+
+const char* to_string(Command c);
+const char* to_string(Lifecycle l);
+const char* to_string(Outcome o);
+
+struct Assignment {
+  int uav_id = 0;  // = agent index
+  world::Role role = world::Role::kUav;
+  std::string model_checksum;  // "" = any model of the right role and dims
+};
+
+struct MissionInfo {
+  std::uint64_t stamp_ns = 0;
+  std::uint32_t mission_id = 0;
+  std::uint32_t revision = 0;
+  Command command = Command::kStart;
+  world::Mission kind = world::Mission::kNavigate;
+  int num_uavs = 0;
+  int num_targets = 0;
+  std::vector<world::Vec2> fixed;  // m; landmarks or obstacles
+  std::vector<Assignment> uavs;
+  double dt = 0.1;     // s
+  int step_limit = 0;  // steps
+};
+
+struct StateMsg {
+  std::uint64_t stamp_ns = 0;
+  int uav_id = 0;
+  std::uint32_t mission_id = 0;
+  int step = 0;
+  world::Vec2 p;  // m
+  world::Vec2 v;  // m/s
+};
+
+struct ActionMsg {
+  std::uint64_t stamp_ns = 0;
+  int uav_id = 0;
+  std::uint32_t mission_id = 0;
+  int step = 0;
+  float ax = 0.0f;  // normalised, [-1, 1]
+  float ay = 0.0f;
+  bool failsafe = false;
+};
+
+struct AgentStatusMsg {
+  std::uint64_t stamp_ns = 0;
+  int uav_id = 0;
+  std::uint32_t mission_id = 0;
+  Lifecycle state = Lifecycle::kConfiguring;
+  std::string model_checksum;
+  std::string role;
+  int last_step = -1;
+  double inference_us = 0.0;
+  std::uint32_t failsafe_count = 0;
+  std::string detail;
+};
+
+struct UavFlags {
+  int uav_id = 0;
+  bool alive = true;
+  std::uint32_t failsafe_steps = 0;
+  std::uint32_t missed_deadlines = 0;
+  std::uint32_t rejected_actions = 0;
+};
+
+struct MissionStatusMsg {
+  std::uint64_t stamp_ns = 0;
+  std::uint32_t mission_id = 0;
+  int step = 0;
+  Outcome outcome = Outcome::kWaiting;
+  double return_sum = 0.0;
+  double literature_return = 0.0;
+  int landmarks_occupied = 0;
+  int uav_collisions = 0;
+  int captures = 0;
+  std::uint32_t rejected_unknown = 0;
+  std::vector<UavFlags> uavs;
+};
+
+// World parameters an onboard process needs for observe(): the standard ones of the
+// mission kind with the counts from the mission message.
+world::MissionParams params_of(const MissionInfo& m);
+
+}  // namespace swarm::link

@@ -1,0 +1,196 @@
+// Generated <-> plain message conversions. Bounds from the IDL are checked here, so a
+// message that would not fit is an error rather than a silent truncation.
+#include <string>
+
+#include "swarm/dds/participant.hpp"
+
+namespace swarm::dds {
+
+namespace {
+
+constexpr std::size_t kMaxPlaces = 64;  // Mission.idl sequence<Point2, 64>
+constexpr std::size_t kMaxUavs = 128;   // Mission.idl / MissionStatus.idl sequence<.., 128>
+
+template <typename E>
+E checked_enum(std::uint32_t v, std::uint32_t count, const char* what) {
+  if (v >= count) throw DdsError(std::string("unknown ") + what + " value " + std::to_string(v));
+  return static_cast<E>(v);
+}
+
+msg::UavRole role_to_msg(world::Role r) {
+  switch (r) {
+    case world::Role::kUav: return msg::ROLE_UAV;
+    case world::Role::kPursuer: return msg::ROLE_PURSUER;
+    case world::Role::kTarget: return msg::ROLE_TARGET;
+  }
+  return msg::ROLE_UAV;
+}
+
+}  // namespace
+
+void to_msg(const link::StateMsg& in, msg::UavState& out) {
+  out.stamp_ns(in.stamp_ns);
+  out.uav_id(static_cast<std::uint16_t>(in.uav_id));
+  out.mission_id(in.mission_id);
+  out.step(in.step);
+  out.px(in.p.x);
+  out.py(in.p.y);
+  out.vx(in.v.x);
+  out.vy(in.v.y);
+}
+
+void from_msg(const msg::UavState& in, link::StateMsg& out) {
+  out.stamp_ns = in.stamp_ns();
+  out.uav_id = in.uav_id();
+  out.mission_id = in.mission_id();
+  out.step = in.step();
+  out.p = {in.px(), in.py()};
+  out.v = {in.vx(), in.vy()};
+}
+
+void to_msg(const link::ActionMsg& in, msg::ActionCommand& out) {
+  out.stamp_ns(in.stamp_ns);
+  out.uav_id(static_cast<std::uint16_t>(in.uav_id));
+  out.mission_id(in.mission_id);
+  out.step(in.step);
+  out.ax(in.ax);
+  out.ay(in.ay);
+  out.failsafe(in.failsafe);
+}
+
+void from_msg(const msg::ActionCommand& in, link::ActionMsg& out) {
+  out.stamp_ns = in.stamp_ns();
+  out.uav_id = in.uav_id();
+  out.mission_id = in.mission_id();
+  out.step = in.step();
+  out.ax = in.ax();
+  out.ay = in.ay();
+  out.failsafe = in.failsafe();
+}
+
+void to_msg(const link::MissionInfo& in, msg::Mission& out) {
+  if (in.fixed.size() > kMaxPlaces) throw DdsError("mission has more than 64 landmarks/obstacles");
+  if (in.uavs.size() > kMaxUavs) throw DdsError("mission has more than 128 UAVs");
+  out.stamp_ns(in.stamp_ns);
+  out.mission_id(in.mission_id);
+  out.revision(in.revision);
+  out.command(static_cast<msg::MissionCommand>(in.command));
+  out.kind(in.kind == world::Mission::kNavigate ? msg::MISSION_NAVIGATE : msg::MISSION_ROUNDUP);
+  out.num_uavs(static_cast<std::uint16_t>(in.num_uavs));
+  out.num_targets(static_cast<std::uint16_t>(in.num_targets));
+  out.places().clear();
+  for (const world::Vec2& f : in.fixed) {
+    msg::Point2 pt;
+    pt.x(f.x);
+    pt.y(f.y);
+    out.places().push_back(pt);
+  }
+  out.uavs().clear();
+  for (const link::Assignment& a : in.uavs) {
+    msg::UavAssignment m;
+    m.uav_id(static_cast<std::uint16_t>(a.uav_id));
+    m.role(role_to_msg(a.role));
+    m.model_checksum(a.model_checksum);
+    out.uavs().push_back(m);
+  }
+  out.dt(in.dt);
+  out.step_limit(in.step_limit);
+}
+
+void from_msg(const msg::Mission& in, link::MissionInfo& out) {
+  out.stamp_ns = in.stamp_ns();
+  out.mission_id = in.mission_id();
+  out.revision = in.revision();
+  out.command = checked_enum<link::Command>(in.command(), 3, "mission command");
+  out.kind = checked_enum<world::Mission>(in.kind(), 2, "mission kind");
+  out.num_uavs = in.num_uavs();
+  out.num_targets = in.num_targets();
+  out.fixed.clear();
+  for (const msg::Point2& pt : in.places()) out.fixed.push_back({pt.x(), pt.y()});
+  out.uavs.clear();
+  for (const msg::UavAssignment& m : in.uavs()) {
+    link::Assignment a;
+    a.uav_id = m.uav_id();
+    a.role = checked_enum<world::Role>(m.role(), 3, "role");
+    a.model_checksum = m.model_checksum().to_string();
+    out.uavs.push_back(a);
+  }
+  out.dt = in.dt();
+  out.step_limit = in.step_limit();
+}
+
+void to_msg(const link::AgentStatusMsg& in, msg::AgentStatus& out) {
+  out.stamp_ns(in.stamp_ns);
+  out.uav_id(static_cast<std::uint16_t>(in.uav_id));
+  out.mission_id(in.mission_id);
+  out.state(static_cast<msg::Lifecycle>(in.state));
+  out.model_checksum(in.model_checksum);
+  out.role(in.role);
+  out.last_step(in.last_step);
+  out.inference_us(in.inference_us);
+  out.failsafe_count(in.failsafe_count);
+  // string<200>: fixed_string truncates, which is acceptable for a human-readable detail.
+  out.detail(in.detail.substr(0, 200));
+}
+
+void from_msg(const msg::AgentStatus& in, link::AgentStatusMsg& out) {
+  out.stamp_ns = in.stamp_ns();
+  out.uav_id = in.uav_id();
+  out.mission_id = in.mission_id();
+  out.state = checked_enum<link::Lifecycle>(in.state(), 5, "lifecycle");
+  out.model_checksum = in.model_checksum().to_string();
+  out.role = in.role().to_string();
+  out.last_step = in.last_step();
+  out.inference_us = in.inference_us();
+  out.failsafe_count = in.failsafe_count();
+  out.detail = in.detail().to_string();
+}
+
+void to_msg(const link::MissionStatusMsg& in, msg::MissionStatus& out) {
+  if (in.uavs.size() > kMaxUavs) throw DdsError("mission status has more than 128 UAVs");
+  out.stamp_ns(in.stamp_ns);
+  out.mission_id(in.mission_id);
+  out.step(in.step);
+  out.outcome(static_cast<msg::Outcome>(in.outcome));
+  out.return_sum(in.return_sum);
+  out.literature_return(in.literature_return);
+  out.landmarks_occupied(in.landmarks_occupied);
+  out.uav_collisions(in.uav_collisions);
+  out.captures(in.captures);
+  out.rejected_unknown(in.rejected_unknown);
+  out.uavs().resize(in.uavs.size());
+  for (std::size_t i = 0; i < in.uavs.size(); ++i) {
+    const link::UavFlags& f = in.uavs[i];
+    msg::UavFlags& m = out.uavs()[i];
+    m.uav_id(static_cast<std::uint16_t>(f.uav_id));
+    m.alive(f.alive);
+    m.failsafe_steps(f.failsafe_steps);
+    m.missed_deadlines(f.missed_deadlines);
+    m.rejected_actions(f.rejected_actions);
+  }
+}
+
+void from_msg(const msg::MissionStatus& in, link::MissionStatusMsg& out) {
+  out.stamp_ns = in.stamp_ns();
+  out.mission_id = in.mission_id();
+  out.step = in.step();
+  out.outcome = checked_enum<link::Outcome>(in.outcome(), 5, "outcome");
+  out.return_sum = in.return_sum();
+  out.literature_return = in.literature_return();
+  out.landmarks_occupied = in.landmarks_occupied();
+  out.uav_collisions = in.uav_collisions();
+  out.captures = in.captures();
+  out.rejected_unknown = in.rejected_unknown();
+  out.uavs.resize(in.uavs().size());
+  for (std::size_t i = 0; i < in.uavs().size(); ++i) {
+    const msg::UavFlags& m = in.uavs()[i];
+    link::UavFlags& f = out.uavs[i];
+    f.uav_id = m.uav_id();
+    f.alive = m.alive();
+    f.failsafe_steps = m.failsafe_steps();
+    f.missed_deadlines = m.missed_deadlines();
+    f.rejected_actions = m.rejected_actions();
+  }
+}
+
+}  // namespace swarm::dds
