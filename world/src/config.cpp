@@ -47,13 +47,17 @@ void MapReader::fail(const std::string& key, const std::string& what) const {
 }
 
 bool MapReader::has(const std::string& key) const {
-  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+  if (!node_ || !node_.IsMap()) return false;
+  const YAML::Node& map = node_;
+  const YAML::Node n = map[key];
+  return n.IsDefined() && !n.IsNull();
 }
 
 YAML::Node MapReader::get_node(const std::string& key) {
   read_.push_back(key);
-  if (!has(key)) return YAML::Node();
-  return node_[key];
+  if (!has(key)) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& map = node_;
+  return map[key];
 }
 
 double MapReader::get_double(const std::string& key, double def, double lo, double hi) {

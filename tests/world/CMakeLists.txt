@@ -1,0 +1,12 @@
+# Unit tests of the world library, and the conformance replay of every golden episode.
+add_executable(world_tests test_world.cpp test_config.cpp)
+target_link_libraries(world_tests PRIVATE swarm::world swarm::warnings GTest::gtest_main)
+target_compile_definitions(world_tests PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(world_tests)
+
+# Golden episodes (tests/data/conformance/README.md says where they come from).
+file(GLOB golden_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/conformance/*.json)
+foreach(golden ${golden_files})
+  get_filename_component(name ${golden} NAME_WE)
+  add_test(NAME conformance_replay_${name} COMMAND swarm-sim replay --check ${golden})
+endforeach()
