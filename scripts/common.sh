@@ -1,0 +1,49 @@
+# Shared by scripts/test.sh and scripts/demo.sh: install what is missing, configure, build.
+# Sourced, not run. Works from any current directory.
+
+SWARM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+SWARM_BUILD="${SWARM_BUILD:-$SWARM_ROOT/build}"
+
+# Debian 12 packages the project builds and runs with.
+SWARM_PACKAGES=(
+  build-essential cmake git
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  googletest libgtest-dev libbenchmark-dev
+)
+
+swarm_log() { printf '[swarm] %s\n' "$*" >&2; }
+
+swarm_install_deps() {
+  local missing=()
+  local pkg
+  for pkg in "${SWARM_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$pkg")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    swarm_log "all ${#SWARM_PACKAGES[@]} Debian packages are present"
+    return 0
+  fi
+  swarm_log "installing missing Debian packages: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { swarm_log "error: not root and no sudo; install: ${missing[*]}"; return 1; }
+    sudo=(sudo)
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+swarm_build() {
+  swarm_log "configuring in $SWARM_BUILD"
+  cmake -S "$SWARM_ROOT" -B "$SWARM_BUILD" -DCMAKE_BUILD_TYPE=Release >"$SWARM_BUILD.configure.log" 2>&1 ||
+    { cat "$SWARM_BUILD.configure.log" >&2; swarm_log "error: cmake configure failed"; return 1; }
+  swarm_log "building with $(nproc) cores"
+  cmake --build "$SWARM_BUILD" -j"$(nproc)"
+}
+
+# Keep every Fast DDS participant on this host (the QoS profile restricts UDP to
+# 127.0.0.1 and adds shared memory).
+export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$SWARM_ROOT/config/qos/swarm_profiles.xml}"
