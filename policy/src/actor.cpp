@@ -1,8 +1,8 @@
 // The actor network: forward pass, validation and a seeded initialiser.
+#include "swarm/policy/actor.hpp"
+
 #include <cmath>
 #include <sstream>
-
-#include "swarm/policy/actor.hpp"
 
 namespace swarm::policy {
 namespace {
@@ -139,12 +139,12 @@ void validate_actor(const Actor& actor, const std::string& what) {
     fail(what, "unknown role '" + m.role + "' (expected uav, pursuer or target)");
   }
   if (m.num_agents < 1 || m.agent_index < 0 || m.agent_index >= m.num_agents) {
-    fail(what, "agent index " + std::to_string(m.agent_index) + " not in [0, num_agents=" +
-                   std::to_string(m.num_agents) + ")");
+    fail(what, "agent index " + std::to_string(m.agent_index) +
+                   " not in [0, num_agents=" + std::to_string(m.num_agents) + ")");
   }
   if (m.obs_dim < 1 || m.obs_dim > kMaxLayerDim || m.act_dim < 1 || m.act_dim > kMaxLayerDim) {
-    fail(what, "obs_dim " + std::to_string(m.obs_dim) + " or act_dim " +
-                   std::to_string(m.act_dim) + " out of range [1, 4096]");
+    fail(what, "obs_dim " + std::to_string(m.obs_dim) + " or act_dim " + std::to_string(m.act_dim) +
+                   " out of range [1, 4096]");
   }
   if (actor.layers.empty() || actor.layers.size() > static_cast<std::size_t>(kMaxLayers)) {
     fail(what, "number of layers " + std::to_string(actor.layers.size()) + " not in [1, 64]");

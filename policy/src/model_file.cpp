@@ -103,8 +103,8 @@ class Reader {
   void need(std::size_t n, const char* field) const {
     if (n > end_ - pos_) {
       fail(what_, std::string("truncated: ") + field + " at byte " + std::to_string(pos_) +
-                      " needs " + std::to_string(n) + " bytes, " +
-                      std::to_string(end_ - pos_) + " left");
+                      " needs " + std::to_string(n) + " bytes, " + std::to_string(end_ - pos_) +
+                      " left");
     }
   }
 
@@ -149,8 +149,8 @@ std::string actor_checksum(const std::vector<std::uint8_t>& bytes) {
 std::vector<std::uint8_t> encode_actor(const Actor& actor) {
   validate_actor(actor, "encode_actor");
   const ActorMeta& m = actor.meta;
-  for (const std::string* s : {&m.mission, &m.role, &m.obs_layout, &m.algorithm,
-                               &m.git_commit, &m.train_config, &m.mission_config}) {
+  for (const std::string* s : {&m.mission, &m.role, &m.obs_layout, &m.algorithm, &m.git_commit,
+                               &m.train_config, &m.mission_config}) {
     if (s->size() > kMaxStringBytes) fail("encode_actor", "a text field is over 1 MiB");
   }
   Writer w;
@@ -274,8 +274,7 @@ Actor decode_actor(const std::vector<std::uint8_t>& bytes, const std::string& wh
   for (std::uint32_t i = 0; i < num_layers; ++i) {
     Layer& l = actor.layers[i];
     // Row-major in the file; Eigen's default storage is column-major.
-    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w(l.w.rows(),
-                                                                            l.w.cols());
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w(l.w.rows(), l.w.cols());
     r.floats(w.data(), static_cast<std::size_t>(w.size()), "weights");
     l.w = w;
     r.floats(l.b.data(), static_cast<std::size_t>(l.b.size()), "biases");

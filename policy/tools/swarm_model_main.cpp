@@ -88,15 +88,24 @@ int random_model(int argc, char** argv) {
     const std::string key = argv[i];
     if (i + 1 >= argc) return usage_error("missing value for " + key);
     const std::string val = argv[++i];
-    if (key == "--out") out = val;
-    else if (key == "--mission") meta.mission = val;
-    else if (key == "--role") meta.role = val;
-    else if (key == "--agent") meta.agent_index = std::atoi(val.c_str());
-    else if (key == "--agents") meta.num_agents = std::atoi(val.c_str());
-    else if (key == "--obs") meta.obs_dim = std::atoi(val.c_str());
-    else if (key == "--hidden") hidden_text = val;
-    else if (key == "--seed") seed = std::strtoull(val.c_str(), nullptr, 10);
-    else return usage_error("unknown option " + key);
+    if (key == "--out")
+      out = val;
+    else if (key == "--mission")
+      meta.mission = val;
+    else if (key == "--role")
+      meta.role = val;
+    else if (key == "--agent")
+      meta.agent_index = std::atoi(val.c_str());
+    else if (key == "--agents")
+      meta.num_agents = std::atoi(val.c_str());
+    else if (key == "--obs")
+      meta.obs_dim = std::atoi(val.c_str());
+    else if (key == "--hidden")
+      hidden_text = val;
+    else if (key == "--seed")
+      seed = std::strtoull(val.c_str(), nullptr, 10);
+    else
+      return usage_error("unknown option " + key);
   }
   if (out.empty()) return usage_error("random needs --out FILE");
   std::vector<int> hidden;
@@ -121,9 +130,12 @@ int main(int argc, char** argv) {
       std::string path;
       bool show_config = false;
       for (int i = 2; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--config") == 0) show_config = true;
-        else if (path.empty()) path = argv[i];
-        else return usage_error("info takes one FILE");
+        if (std::strcmp(argv[i], "--config") == 0)
+          show_config = true;
+        else if (path.empty())
+          path = argv[i];
+        else
+          return usage_error("info takes one FILE");
       }
       if (path.empty()) return usage_error("info needs a FILE");
       return info(path, show_config);

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -28,16 +27,16 @@ struct Layer {
 
 // What a model file says about itself.
 struct ActorMeta {
-  std::string mission;        // "navigate" | "roundup"
-  std::string role;           // "uav" | "pursuer" | "target"
-  int agent_index = 0;        // index in the world's agent order, in [0, num_agents)
-  int num_agents = 0;         // agents in the mission it was trained for
+  std::string mission;  // "navigate" | "roundup"
+  std::string role;     // "uav" | "pursuer" | "target"
+  int agent_index = 0;  // index in the world's agent order, in [0, num_agents)
+  int num_agents = 0;   // agents in the mission it was trained for
   int obs_dim = 0;
   int act_dim = 2;
-  std::string obs_layout;     // e.g. "v2,p2,rel_landmarks6,rel_others4,comm4"
-  std::string algorithm;      // "maddpg" | "improved" | "ddpg" | ...
-  std::string train_config;   // the training config, YAML text as used
-  std::string mission_config; // the mission world parameters, YAML text as used
+  std::string obs_layout;      // e.g. "v2,p2,rel_landmarks6,rel_others4,comm4"
+  std::string algorithm;       // "maddpg" | "improved" | "ddpg" | ...
+  std::string train_config;    // the training config, YAML text as used
+  std::string mission_config;  // the mission world parameters, YAML text as used
   std::string git_commit;
   std::vector<float> example_input;   // obs_dim floats
   std::vector<float> example_output;  // act_dim floats, = forward(example_input)
