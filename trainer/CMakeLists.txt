@@ -1,1 +1,29 @@
-# (filled in by its owner)
+# The offline trainer: MLP, Adam, replay, MADDPG/DDPG learner, training loop, evaluation
+# rollouts (shared with the ground station) and the swarm-trainer CLI. No DDS.
+add_library(swarm_trainer
+  src/mlp.cpp
+  src/optim.cpp
+  src/replay.cpp
+  src/config.cpp
+  src/learner.cpp
+  src/train.cpp
+  src/rollout.cpp
+  src/bench.cpp
+  oracle.cpp
+)
+add_library(swarm::trainer ALIAS swarm_trainer)
+target_include_directories(swarm_trainer PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+find_package(Threads REQUIRED)
+target_link_libraries(swarm_trainer
+  PUBLIC swarm::world swarm::policy Eigen3::Eigen yaml-cpp
+  PRIVATE swarm::warnings nlohmann_json::nlohmann_json Threads::Threads)
+# Portable optimisation only (no -march=native): the models must train identically on
+# any x86-64 machine of the CI kind.
+target_compile_options(swarm_trainer PRIVATE -O3)
+
+add_executable(swarm-trainer src/main.cpp)
+target_link_libraries(swarm-trainer PRIVATE swarm::trainer swarm::warnings CLI11::CLI11)
+# The commit goes into every model file the trainer writes.
+target_compile_definitions(swarm-trainer PRIVATE SWARM_GIT_COMMIT="${SWARM_GIT_COMMIT}")

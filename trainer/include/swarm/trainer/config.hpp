@@ -1,0 +1,58 @@
+// The training configuration: a YAML file `config/train/<mission>_<algorithm>.yaml` with
+// `mission: <mission file, relative to this file>` and a `train:` map. Parsed once into
+// TrainConfig; unknown keys and out-of-range values are errors naming file, key and line.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarm/world/config.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::trainer {
+
+enum class Algorithm { kMaddpg, kImproved, kDdpg };
+const char* to_string(Algorithm a);
+Algorithm algorithm_from_string(const std::string& s);  // throws std::invalid_argument
+// maddpg and improved train centralised critics (all obs, all actions); ddpg does not.
+inline bool centralised(Algorithm a) { return a != Algorithm::kDdpg; }
+
+// Defaults are openai/maddpg's where the paper is silent.
+struct TrainConfig {
+  Algorithm algorithm = Algorithm::kMaddpg;
+  std::vector<int> actor_hidden{64, 64};
+  std::vector<int> critic_hidden{64, 64};
+  double lr_actor = 1e-2;
+  double lr_critic = 1e-2;
+  double gamma = 0.95;
+  double tau = 0.01;          // Polyak rate per learning round
+  int batch_size = 1024;
+  int buffer_size = 1000000;  // transitions
+  int update_every = 100;     // env steps between learning rounds
+  int updates_per_round = 1;  // gradient steps per agent per round
+  int warmup = -1;            // transitions before learning; -1 = batch_size * episode_length
+  double noise_std = 0.1;     // Gaussian exploration noise on u, per component
+  double noise_decay = 1.0;   // multiplied into noise_std after every episode
+  double noise_min = 0.0;
+  double grad_clip = 0.5;     // global L2 norm per network; 0 = off (openai: 0.5)
+  double actor_reg = 1e-3;    // weight of mean(pre-tanh output^2) in the actor loss (openai)
+  int episodes = 60000;
+  std::uint64_t seed = 1;
+  int checkpoint_every = 1000;  // episodes between actor checkpoints
+  int threads = 1;              // learner threads (agents are updated in parallel)
+
+  // The mission, with the reward scheme and episode length of this config applied.
+  world::MissionParams params;
+  std::string config_path;
+  std::string config_text;   // the config file as read
+  std::string mission_path;
+  std::string mission_text;  // the mission file as read
+};
+
+// Loads and validates a config file. Throws world::ConfigError.
+TrainConfig load_train_config(const std::string& path);
+
+std::string read_text_file(const std::string& path);
+
+}  // namespace swarm::trainer

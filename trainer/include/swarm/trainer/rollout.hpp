@@ -1,0 +1,100 @@
+// Evaluation rollouts: one definition of how an episode is seeded and played, shared by
+// `swarm-trainer eval` and by the ground station, which must reproduce the same
+// trajectory bit for bit.
+//
+// Seeding rule: episode e (0-based) of a run with seed S resets the world with
+//   world::Rng rng(episode_seed(S, e));  state = world::reset(params, rng);
+// and the `random` policy then draws from that same rng, agent by agent, u.x before u.y.
+//
+// Actor step rule: for each agent i in index order, world::observe(params, i, view of the
+// current state, obs) -> policy::ActorRunner::run(obs, a) (float) -> u_i = {double(a[0]),
+// double(a[1])}; then world::step(params, state, u) once for all agents.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "swarm/policy/actor.hpp"
+#include "swarm/world/rng.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::trainer {
+
+// The seed of episode e: S in the high 32 bits, e in the low 32, so no two (S, e) pairs
+// with S, e < 2^32 share a stream.
+inline std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t episode) {
+  return (seed << 32) + episode;
+}
+
+enum class PolicyKind { kActor, kRandom, kNoop, kOracle };
+const char* to_string(PolicyKind k);
+PolicyKind policy_kind_from_string(const std::string& s);  // throws std::invalid_argument
+
+// One agent's action from an actor, by the actor step rule. obs_scratch: obs_dim floats.
+world::Vec2 actor_action(const world::MissionParams& p, int agent, const world::AgentsView& view,
+                         policy::ActorRunner& runner, float* obs_scratch);
+
+// Chooses every agent's u for a state.
+class JointPolicy {
+ public:
+  explicit JointPolicy(PolicyKind kind);
+  // kActor: one actor per agent, in agent order.
+  explicit JointPolicy(const std::vector<policy::Actor>& actors);
+  PolicyKind kind() const { return kind_; }
+  void act(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u);
+
+ private:
+  PolicyKind kind_;
+  std::vector<policy::ActorRunner> runners_;
+  std::vector<float> obs_;
+};
+
+// What one episode gave. Counts are summed over the episode's steps.
+struct EpisodeStats {
+  double R = 0.0;                // literature-scale return (sum of StepMetrics::literature_reward)
+  double d_per_step = 0.0;       // mean over steps of D_t, m
+  int collisions = 0;            // UAV-UAV overlapping pairs, summed over steps
+  int obstacle_contacts = 0;
+  int captures = 0;
+  int landmarks_occupied = 0;    // at the last step
+  bool success = false;          // navigate: every landmark occupied at the last step
+  int first_capture_step = -1;   // roundup: first step (1-based) with a capture, -1 = none
+  std::vector<double> returns;   // per agent, sum of rewards under params.reward
+};
+
+// Called with step 0 and the reset state (u = nullptr), then after each step t = 1..T with
+// the state after the step and the u that was applied.
+using StepSink = std::function<void(int step, const world::State& s, const world::Vec2* u)>;
+
+EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
+                             std::uint64_t episode, const StepSink& sink = {});
+
+struct Stat {
+  double mean = 0.0;
+  double ci95 = 0.0;  // half-width, 1.96 * sample sd / sqrt(n)
+};
+Stat stat_of(const std::vector<double>& xs);
+
+struct EvalSummary {
+  std::string mission, policy;
+  std::uint64_t seed = 0;
+  int episodes = 0;
+  Stat R, d_per_step, collisions, obstacle_contacts, landmarks_occupied, captures, first_capture_step;
+  double success_rate = 0.0;
+  int episodes_with_capture = 0;
+};
+
+// Plays episodes 0..n-1. dump_csv (may be null) receives the trajectory rows
+// `episode,step,uav,x,y,vx,vy,ax,ay` (%.17g; ax, ay = the u applied in that step, 0 at step 0).
+EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed, int n,
+                     std::FILE* dump_csv = nullptr);
+void write_dump_header(std::FILE* f);
+std::string summary_json(const EvalSummary& s);
+std::string summary_table(const EvalSummary& s);
+
+// The mission parameters stored in a model file (its mission_config text).
+world::MissionParams params_from_meta(const policy::ActorMeta& meta, const std::string& what);
+
+}  // namespace swarm::trainer

@@ -1,0 +1,47 @@
+// The training loop: plays episodes with exploration noise, stores joint transitions,
+// runs a learning round every `update_every` env steps, and writes the per-episode CSV
+// and the actor model files.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "swarm/policy/actor.hpp"
+#include "swarm/trainer/config.hpp"
+#include "swarm/trainer/learner.hpp"
+
+namespace swarm::trainer {
+
+struct TrainOptions {
+  std::string out_dir = "runs/train";
+  std::string git_commit = "unknown";
+  bool progress_tty = false;  // a live progress line (\r) on stderr
+  int log_percent = 5;        // otherwise: a plain stderr line every this % of episodes
+  bool quiet = false;         // no progress output at all (tests)
+};
+
+struct TrainResult {
+  int episodes = 0;
+  long long env_steps = 0;
+  long long learning_rounds = 0;
+  double wall_s = 0.0;
+  double learn_s = 0.0;        // time inside learning rounds
+  double final_noise_std = 0.0;
+};
+
+// Seeding: episode e resets the world with Rng(episode_seed(config.seed, e)) (rollout.hpp);
+// exploration noise and network initialisation use their own streams of config.seed.
+TrainResult train(const TrainConfig& config, const TrainOptions& options);
+
+// "v2,p2,rel_landmarks6,rel_others4,comm4" etc. (spec world.md section 6).
+std::string obs_layout(const world::MissionParams& p, int agent);
+
+// One model file's content for agent i of a learner. example_obs: a real observation.
+policy::Actor make_model(const TrainConfig& config, const Learner& learner, int agent,
+                         const std::vector<float>& example_obs, const std::string& git_commit);
+// Writes DIR/agent<i>.actor for every agent (each written to a temp file and renamed).
+void save_models(const TrainConfig& config, const Learner& learner, const std::vector<float>& example_obs_all,
+                 const std::string& dir, const std::string& git_commit);
+std::string model_path(const std::string& dir, int agent);
+
+}  // namespace swarm::trainer

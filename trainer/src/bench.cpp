@@ -1,0 +1,132 @@
+#include "swarm/trainer/bench.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "swarm/trainer/config.hpp"
+#include "swarm/trainer/learner.hpp"
+#include "swarm/trainer/replay.hpp"
+#include "swarm/trainer/train.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::trainer {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+TrainConfig navigate_defaults(int hidden, int threads) {
+  TrainConfig c;
+  c.params = world::default_params(world::Mission::kNavigate);
+  c.actor_hidden = {hidden, hidden};
+  c.critic_hidden = {hidden, hidden};
+  c.threads = threads;
+  c.warmup = c.batch_size * c.params.episode_length;
+  return c;
+}
+
+// World alone: reset, step, observe, rewards, metrics with random u.
+double world_steps_per_s() {
+  const world::MissionParams p = world::default_params(world::Mission::kNavigate);
+  world::Rng rng(1);
+  std::vector<world::Vec2> u(3);
+  std::vector<float> obs;
+  std::vector<double> r(3);
+  const int episodes = 40000;
+  double sink = 0.0;
+  const auto t0 = Clock::now();
+  for (int e = 0; e < episodes; ++e) {
+    world::State s = world::reset(p, rng);
+    for (int t = 0; t < p.episode_length; ++t) {
+      for (auto& x : u) x = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+      world::step(p, s, u.data());
+      world::observe_all(p, s, obs);
+      world::rewards(p, s, r.data());
+      sink += world::metrics(p, s).literature_reward;
+    }
+  }
+  const double dt = seconds_since(t0);
+  if (sink == 1.2345) std::puts("");  // keeps the loop from being optimised away
+  return episodes * p.episode_length / dt;
+}
+
+// Milliseconds per learning round (every agent: one critic and one actor step at batch 1024).
+double round_ms(int hidden, int threads, int rounds) {
+  const TrainConfig c = navigate_defaults(hidden, threads);
+  std::vector<int> dims;
+  for (int i = 0; i < world::num_agents(c.params); ++i) dims.push_back(world::obs_dim(c.params, i));
+  Learner learner(c, dims, 7);
+  const int n = learner.num_agents();
+  ReplayBuffer buffer(50000, n, learner.obs_total(), world::kActDim);
+  world::Rng rng(3);
+  std::vector<float> obs(learner.obs_total()), next(learner.obs_total()), act(2 * n), rew(n);
+  for (int k = 0; k < buffer.capacity(); ++k) {
+    for (auto& x : obs) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+    for (auto& x : next) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+    for (auto& x : act) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+    for (auto& x : rew) x = static_cast<float>(rng.uniform(-2.0, 0.0));
+    buffer.add(obs.data(), act.data(), rew.data(), next.data());
+  }
+  learner.update(buffer);  // warm caches
+  const auto t0 = Clock::now();
+  for (int k = 0; k < rounds; ++k) learner.update(buffer);
+  return seconds_since(t0) * 1e3 / rounds;
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o) {
+  std::printf("swarm-trainer bench (navigate, 3 agents, batch 1024, %d learner thread%s)\n", o.threads,
+              o.threads == 1 ? "" : "s");
+  const double wsps = world_steps_per_s();
+  std::printf("  world alone (step+observe+rewards+metrics): %.0f env steps/s\n", wsps);
+
+  // The acting loop as train() runs it (2x64 actors, noise, replay), without learning.
+  std::string dir = o.tmp_dir;
+  if (dir.empty()) {
+    dir = (std::filesystem::temp_directory_path() / ("swarm-bench-" + std::to_string(::getpid()))).string();
+  }
+  TrainConfig loop = navigate_defaults(64, 1);
+  loop.episodes = o.loop_episodes;
+  loop.warmup = 100000000;  // never learn
+  loop.checkpoint_every = 100000000;
+  TrainOptions topt;
+  topt.out_dir = dir;
+  topt.quiet = true;
+  const TrainResult tr = train(loop, topt);
+  std::filesystem::remove_all(dir);
+  const double loop_sps = tr.env_steps / tr.wall_s;
+  std::printf("  training loop without learning (2x64 actors): %.0f env steps/s\n", loop_sps);
+
+  const double ms64 = round_ms(64, o.threads, o.rounds);
+  std::printf("  learning round, 3 agents, batch 1024, 2x64:  %.2f ms\n", ms64);
+  const double ms128 = round_ms(128, o.threads, o.rounds);
+  std::printf("  learning round, 3 agents, batch 1024, 2x128: %.2f ms\n", ms128);
+
+  // openai settings: 60,000 episodes x 25 steps; a round every 100 steps after the
+  // 25,600-transition warm-up.
+  const double steps = 60000.0 * 25.0;
+  const double rounds = (steps - 1024.0 * 25.0) / 100.0;
+  const double proj64 = steps / loop_sps + rounds * ms64 / 1e3;
+  const double proj128 = steps / loop_sps + rounds * ms128 / 1e3;
+  std::printf("  projected 60,000-episode navigate run: 2x64 %.0f s (%.1f min), 2x128 %.0f s (%.1f min)\n", proj64,
+              proj64 / 60.0, proj128, proj128 / 60.0);
+
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  std::printf("  peak memory of this bench (max RSS): %.1f MiB\n", ru.ru_maxrss / 1024.0);
+  // A full run fills the whole buffer: one float per row per transition.
+  const double buffer_mib = 1e6 * (2 * 54 + 3 * 3) * 4.0 / (1024.0 * 1024.0);
+  std::printf("  replay buffer of a full navigate run (1e6 transitions): %.0f MiB\n", buffer_mib);
+  return 0;
+}
+
+}  // namespace swarm::trainer

@@ -1,0 +1,158 @@
+// swarm-trainer: train, evaluate and benchmark MADDPG / improved MADDPG / DDPG actors.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "swarm/policy/actor.hpp"
+#include "swarm/trainer/bench.hpp"
+#include "swarm/trainer/config.hpp"
+#include "swarm/trainer/rollout.hpp"
+#include "swarm/trainer/train.hpp"
+#include "swarm/world/config.hpp"
+
+#ifndef SWARM_GIT_COMMIT
+#define SWARM_GIT_COMMIT "unknown"
+#endif
+
+namespace {
+
+using namespace swarm;
+
+struct TrainArgs {
+  std::string config;
+  long long seed = -1;
+  int episodes = 0;
+  std::string out;
+  int threads = 0;
+};
+
+int cmd_train(const TrainArgs& a) {
+  trainer::TrainConfig c = trainer::load_train_config(a.config);
+  if (a.seed >= 0) c.seed = static_cast<std::uint64_t>(a.seed);
+  if (a.episodes > 0) c.episodes = a.episodes;
+  if (a.threads > 0) c.threads = a.threads;
+  trainer::TrainOptions o;
+  o.out_dir = a.out.empty() ? "runs/" + std::filesystem::path(a.config).stem().string() : a.out;
+  o.git_commit = SWARM_GIT_COMMIT;
+  o.progress_tty = ::isatty(STDERR_FILENO) != 0;
+  std::fprintf(stderr, "training %s on %s: %d episodes, seed %llu, output %s\n", trainer::to_string(c.algorithm),
+               world::to_string(c.params.mission), c.episodes, static_cast<unsigned long long>(c.seed),
+               o.out_dir.c_str());
+  const trainer::TrainResult r = trainer::train(c, o);
+  std::fprintf(stderr, "done: %d episodes, %lld env steps, %lld learning rounds, %.1f s (%.1f s learning)\n",
+               r.episodes, r.env_steps, r.learning_rounds, r.wall_s, r.learn_s);
+  return 0;
+}
+
+struct EvalArgs {
+  std::string models;
+  std::string mission;
+  int episodes = 100;
+  long long seed = 1;
+  std::string policy = "actor";
+  std::string json;
+  std::string dump;
+};
+
+int cmd_eval(const EvalArgs& a) {
+  const trainer::PolicyKind kind = trainer::policy_kind_from_string(a.policy);
+  std::vector<policy::Actor> actors;
+  world::MissionParams params;
+  bool have_params = false;
+  if (!a.mission.empty()) {
+    params = world::load_mission_file(a.mission).params;
+    have_params = true;
+  }
+  if (!a.models.empty()) {
+    // agent0.actor, agent1.actor, ... until the first missing one.
+    for (int i = 0; std::filesystem::exists(trainer::model_path(a.models, i)); ++i)
+      actors.push_back(policy::load_actor(trainer::model_path(a.models, i)));
+    if (actors.empty()) throw std::runtime_error(a.models + ": no agent0.actor in this directory");
+    if (!have_params) {
+      params = trainer::params_from_meta(actors[0].meta, trainer::model_path(a.models, 0));
+      have_params = true;
+    }
+  }
+  if (!have_params) throw std::runtime_error("eval: give --models DIR or --mission FILE");
+  const int n = world::num_agents(params);
+  if (kind == trainer::PolicyKind::kActor) {
+    if (static_cast<int>(actors.size()) != n)
+      throw std::runtime_error(a.models + ": " + std::to_string(actors.size()) + " actor files for " +
+                               std::to_string(n) + " agents");
+    for (int i = 0; i < n; ++i) {
+      if (actors[i].meta.obs_dim != world::obs_dim(params, i))
+        throw std::runtime_error(trainer::model_path(a.models, i) + ": obs_dim " +
+                                 std::to_string(actors[i].meta.obs_dim) + " but the mission gives " +
+                                 std::to_string(world::obs_dim(params, i)));
+    }
+  }
+  trainer::JointPolicy pol = kind == trainer::PolicyKind::kActor ? trainer::JointPolicy(actors)
+                                                                  : trainer::JointPolicy(kind);
+  std::FILE* dump = nullptr;
+  if (!a.dump.empty()) {
+    std::filesystem::create_directories(a.dump);
+    const std::string path = (std::filesystem::path(a.dump) / "trajectories.csv").string();
+    dump = std::fopen(path.c_str(), "w");
+    if (dump == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+    trainer::write_dump_header(dump);
+  }
+  const trainer::EvalSummary s =
+      trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump);
+  if (dump != nullptr) std::fclose(dump);
+  std::fputs(trainer::summary_table(s).c_str(), stdout);
+  if (!a.json.empty()) {
+    std::ofstream out(a.json);
+    if (!out) throw std::runtime_error(a.json + ": cannot open for writing");
+    out << trainer::summary_json(s);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-trainer: MADDPG / improved MADDPG / DDPG for the swarm missions"};
+  app.require_subcommand(1);
+
+  TrainArgs ta;
+  CLI::App* train = app.add_subcommand("train", "train actors from a config/train/*.yaml file");
+  train->add_option("--config", ta.config, "training config YAML")->required()->check(CLI::ExistingFile);
+  train->add_option("--seed", ta.seed, "seed (overrides train.seed)");
+  train->add_option("--episodes", ta.episodes, "episodes (overrides train.episodes)");
+  train->add_option("--out", ta.out, "output directory (default runs/<config name>)");
+  train->add_option("--threads", ta.threads, "learner threads (overrides train.threads)");
+
+  EvalArgs ea;
+  CLI::App* eval = app.add_subcommand("eval", "evaluate deterministic actors (or a reference policy)");
+  eval->add_option("--models", ea.models, "directory with agent<i>.actor files");
+  eval->add_option("--mission", ea.mission, "mission file (default: the one stored in the models)");
+  eval->add_option("--episodes", ea.episodes, "episodes")->check(CLI::PositiveNumber);
+  eval->add_option("--seed", ea.seed, "seed: episode e resets with Rng((seed << 32) + e)")->check(CLI::NonNegativeNumber);
+  eval->add_option("--policy", ea.policy, "actor | random | noop | oracle")
+      ->check(CLI::IsMember({"actor", "random", "noop", "oracle"}));
+  eval->add_option("--json", ea.json, "write the summary as JSON to this file");
+  eval->add_option("--dump", ea.dump, "write DIR/trajectories.csv (episode,step,uav,x,y,vx,vy,ax,ay)");
+
+  swarm::trainer::BenchOptions bo;
+  CLI::App* bench = app.add_subcommand("bench", "speed: env steps/s, learning-round time, projected run time");
+  bench->add_option("--threads", bo.threads, "learner threads")->check(CLI::Range(1, 64));
+  bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")->check(CLI::PositiveNumber);
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*train) return cmd_train(ta);
+    if (*eval) return cmd_eval(ea);
+    if (*bench) return swarm::trainer::run_bench(bo);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "swarm-trainer: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,232 @@
+#include "swarm/trainer/rollout.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "oracle.hpp"
+#include "swarm/world/config.hpp"
+
+namespace swarm::trainer {
+
+const char* to_string(PolicyKind k) {
+  switch (k) {
+    case PolicyKind::kActor: return "actor";
+    case PolicyKind::kRandom: return "random";
+    case PolicyKind::kNoop: return "noop";
+    case PolicyKind::kOracle: return "oracle";
+  }
+  return "?";
+}
+
+PolicyKind policy_kind_from_string(const std::string& s) {
+  if (s == "actor") return PolicyKind::kActor;
+  if (s == "random") return PolicyKind::kRandom;
+  if (s == "noop") return PolicyKind::kNoop;
+  if (s == "oracle") return PolicyKind::kOracle;
+  throw std::invalid_argument("unknown policy '" + s + "' (actor, random, noop, oracle)");
+}
+
+world::Vec2 actor_action(const world::MissionParams& p, int agent, const world::AgentsView& view,
+                         policy::ActorRunner& runner, float* obs_scratch) {
+  float a[world::kActDim];
+  world::observe(p, agent, view, obs_scratch);
+  runner.run(obs_scratch, a);
+  return {static_cast<double>(a[0]), static_cast<double>(a[1])};
+}
+
+JointPolicy::JointPolicy(PolicyKind kind) : kind_(kind) {
+  if (kind == PolicyKind::kActor) throw std::invalid_argument("JointPolicy: actor policy needs actors");
+}
+
+JointPolicy::JointPolicy(const std::vector<policy::Actor>& actors) : kind_(PolicyKind::kActor) {
+  std::size_t widest = 0;
+  for (const auto& a : actors) {
+    runners_.emplace_back(a);
+    widest = std::max(widest, static_cast<std::size_t>(a.meta.obs_dim));
+  }
+  obs_.resize(widest);
+}
+
+void JointPolicy::act(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u) {
+  const int n = world::num_agents(p);
+  switch (kind_) {
+    case PolicyKind::kActor: {
+      if (static_cast<int>(runners_.size()) != n)
+        throw std::invalid_argument("JointPolicy: " + std::to_string(runners_.size()) + " actors for " +
+                                    std::to_string(n) + " agents");
+      const world::AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};
+      for (int i = 0; i < n; ++i) u[i] = actor_action(p, i, view, runners_[i], obs_.data());
+      break;
+    }
+    case PolicyKind::kRandom:
+      for (int i = 0; i < n; ++i) {
+        u[i].x = rng.uniform(-1.0, 1.0);
+        u[i].y = rng.uniform(-1.0, 1.0);
+      }
+      break;
+    case PolicyKind::kNoop:
+      for (int i = 0; i < n; ++i) u[i] = {0.0, 0.0};
+      break;
+    case PolicyKind::kOracle:
+      oracle_actions(p, s, u);
+      break;
+  }
+}
+
+EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
+                             std::uint64_t episode, const StepSink& sink) {
+  const int n = world::num_agents(p);
+  world::Rng rng(episode_seed(seed, episode));
+  world::State s = world::reset(p, rng);
+  std::vector<world::Vec2> u(static_cast<std::size_t>(n));
+  std::vector<double> r(static_cast<std::size_t>(n));
+  EpisodeStats out;
+  out.returns.assign(static_cast<std::size_t>(n), 0.0);
+  if (sink) sink(0, s, nullptr);
+  double d_sum = 0.0;
+  world::StepMetrics m;
+  for (int t = 1; t <= p.episode_length; ++t) {
+    policy.act(p, s, rng, u.data());
+    world::step(p, s, u.data());
+    if (sink) sink(t, s, u.data());
+    world::rewards(p, s, r.data());
+    for (int i = 0; i < n; ++i) out.returns[i] += r[i];
+    m = world::metrics(p, s);
+    out.R += m.literature_reward;
+    d_sum += m.nearest_sum;
+    out.collisions += m.uav_collisions;
+    out.obstacle_contacts += m.obstacle_contacts;
+    out.captures += m.captures;
+    if (m.captures > 0 && out.first_capture_step < 0) out.first_capture_step = t;
+  }
+  out.d_per_step = d_sum / std::max(1, p.episode_length);
+  out.landmarks_occupied = m.landmarks_occupied;
+  out.success = p.mission == world::Mission::kNavigate && m.landmarks_occupied == p.num_landmarks;
+  return out;
+}
+
+Stat stat_of(const std::vector<double>& xs) {
+  Stat st;
+  if (xs.empty()) return st;
+  double sum = 0.0;
+  for (double x : xs) sum += x;
+  st.mean = sum / static_cast<double>(xs.size());
+  if (xs.size() > 1) {
+    double ss = 0.0;
+    for (double x : xs) ss += (x - st.mean) * (x - st.mean);
+    const double sd = std::sqrt(ss / static_cast<double>(xs.size() - 1));
+    st.ci95 = 1.96 * sd / std::sqrt(static_cast<double>(xs.size()));
+  }
+  return st;
+}
+
+void write_dump_header(std::FILE* f) { std::fputs("episode,step,uav,x,y,vx,vy,ax,ay\n", f); }
+
+EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed, int n,
+                     std::FILE* dump_csv) {
+  EvalSummary sum;
+  sum.mission = world::to_string(p.mission);
+  sum.policy = to_string(policy.kind());
+  sum.seed = seed;
+  sum.episodes = n;
+  std::vector<double> R, d, col, obs, lm, cap, first;
+  int successes = 0;
+  for (int e = 0; e < n; ++e) {
+    StepSink sink;
+    if (dump_csv != nullptr) {
+      sink = [&](int step, const world::State& s, const world::Vec2* u) {
+        for (std::size_t i = 0; i < s.p.size(); ++i) {
+          const world::Vec2 a = u != nullptr ? u[i] : world::Vec2{};
+          std::fprintf(dump_csv, "%d,%d,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", e, step, i, s.p[i].x,
+                       s.p[i].y, s.v[i].x, s.v[i].y, a.x, a.y);
+        }
+      };
+    }
+    const EpisodeStats st = rollout_episode(p, policy, seed, static_cast<std::uint64_t>(e), sink);
+    R.push_back(st.R);
+    d.push_back(st.d_per_step);
+    col.push_back(st.collisions);
+    obs.push_back(st.obstacle_contacts);
+    lm.push_back(st.landmarks_occupied);
+    cap.push_back(st.captures);
+    if (st.first_capture_step >= 0) first.push_back(st.first_capture_step);
+    successes += st.success ? 1 : 0;
+  }
+  sum.R = stat_of(R);
+  sum.d_per_step = stat_of(d);
+  sum.collisions = stat_of(col);
+  sum.obstacle_contacts = stat_of(obs);
+  sum.landmarks_occupied = stat_of(lm);
+  sum.captures = stat_of(cap);
+  sum.first_capture_step = stat_of(first);
+  sum.episodes_with_capture = static_cast<int>(first.size());
+  sum.success_rate = n > 0 ? static_cast<double>(successes) / n : 0.0;
+  return sum;
+}
+
+std::string summary_json(const EvalSummary& s) {
+  auto stat = [](const Stat& st) { return nlohmann::json{{"mean", st.mean}, {"ci95", st.ci95}}; };
+  nlohmann::json j;
+  j["mission"] = s.mission;
+  j["policy"] = s.policy;
+  j["seed"] = s.seed;
+  j["episodes"] = s.episodes;
+  j["R"] = stat(s.R);
+  j["D_per_step"] = stat(s.d_per_step);
+  j["collisions"] = stat(s.collisions);
+  j["obstacle_contacts"] = stat(s.obstacle_contacts);
+  j["landmarks_occupied"] = stat(s.landmarks_occupied);
+  j["success_rate"] = s.success_rate;
+  j["captures"] = stat(s.captures);
+  j["first_capture_step"] = stat(s.first_capture_step);
+  j["first_capture_step"]["episodes_with_capture"] = s.episodes_with_capture;
+  return j.dump(2) + "\n";
+}
+
+std::string summary_table(const EvalSummary& s) {
+  std::ostringstream os;
+  char line[160];
+  std::snprintf(line, sizeof line, "%s, policy %s, %d episodes, seed %llu\n", s.mission.c_str(), s.policy.c_str(),
+                s.episodes, static_cast<unsigned long long>(s.seed));
+  os << line;
+  auto row = [&](const char* name, const Stat& st) {
+    std::snprintf(line, sizeof line, "  %-28s %12.4f +- %.4f\n", name, st.mean, st.ci95);
+    os << line;
+  };
+  row("R (literature scale)", s.R);
+  row("D per step (m)", s.d_per_step);
+  row("UAV-UAV collisions / ep", s.collisions);
+  row("obstacle contacts / ep", s.obstacle_contacts);
+  row("landmarks occupied (last)", s.landmarks_occupied);
+  std::snprintf(line, sizeof line, "  %-28s %12.4f\n", "success rate", s.success_rate);
+  os << line;
+  row("captures / ep", s.captures);
+  std::snprintf(line, sizeof line, "  %-28s %12.4f +- %.4f  (%d episodes with a capture)\n", "first capture step",
+                s.first_capture_step.mean, s.first_capture_step.ci95, s.episodes_with_capture);
+  os << line;
+  return os.str();
+}
+
+world::MissionParams params_from_meta(const policy::ActorMeta& meta, const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(meta.mission_config);
+  } catch (const YAML::Exception& e) {
+    throw world::ConfigError(what + ": mission_config: " + e.what());
+  }
+  world::MapReader top(root, what + " (mission_config)");
+  if (!top.has("mission")) top.fail("mission", "missing");
+  const world::Mission mission =
+      world::mission_from_string(top.get_choice("mission", "navigate", {"navigate", "roundup"}));
+  world::MapReader w = top.child("world");
+  world::MissionParams p = world::parse_world(w, mission);
+  top.raw("run");
+  top.finish();
+  return p;
+}
+
+}  // namespace swarm::trainer
