@@ -35,6 +35,7 @@ endif()
 enable_testing()
 
 add_subdirectory(world)
+add_subdirectory(plot)
 add_subdirectory(policy)
 add_subdirectory(trainer)
 add_subdirectory(idl)

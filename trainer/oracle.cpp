@@ -12,9 +12,9 @@ namespace {
 
 using world::Vec2;
 
-// Closed-loop double pole of the navigate PD controller, per step. 0.5 settles a UAV from
-// across the arena in about 10 steps without overshoot at the standard physics (measured
-// in tests/policy/test_oracle.cpp); larger is slower, smaller rings once saturated.
+// Closed-loop double pole of the navigate PD controller, per step. 0.5 settles a UAV
+// within 2 cm of a landmark 2 m away in about 15 steps without overshoot at the standard
+// physics (tests/policy/test_oracle.cpp); larger is slower, smaller rings once saturated.
 constexpr double kNavigatePole = 0.5;
 // Pursuers and targets steer at full thrust; the PD gains below only shape the direction
 // (position error in m against velocity in m/s).

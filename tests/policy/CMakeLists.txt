@@ -13,3 +13,8 @@ add_executable(oracle_tests
 target_include_directories(oracle_tests PRIVATE ${PROJECT_SOURCE_DIR}/trainer)
 target_link_libraries(oracle_tests PRIVATE swarm::world swarm::warnings GTest::gtest_main)
 gtest_discover_tests(oracle_tests TEST_PREFIX "unit_")
+
+# The SVG figures.
+add_executable(plot_tests test_plot.cpp)
+target_link_libraries(plot_tests PRIVATE swarm::plot swarm::warnings GTest::gtest_main)
+gtest_discover_tests(plot_tests TEST_PREFIX "unit_")

@@ -1,0 +1,319 @@
+// SVG writers. Coordinates are formatted with two decimals of a pixel; every number is
+// checked finite first, so a figure never contains "nan".
+#include "swarm/plot/svg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace swarm::plot {
+namespace {
+
+// Colour-blind-safe palette (Okabe-Ito), cycled for agents and series.
+constexpr const char* kPalette[] = {"#0072B2", "#D55E00", "#CC79A7", "#E69F00",
+                                    "#56B4E9", "#F0E442", "#000000"};
+constexpr int kPaletteSize = sizeof kPalette / sizeof kPalette[0];
+constexpr const char* kTargetColour = "#009E73";
+
+// Trajectory canvas: the arena square, then a legend column to its right, px.
+constexpr double kArenaHalf = 1.5;  // m
+constexpr double kArenaPx = 600.0;
+constexpr double kMargin = 40.0;
+constexpr double kLegendPx = 190.0;
+
+// Line plot canvas, px.
+constexpr double kPlotW = 760.0;
+constexpr double kPlotH = 460.0;
+constexpr double kLeft = 80.0;
+constexpr double kRight = 190.0;  // room for the legend
+constexpr double kTop = 50.0;
+constexpr double kBottom = 60.0;
+
+std::string num(double x) {
+  if (!std::isfinite(x)) x = 0.0;  // callers filter; this only guards the text
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", x);
+  return buf;
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::trunc);
+  if (!out) throw std::runtime_error(path + ": cannot create");
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+void open_svg(std::ostringstream& os, double w, double h) {
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w) << "\" height=\"" << num(h)
+     << "\" viewBox=\"0 0 " << num(w) << " " << num(h)
+     << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
+     << "<rect x=\"0\" y=\"0\" width=\"" << num(w) << "\" height=\"" << num(h)
+     << "\" fill=\"white\"/>\n";
+}
+
+void text(std::ostringstream& os, double x, double y, const std::string& s,
+          const char* anchor = "start", const char* extra = "") {
+  os << "<text x=\"" << num(x) << "\" y=\"" << num(y) << "\" text-anchor=\"" << anchor << "\""
+     << extra << ">" << escape(s) << "</text>\n";
+}
+
+// Ticks at 1, 2 or 5 times a power of ten, about `target` of them over [lo, hi].
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  const double span = hi - lo;
+  const double raw = span / std::max(target, 1);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    step = m * mag;
+    if (step >= raw) break;
+  }
+  std::vector<double> ticks;
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * span; t += step) {
+    ticks.push_back(std::fabs(t) < 1e-12 * span ? 0.0 : t);
+  }
+  return ticks;
+}
+
+std::string tick_label(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string trajectory_svg(const world::MissionParams& params,
+                           const std::vector<world::Vec2>& fixed,
+                           const std::vector<std::vector<world::Vec2>>& paths,
+                           const std::vector<world::Role>& roles, const std::string& title) {
+  const double scale = kArenaPx / (2.0 * kArenaHalf);  // px per m
+  const double top = title.empty() ? kMargin : kMargin + 10.0;
+  auto px = [&](world::Vec2 p) { return kMargin + (p.x + kArenaHalf) * scale; };
+  auto py = [&](world::Vec2 p) { return top + (kArenaHalf - p.y) * scale; };  // y up
+  auto colour = [&](std::size_t i) {
+    const world::Role r = i < roles.size() ? roles[i] : world::Role::kUav;
+    return r == world::Role::kTarget ? kTargetColour : kPalette[i % kPaletteSize];
+  };
+  const bool navigate = params.mission == world::Mission::kNavigate;
+
+  std::ostringstream os;
+  open_svg(os, 2 * kMargin + kArenaPx + kLegendPx, top + kArenaPx + kMargin);
+  if (!title.empty()) text(os, kMargin + kArenaPx / 2, 28, title, "middle", " font-size=\"16\"");
+  // Arena frame, a 0.5 m grid, and the spawn square [-1, 1]^2 dashed.
+  os << "<rect x=\"" << num(kMargin) << "\" y=\"" << num(top) << "\" width=\"" << num(kArenaPx)
+     << "\" height=\"" << num(kArenaPx) << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  for (double g = -1.0; g <= 1.0 + 1e-9; g += 0.5) {
+    const double gx = px({g, 0}), gy = py({0, g});
+    os << "<line x1=\"" << num(gx) << "\" y1=\"" << num(top) << "\" x2=\"" << num(gx) << "\" y2=\""
+       << num(top + kArenaPx) << "\" stroke=\"#eee\"/>\n";
+    os << "<line x1=\"" << num(kMargin) << "\" y1=\"" << num(gy) << "\" x2=\""
+       << num(kMargin + kArenaPx) << "\" y2=\"" << num(gy) << "\" stroke=\"#eee\"/>\n";
+    text(os, gx, top + kArenaPx + 16, tick_label(g), "middle", " font-size=\"11\"");
+    text(os, kMargin - 6, gy + 4, tick_label(g), "end", " font-size=\"11\"");
+  }
+  os << "<rect x=\"" << num(px({-1, 1})) << "\" y=\"" << num(py({-1, 1})) << "\" width=\""
+     << num(2 * scale) << "\" height=\"" << num(2 * scale)
+     << "\" fill=\"none\" stroke=\"#bbb\" stroke-dasharray=\"4 4\"/>\n";
+
+  for (const world::Vec2& f : fixed) {
+    if (!world::finite(f)) continue;
+    if (navigate) {
+      os << "<circle cx=\"" << num(px(f)) << "\" cy=\"" << num(py(f)) << "\" r=\""
+         << num(params.occupy_radius * scale)
+         << "\" fill=\"none\" stroke=\"#333\" stroke-dasharray=\"3 3\"/>\n";
+      os << "<circle cx=\"" << num(px(f)) << "\" cy=\"" << num(py(f)) << "\" r=\""
+         << num(std::max(params.landmark_size * scale, 3.0)) << "\" fill=\"#333\"/>\n";
+    } else {
+      os << "<circle cx=\"" << num(px(f)) << "\" cy=\"" << num(py(f)) << "\" r=\""
+         << num(params.obstacle_size * scale) << "\" fill=\"#999\" fill-opacity=\"0.6\""
+         << " stroke=\"#555\"/>\n";
+    }
+  }
+
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    std::vector<world::Vec2> pts;
+    for (const world::Vec2& q : paths[i]) {
+      if (world::finite(q)) pts.push_back(q);
+    }
+    const char* c = colour(i);
+    os << "<polyline fill=\"none\" stroke=\"" << c << "\" stroke-width=\"2\" points=\"";
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      os << (k ? " " : "") << num(px(pts[k])) << "," << num(py(pts[k]));
+    }
+    os << "\"/>\n";
+    if (pts.empty()) continue;
+    const double size =
+        world::kind_of(params,
+                       static_cast<int>(i) < world::num_agents(params) ? static_cast<int>(i) : 0)
+            .size;
+    os << "<circle cx=\"" << num(px(pts.front())) << "\" cy=\"" << num(py(pts.front()))
+       << "\" r=\"5\" fill=\"white\" stroke=\"" << c << "\" stroke-width=\"2\"/>\n";
+    os << "<circle cx=\"" << num(px(pts.back())) << "\" cy=\"" << num(py(pts.back())) << "\" r=\""
+       << num(size * scale) << "\" fill=\"" << c << "\" fill-opacity=\"0.35\""
+       << " stroke=\"" << c << "\"/>\n";
+  }
+
+  // Legend.
+  double lx = 2 * kMargin + kArenaPx - 10;
+  double ly = top + 10;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const world::Role r = i < roles.size() ? roles[i] : world::Role::kUav;
+    os << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 24)
+       << "\" y2=\"" << num(ly) << "\" stroke=\"" << colour(i) << "\" stroke-width=\"3\"/>\n";
+    text(os, lx + 30, ly + 4, "agent " + std::to_string(i) + " (" + world::to_string(r) + ")");
+    ly += 20;
+  }
+  ly += 6;
+  os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
+     << "\" r=\"5\" fill=\"white\" stroke=\"#444\" stroke-width=\"2\"/>\n";
+  text(os, lx + 30, ly + 4, "start");
+  ly += 20;
+  os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
+     << "\" r=\"6\" fill=\"#444\" fill-opacity=\"0.35\" stroke=\"#444\"/>\n";
+  text(os, lx + 30, ly + 4, "end (true size)");
+  ly += 20;
+  if (navigate) {
+    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
+       << "\" r=\"3\" fill=\"#333\"/>\n";
+    text(os, lx + 30, ly + 4, "landmark");
+  } else {
+    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
+       << "\" r=\"7\" fill=\"#999\" fill-opacity=\"0.6\" stroke=\"#555\"/>\n";
+    text(os, lx + 30, ly + 4, "obstacle");
+  }
+  ly += 20;
+  text(os, lx, ly + 4, "grid 0.5 m; dashed: spawn", "start", " font-size=\"11\"");
+  os << "</svg>\n";
+  return os.str();
+}
+
+void write_trajectory_svg(const std::string& path, const world::MissionParams& params,
+                          const std::vector<world::Vec2>& fixed,
+                          const std::vector<std::vector<world::Vec2>>& paths,
+                          const std::vector<world::Role>& roles, const std::string& title) {
+  write_file(path, trajectory_svg(params, fixed, paths, roles, title));
+}
+
+std::string line_plot_svg(const std::string& title, const std::string& xlabel,
+                          const std::string& ylabel, const std::vector<Series>& series) {
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const Series& s : series) {
+    const std::size_t n = s.x.size();
+    if (s.mean.size() != n || (!s.lo.empty() && s.lo.size() != n) ||
+        (!s.hi.empty() && s.hi.size() != n) || s.lo.empty() != s.hi.empty()) {
+      throw std::invalid_argument("line_plot_svg: series '" + s.name +
+                                  "' has vectors of different lengths");
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!std::isfinite(s.x[k])) continue;
+      for (const std::vector<double>* v : {&s.mean, &s.lo, &s.hi}) {
+        if (v->empty() || !std::isfinite((*v)[k])) continue;
+        x0 = std::min(x0, s.x[k]);
+        x1 = std::max(x1, s.x[k]);
+        y0 = std::min(y0, (*v)[k]);
+        y1 = std::max(y1, (*v)[k]);
+      }
+    }
+  }
+  if (!(x0 <= x1)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;  // nothing finite to draw
+  if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
+  if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
+  const double pad = 0.05 * (y1 - y0);
+  y0 -= pad;
+  y1 += pad;
+  const double w = kPlotW - kLeft - kRight;
+  const double h = kPlotH - kTop - kBottom;
+  auto px = [&](double x) { return kLeft + (x - x0) / (x1 - x0) * w; };
+  auto py = [&](double y) { return kTop + (y1 - y) / (y1 - y0) * h; };
+
+  std::ostringstream os;
+  open_svg(os, kPlotW, kPlotH);
+  text(os, kLeft + w / 2, 28, title, "middle", " font-size=\"16\"");
+  for (double t : nice_ticks(x0, x1, 6)) {
+    os << "<line x1=\"" << num(px(t)) << "\" y1=\"" << num(kTop) << "\" x2=\"" << num(px(t))
+       << "\" y2=\"" << num(kTop + h) << "\" stroke=\"#eee\"/>\n";
+    text(os, px(t), kTop + h + 18, tick_label(t), "middle", " font-size=\"11\"");
+  }
+  for (double t : nice_ticks(y0, y1, 6)) {
+    os << "<line x1=\"" << num(kLeft) << "\" y1=\"" << num(py(t)) << "\" x2=\"" << num(kLeft + w)
+       << "\" y2=\"" << num(py(t)) << "\" stroke=\"#eee\"/>\n";
+    text(os, kLeft - 6, py(t) + 4, tick_label(t), "end", " font-size=\"11\"");
+  }
+  os << "<rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\"" << num(w)
+     << "\" height=\"" << num(h) << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  text(os, kLeft + w / 2, kPlotH - 18, xlabel, "middle");
+  const std::string rot = " transform=\"rotate(-90 18 " + num(kTop + h / 2) + ")\"";
+  text(os, 18, kTop + h / 2, ylabel, "middle", rot.c_str());
+
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const Series& s = series[i];
+    const char* c = kPalette[i % kPaletteSize];
+    if (!s.lo.empty()) {
+      std::vector<std::size_t> ok;
+      for (std::size_t k = 0; k < s.x.size(); ++k) {
+        if (std::isfinite(s.x[k]) && std::isfinite(s.lo[k]) && std::isfinite(s.hi[k])) {
+          ok.push_back(k);
+        }
+      }
+      if (!ok.empty()) {
+        os << "<polygon fill=\"" << c << "\" fill-opacity=\"0.2\" stroke=\"none\" points=\"";
+        for (std::size_t k : ok) os << num(px(s.x[k])) << "," << num(py(s.hi[k])) << " ";
+        for (auto it = ok.rbegin(); it != ok.rend(); ++it) {
+          os << num(px(s.x[*it])) << "," << num(py(s.lo[*it])) << (it + 1 == ok.rend() ? "" : " ");
+        }
+        os << "\"/>\n";
+      }
+    }
+    os << "<polyline fill=\"none\" stroke=\"" << c << "\" stroke-width=\"2\" points=\"";
+    bool first = true;
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.mean[k])) continue;
+      os << (first ? "" : " ") << num(px(s.x[k])) << "," << num(py(s.mean[k]));
+      first = false;
+    }
+    os << "\"/>\n";
+    const double ly = kTop + 10 + 20.0 * static_cast<double>(i);
+    const double lx = kLeft + w + 14;
+    os << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 24)
+       << "\" y2=\"" << num(ly) << "\" stroke=\"" << c << "\" stroke-width=\"3\"/>\n";
+    text(os, lx + 30, ly + 4, s.name);
+  }
+  os << "</svg>\n";
+  return os.str();
+}
+
+void write_line_plot_svg(const std::string& path, const std::string& title,
+                         const std::string& xlabel, const std::string& ylabel,
+                         const std::vector<Series>& series) {
+  write_file(path, line_plot_svg(title, xlabel, ylabel, series));
+}
+
+}  // namespace swarm::plot
