@@ -18,3 +18,15 @@ gtest_discover_tests(oracle_tests TEST_PREFIX "unit_")
 add_executable(plot_tests test_plot.cpp)
 target_link_libraries(plot_tests PRIVATE swarm::plot swarm::warnings GTest::gtest_main)
 gtest_discover_tests(plot_tests TEST_PREFIX "unit_")
+
+# swarm-model in a fresh process: write a random model, inspect it, then a truncated copy
+# must be rejected with a non-zero exit and a message naming the problem.
+add_dependencies(policy_tests swarm_model)
+add_test(NAME functional_swarm_model_cli
+  COMMAND sh -c "set -e; m=\"$1\"; f=\"$2/functional_swarm_model.model\"; \
+    \"$m\" random --out \"$f\" --mission navigate --role uav --agent 0 --agents 3 --obs 18; \
+    \"$m\" info \"$f\" | grep -q 'status          valid'; \
+    head -c 100 \"$f\" > \"$f.cut\"; \
+    if \"$m\" info \"$f.cut\" 2> \"$f.err\"; then exit 1; fi; grep -q truncated \"$f.err\"; \
+    \"$m\" --help | grep -q usage; rm -f \"$f\" \"$f.cut\" \"$f.err\""
+    sh $<TARGET_FILE:swarm_model> ${CMAKE_CURRENT_BINARY_DIR})
