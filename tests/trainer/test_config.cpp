@@ -1,1 +1,72 @@
+// The committed training configs load, and config errors name file, key and line.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "swarm/trainer/config.hpp"
+
+namespace st = swarm::trainer;
+
+namespace {
+std::string config_path(const std::string& name) {
+  return std::string(SWARM_SOURCE_DIR) + "/config/train/" + name;
+}
+}  // namespace
+
+TEST(TrainerConfig, CommittedConfigsLoad) {
+  for (const char* mission : {"navigate", "roundup"}) {
+    for (const char* algo : {"maddpg", "improved", "ddpg"}) {
+      const std::string name = std::string(mission) + "_" + algo + ".yaml";
+      st::TrainConfig c;
+      ASSERT_NO_THROW(c = st::load_train_config(config_path(name))) << name;
+      EXPECT_EQ(std::string(st::to_string(c.algorithm)), algo);
+      EXPECT_EQ(std::string(swarm::world::to_string(c.params.mission)), mission);
+      EXPECT_FALSE(c.config_text.empty());
+      EXPECT_FALSE(c.mission_text.empty());
+    }
+  }
+  const st::TrainConfig m = st::load_train_config(config_path("navigate_maddpg.yaml"));
+  EXPECT_EQ(m.batch_size, 1024);
+  EXPECT_EQ(m.buffer_size, 1000000);
+  EXPECT_DOUBLE_EQ(m.gamma, 0.95);
+  EXPECT_DOUBLE_EQ(m.tau, 0.01);
+  EXPECT_DOUBLE_EQ(m.lr_actor, 1e-2);
+  EXPECT_EQ(m.update_every, 100);
+  EXPECT_EQ(m.actor_hidden, (std::vector<int>{64, 64}));
+  EXPECT_EQ(m.params.episode_length, 25);
+  EXPECT_EQ(m.params.reward, swarm::world::RewardScheme::kStandard);
+  const st::TrainConfig imp = st::load_train_config(config_path("navigate_improved.yaml"));
+  EXPECT_EQ(imp.actor_hidden, (std::vector<int>{128, 128}));
+  EXPECT_EQ(imp.critic_hidden, (std::vector<int>{128, 128}));
+  EXPECT_EQ(imp.params.reward, swarm::world::RewardScheme::kPaper);
+}
+
+TEST(TrainerConfig, UnknownKeyIsAnErrorWithFileKeyAndLine) {
+  const auto dir = std::filesystem::temp_directory_path() / ("swarm-cfg-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "bad.yaml").string();
+  {
+    std::ofstream f(path);
+    f << "mission: " << SWARM_SOURCE_DIR << "/config/missions/navigate.yaml\n"
+      << "train:\n  algorithm: maddpg\n  batch_sise: 12\n";
+  }
+  try {
+    st::load_train_config(path);
+    FAIL() << "no error for an unknown key";
+  } catch (const swarm::world::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("batch_sise"), std::string::npos) << what;
+    EXPECT_NE(what.find(":4"), std::string::npos) << what;  // line 4
+  }
+  {
+    std::ofstream f(path);
+    f << "mission: " << SWARM_SOURCE_DIR << "/config/missions/navigate.yaml\n"
+      << "train:\n  gamma: 1.5\n";
+  }
+  EXPECT_THROW(st::load_train_config(path), swarm::world::ConfigError);
+  std::filesystem::remove_all(dir);
+}
