@@ -1,1 +1,22 @@
-# (filled in by its owner)
+# The ground station: swarm_gs_core (mission run, loop, outputs, child processes; no DDS),
+# its DDS adapter, swarm-groundstation, and the operator tool swarm-ctl.
+add_library(swarm_gs_core STATIC
+  src/run_config.cpp
+  src/mission_run.cpp
+  src/controller.cpp
+  src/outputs.cpp
+  src/launcher.cpp)
+add_library(swarm::gs_core ALIAS swarm_gs_core)
+target_include_directories(swarm_gs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# swarm::trainer: the one definition of the episode seeding rule and model file names.
+target_link_libraries(swarm_gs_core
+  PUBLIC swarm::link swarm::world swarm::trainer
+  PRIVATE swarm::plot nlohmann_json::nlohmann_json swarm::warnings)
+
+add_library(swarm_gs_dds STATIC src/gs_node.cpp)
+add_library(swarm::gs_dds ALIAS swarm_gs_dds)
+target_link_libraries(swarm_gs_dds PUBLIC swarm::gs_core swarm::dds PRIVATE swarm::warnings)
+
+add_executable(swarm_groundstation src/main.cpp)
+set_target_properties(swarm_groundstation PROPERTIES OUTPUT_NAME swarm-groundstation)
+target_link_libraries(swarm_groundstation PRIVATE swarm::gs_dds CLI11::CLI11 swarm::warnings)

@@ -36,7 +36,7 @@ target_include_directories(swarm_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gen
 target_link_libraries(swarm_idl PUBLIC fastrtps fastcdr)
 
 # Plain message structs for the core libraries (no Fast DDS include).
-add_library(swarm_link STATIC src/messages.cpp)
+add_library(swarm_link STATIC src/messages.cpp src/signals.cpp)
 add_library(swarm::link ALIAS swarm_link)
 target_include_directories(swarm_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_link PUBLIC swarm::world PRIVATE swarm::warnings)

@@ -16,3 +16,11 @@ world:
   contact_margin: 0.001  # m
   episode_length: 25     # steps
   reward: standard       # standard (MPE) | paper (the seed paper's Eq. 5 and 7)
+# `run:` is read by swarm-groundstation (every key optional; command-line options override).
+run:
+  seed: 1                # episode seed: the world resets as `swarm-trainer eval --seed S`, episode 0
+  mode: lockstep         # lockstep (wait for every action; bit-exact) | realtime (fixed rate)
+  rate_hz: 10            # realtime: steps per second (1/dt flies in simulated real time)
+  ready_timeout: 20      # s to wait for every UAV to accept the mission
+  action_timeout: 2      # s, lockstep: wait for a step's actions, then the failsafe action
+  steps: 0               # steps to fly; 0 = world.episode_length

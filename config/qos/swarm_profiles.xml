@@ -85,8 +85,8 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
       <!-- Heartbeat 50 ms instead of 3 s, so a lost sample is repaired within one step. -->
       <times>
@@ -103,8 +103,8 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
 
@@ -120,8 +120,8 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
       <times>
         <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
@@ -137,8 +137,8 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
 
@@ -150,8 +150,8 @@
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="mission_reader">
@@ -159,9 +159,9 @@
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <!-- The reader must ask for transient-local to receive the kept sample. -->
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
 
@@ -181,10 +181,10 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
-          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <kind>AUTOMATIC</kind>
           <lease_duration><nanosec>500000000</nanosec></lease_duration>
           <announcement_period><nanosec>200000000</nanosec></announcement_period>
         </liveliness>
@@ -200,11 +200,11 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <!-- Requested lease: must be at least the offered 500 ms for the match. -->
         <liveliness>
-          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <kind>AUTOMATIC</kind>
           <lease_duration><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
@@ -217,8 +217,8 @@
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="mission_status_reader">
@@ -226,8 +226,8 @@
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
 
@@ -239,8 +239,8 @@
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="command_reader">
@@ -248,8 +248,8 @@
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
   </profiles>

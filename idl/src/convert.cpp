@@ -95,6 +95,7 @@ void to_msg(const link::MissionInfo& in, msg::Mission& out) {
   }
   out.dt(in.dt);
   out.step_limit(in.step_limit);
+  out.state_timeout(in.state_timeout);
 }
 
 void from_msg(const msg::Mission& in, link::MissionInfo& out) {
@@ -117,6 +118,7 @@ void from_msg(const msg::Mission& in, link::MissionInfo& out) {
   }
   out.dt = in.dt();
   out.step_limit = in.step_limit();
+  out.state_timeout = in.state_timeout();
 }
 
 void to_msg(const link::AgentStatusMsg& in, msg::AgentStatus& out) {

@@ -96,16 +96,22 @@ Participant::Participant(const Options& options) {
     throw DdsError("QoS file " + options.qos_file + " has no participant profile " + profile);
   }
   pqos.name(options.name);
+  // Type objects are registered (for content filters and tools) once, before any
+  // participant exists: Fast DDS 2.9's TypeObjectFactory is not safe against discovery
+  // threads using it at the same time (seen as a crash in check_and_notify_type_discovery).
+  static const bool registered = [] {
+    registerUavStateTypes();
+    registerActionCommandTypes();
+    registerMissionTypes();
+    registerAgentStatusTypes();
+    registerMissionStatusTypes();
+    return true;
+  }();
+  (void)registered;
   participant_ = factory->create_participant(options.domain, pqos);
   if (!participant_) {
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain));
   }
-  // Type objects are registered so that tools and content filters can see the types.
-  ::registerUavStateTypes();
-  ::registerActionCommandTypes();
-  ::registerMissionTypes();
-  ::registerAgentStatusTypes();
-  ::registerMissionStatusTypes();
   try {
     publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -113,6 +119,10 @@ Participant::Participant(const Options& options) {
     for (int i = 0; i < 6; ++i) {
       const auto id = static_cast<TopicId>(i);
       fdds::TypeSupport type = type_of(id);
+      // Type objects stay local: sending them makes every remote participant build dynamic
+      // types on its discovery threads, the racy path above. Our peers know the types.
+      type->auto_fill_type_object(false);
+      type->auto_fill_type_information(false);
       // Registering the same type twice (Mission for two topics) is accepted.
       type.register_type(participant_);
       const std::string name = options.topic_prefix + "/" + topic_suffix(id);

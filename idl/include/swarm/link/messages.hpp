@@ -38,6 +38,7 @@ struct MissionInfo {
   std::vector<Assignment> uavs;
   double dt = 0.1;     // s
   int step_limit = 0;  // steps
+  double state_timeout = 1.0;  // s, see Mission.idl
 };
 
 struct StateMsg {

@@ -1,0 +1,74 @@
+// The ground station's DDS adapter: GsLink over Fast DDS. Publishes the mission, the UAV
+// states and the mission status; receives actions, agent statuses, operator commands, and
+// liveliness changes of the UAVs' status writers.
+#pragma once
+
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+#include <condition_variable>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include "swarm/dds/participant.hpp"
+#include "swarm/groundstation/controller.hpp"
+
+namespace swarm::groundstation {
+
+class GsNode : public GsLink {
+ public:
+  // Throws dds::DdsError when an entity cannot be created.
+  explicit GsNode(const dds::Options& options);
+  ~GsNode() override;
+
+  void publish_mission(const link::MissionInfo& m) override;
+  void publish_states(const std::vector<link::StateMsg>& states) override;
+  void publish_status(const link::MissionStatusMsg& s) override;
+  int matched_uavs() const override;
+  void poll(std::chrono::steady_clock::time_point until, Inbox& inbox) override;
+  void wake() override;
+
+ private:
+  class Listener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit Listener(GsNode& node) : node_(node) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override { node_.wake(); }
+    void on_liveliness_changed(
+        eprosima::fastdds::dds::DataReader*,
+        const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+    void on_subscription_matched(
+        eprosima::fastdds::dds::DataReader*,
+        const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override;
+
+   private:
+    GsNode& node_;
+  };
+
+  void lost_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h);
+  void drain(Inbox& inbox);
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool woken_ = false;
+  // Writer handles of the UAVs' status writers (from samples) and the ones lost since
+  // the last poll; guarded by mutex_ (the listener runs on a DDS thread).
+  std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, int>> writer_uav_;
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> lost_;
+
+  Listener listener_;
+  dds::Participant participant_;
+  eprosima::fastdds::dds::DataWriter* mission_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* action_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* agent_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* command_reader_ = nullptr;
+
+  msg::UavState state_sample_;
+  msg::ActionCommand action_sample_;
+  msg::AgentStatus agent_sample_;
+  msg::Mission mission_sample_;
+  msg::MissionStatus status_sample_;
+};
+
+}  // namespace swarm::groundstation

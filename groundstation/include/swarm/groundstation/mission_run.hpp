@@ -1,0 +1,120 @@
+// One mission as the ground station simulates it, without DDS: the world (reset by the
+// trainer's seeding rule, so lockstep runs equal `swarm-trainer eval`), the validation
+// of incoming actions, per-UAV accounting (alive, failsafe, missed deadlines, rejected
+// actions), the metrics of the episode and the recorded trajectory.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarm/link/messages.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::groundstation {
+
+enum class Verdict {
+  kAccepted,
+  kUnknownUav,   // uav_id not in the mission: counted, never applied
+  kInvalid,      // NaN/inf or outside [-1, 1]: counted, never applied; failsafe this step
+  kIgnored,      // another mission or another step: late or duplicate, harmless
+};
+
+struct UavRecord {
+  link::UavFlags flags;
+  world::Role role = world::Role::kUav;
+  int lost_at_step = -1;           // step at which liveliness was lost (-1 = never)
+  link::AgentStatusMsg last_status;
+  bool seen = false;               // any status received
+};
+
+// One row of trajectory.csv: the state after `step` and the u applied in it (0 at step 0).
+struct TrajectoryRow {
+  int step = 0;
+  int uav = 0;
+  world::Vec2 p, v, u;
+};
+
+// The episode's metrics, as `swarm-trainer eval` defines them (trainer/rollout.hpp).
+struct EpisodeMetrics {
+  double R = 0.0;
+  double d_sum = 0.0;
+  int collisions = 0;
+  int obstacle_contacts = 0;
+  int captures = 0;
+  int landmarks_occupied = 0;
+  int first_capture_step = -1;
+  std::vector<double> returns;
+};
+
+class MissionRun {
+ public:
+  // Configure: resets the world and preallocates everything the loop needs.
+  MissionRun(const world::MissionParams& params, std::uint64_t seed, std::uint32_t mission_id,
+             int steps);
+
+  const world::MissionParams& params() const { return params_; }
+  const world::State& state() const { return state_; }
+  int num_agents() const { return n_; }
+  int steps() const { return steps_; }
+  int step() const { return state_.t; }
+  std::uint32_t mission_id() const { return mission_id_; }
+  std::uint64_t seed() const { return seed_; }
+
+  link::MissionInfo mission_info(link::Command command, double state_timeout) const;
+  void fill_states(std::uint64_t stamp_ns, std::vector<link::StateMsg>& out) const;
+
+  // Validates an action for the current step and records it when valid.
+  Verdict submit(const link::ActionMsg& a);
+  // This UAV has answered the current step (valid or rejected).
+  bool answered(int uav) const { return answered_[uav]; }
+  // Every UAV still alive has answered the current step.
+  bool all_answered() const;
+
+  void on_status(const link::AgentStatusMsg& s);
+  void mark_lost(int uav);
+  bool alive(int uav) const { return uavs_[uav].flags.alive; }
+
+  // Replaces the landmarks/obstacles (count must match; throws std::invalid_argument).
+  void replace_fixed(const std::vector<world::Vec2>& fixed);
+  std::uint32_t revision() const { return revision_; }
+
+  // Steps the world with the recorded actions; a UAV without a valid action for this step
+  // gets the failsafe action (zero), which is counted (missed deadline when it is alive
+  // and did not answer at all). Never allocates.
+  void advance();
+  bool finished() const { return state_.t >= steps_; }
+
+  link::MissionStatusMsg status(link::Outcome outcome, std::uint64_t stamp_ns) const;
+  // Navigate: every landmark occupied at the last step (as the trainer's success);
+  // roundup: at least one capture in the episode.
+  bool goal_met() const;
+
+  const std::vector<UavRecord>& uavs() const { return uavs_; }
+  const std::vector<TrajectoryRow>& trajectory() const { return rows_; }
+  const EpisodeMetrics& metrics() const { return metrics_; }
+  std::uint32_t rejected_unknown() const { return rejected_unknown_; }
+  std::uint32_t total_missed() const;
+
+ private:
+  void record_rows();
+
+  world::MissionParams params_;
+  std::uint64_t seed_;
+  std::uint32_t mission_id_;
+  int n_;
+  int steps_;
+  std::uint32_t revision_ = 0;
+  world::State state_;
+  std::vector<world::Vec2> u_;
+  std::vector<bool> answered_;
+  std::vector<bool> valid_;
+  std::vector<UavRecord> uavs_;
+  std::vector<TrajectoryRow> rows_;
+  std::vector<double> rewards_;
+  EpisodeMetrics metrics_;
+  world::StepMetrics last_;
+  std::uint32_t rejected_unknown_ = 0;
+};
+
+}  // namespace swarm::groundstation

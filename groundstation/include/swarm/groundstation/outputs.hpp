@@ -1,0 +1,27 @@
+// The ground station's result files: trajectory.csv (the header and %.17g precision of
+// `swarm-trainer eval --dump`), summary.json and trajectory.svg.
+#pragma once
+
+#include <string>
+
+#include "swarm/groundstation/controller.hpp"
+#include "swarm/groundstation/mission_run.hpp"
+#include "swarm/groundstation/run_config.hpp"
+
+namespace swarm::groundstation {
+
+struct StepTimes {
+  double median_us = 0.0;
+  double p99_us = 0.0;
+  double max_us = 0.0;
+  int counted = 0;  // steps whose actions all arrived
+};
+StepTimes step_times(const std::vector<double>& step_us);
+
+// Throws std::runtime_error naming the file it cannot write.
+void write_trajectory_csv(const std::string& path, const MissionRun& run);
+void write_summary_json(const std::string& path, const MissionRun& run, const RunConfig& config,
+                        const RunResult& result);
+void write_trajectory_svg(const std::string& path, const MissionRun& run);
+
+}  // namespace swarm::groundstation

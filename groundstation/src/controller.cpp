@@ -1,0 +1,203 @@
+#include "swarm/groundstation/controller.hpp"
+
+#include <cstdio>
+#include <thread>
+
+namespace swarm::groundstation {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::uint64_t since_ns(Clock::time_point t0) {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
+}
+
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+// Lockstep: re-send the states of a step when its actions are this late, in case a UAV's
+// reader matched after the first send (the state topic is volatile).
+constexpr std::chrono::milliseconds kResendAfter{250};
+
+bool ready_state(const UavRecord& u, std::uint32_t mission_id) {
+  if (!u.seen) return false;
+  const link::AgentStatusMsg& s = u.last_status;
+  // Active on this mission: it has the mission and will take the states of step 0.
+  return s.state == link::Lifecycle::kActive && s.mission_id == mission_id;
+}
+
+class Loop {
+ public:
+  Loop(MissionRun& run, GsLink& link, const RunConfig& config, const std::atomic<bool>& stop)
+      : run_(run), link_(link), config_(config), stop_(stop) {}
+
+  RunResult go(const Hooks& hooks) {
+    RunResult result;
+    t0_ = Clock::now();
+    // In realtime a UAV waits at most half a period for the other states of a step.
+    state_timeout_ = config_.mode == Mode::kLockstep ? config_.action_timeout
+                                                     : 0.5 / config_.rate_hz;
+    link_.publish_mission(run_.mission_info(link::Command::kStart, state_timeout_));
+    link_.publish_status(run_.status(link::Outcome::kWaiting, since_ns(t0_)));
+    if (!wait_ready(result, hooks)) {
+      link_.publish_status(run_.status(link::Outcome::kFailed, since_ns(t0_)));
+      result.outcome = link::Outcome::kFailed;
+      return result;
+    }
+    result.step_us.reserve(run_.steps());
+    const Clock::duration period = seconds(1.0 / config_.rate_hz);
+    Clock::time_point tick = Clock::now();
+    bool aborted = false;
+    while (!run_.finished() && !aborted) {
+      run_.fill_states(since_ns(t0_), states_);
+      const Clock::time_point sent = Clock::now();
+      link_.publish_states(states_);
+      Clock::time_point deadline;
+      if (config_.mode == Mode::kLockstep) {
+        deadline = sent + seconds(config_.action_timeout);
+      } else {
+        tick += period;
+        deadline = tick;
+      }
+      Clock::time_point resend = sent + kResendAfter;
+      bool all_in = false;
+      double step_us = -1.0;
+      while (!stop_) {
+        if (run_.all_answered()) {
+          if (!all_in) {
+            step_us = std::chrono::duration<double, std::micro>(Clock::now() - sent).count();
+            all_in = true;
+          }
+          if (config_.mode == Mode::kLockstep) break;
+        }
+        const Clock::time_point now = Clock::now();
+        if (now >= deadline) break;
+        if (config_.mode == Mode::kLockstep && now >= resend) {
+          link_.publish_states(states_);
+          resend = now + kResendAfter;
+        }
+        inbox_.clear();
+        link_.poll(std::min(deadline, config_.mode == Mode::kLockstep ? resend : deadline),
+                   inbox_);
+        aborted = handle_inbox();
+        if (aborted) break;
+      }
+      if (stop_) aborted = true;
+      if (aborted) break;
+      result.step_us.push_back(all_in ? step_us : -1.0);
+      run_.advance();
+      link_.publish_status(run_.status(link::Outcome::kRunning, since_ns(t0_)));
+      if (hooks.progress) hooks.progress(run_);
+    }
+    if (aborted) {
+      link_.publish_mission(run_.mission_info(link::Command::kAbort, state_timeout_));
+      result.outcome = link::Outcome::kAborted;
+    } else {
+      result.outcome = run_.goal_met() ? link::Outcome::kSucceeded : link::Outcome::kFailed;
+    }
+    link_.publish_status(run_.status(result.outcome, since_ns(t0_)));
+    return result;
+  }
+
+ private:
+  bool wait_ready(RunResult& result, const Hooks& hooks) {
+    const Clock::time_point until = Clock::now() + seconds(config_.ready_timeout);
+    while (!stop_) {
+      if (hooks.health) {
+        result.error = hooks.health();
+        if (!result.error.empty()) return false;
+      }
+      int ready = 0;
+      for (const UavRecord& u : run_.uavs()) {
+        if (u.seen && u.last_status.state == link::Lifecycle::kError) {
+          result.error = "uav " + std::to_string(u.flags.uav_id) +
+                         " cannot fly: " + u.last_status.detail;
+          return false;
+        }
+        ready += ready_state(u, run_.mission_id()) ? 1 : 0;
+      }
+      if (ready == run_.num_agents() && link_.matched_uavs() >= run_.num_agents()) return true;
+      if (Clock::now() >= until) break;
+      inbox_.clear();
+      link_.poll(std::min(until, Clock::now() + std::chrono::milliseconds(100)), inbox_);
+      handle_inbox();
+    }
+    std::string missing;
+    for (const UavRecord& u : run_.uavs()) {
+      if (ready_state(u, run_.mission_id())) continue;
+      missing += (missing.empty() ? "" : ", ") + std::to_string(u.flags.uav_id) + " (" +
+                 (u.seen ? link::to_string(u.last_status.state) : "never seen") + ")";
+    }
+    if (stop_) {
+      result.error = "stopped while waiting for the UAVs";
+    } else if (missing.empty()) {
+      result.error = "UAVs ready but not matched on the state/action topics after " +
+                     std::to_string(config_.ready_timeout) + " s";
+    } else {
+      result.error = "UAVs not ready after " + std::to_string(config_.ready_timeout) +
+                     " s: " + missing;
+    }
+    return false;
+  }
+
+  // Returns true when the mission must end now (operator abort).
+  bool handle_inbox() {
+    for (const link::AgentStatusMsg& s : inbox_.statuses) run_.on_status(s);
+    for (const link::ActionMsg& a : inbox_.actions) {
+      const Verdict v = run_.submit(a);
+      if (v == Verdict::kUnknownUav || v == Verdict::kInvalid) {
+        std::fprintf(stderr, "swarm-groundstation: rejected action from uav %d for step %d (%s)\n",
+                     a.uav_id, a.step, v == Verdict::kUnknownUav ? "unknown uav" : "invalid value");
+      }
+    }
+    for (int uav : inbox_.lost) {
+      if (uav >= 0 && uav < run_.num_agents() && run_.alive(uav)) {
+        run_.mark_lost(uav);
+        std::fprintf(stderr,
+                     "swarm-groundstation: uav %d lost (liveliness) at step %d; flying it with "
+                     "the failsafe action\n",
+                     uav, run_.step());
+      }
+    }
+    bool abort = false;
+    for (const link::MissionInfo& c : inbox_.commands) {
+      if (c.command == link::Command::kAbort) {
+        std::fprintf(stderr, "swarm-groundstation: abort by the operator at step %d\n",
+                     run_.step());
+        abort = true;
+      } else if (c.command == link::Command::kReplace) {
+        try {
+          run_.replace_fixed(c.fixed);
+          link_.publish_mission(run_.mission_info(link::Command::kReplace, state_timeout_));
+          std::fprintf(stderr, "swarm-groundstation: places replaced at step %d (revision %u)\n",
+                       run_.step(), run_.revision());
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "swarm-groundstation: replace refused: %s\n", e.what());
+        }
+      }
+    }
+    return abort;
+  }
+
+  MissionRun& run_;
+  GsLink& link_;
+  const RunConfig& config_;
+  const std::atomic<bool>& stop_;
+  Clock::time_point t0_;
+  double state_timeout_ = 1.0;
+  Inbox inbox_;
+  std::vector<link::StateMsg> states_;
+};
+
+}  // namespace
+
+RunResult run_mission(MissionRun& run, GsLink& link, const RunConfig& config,
+                      const std::atomic<bool>& stop, const Hooks& hooks) {
+  Loop loop(run, link, config, stop);
+  return loop.go(hooks);
+}
+
+}  // namespace swarm::groundstation

@@ -1,0 +1,166 @@
+// swarm-groundstation: simulates the world, commands the mission over DDS, and writes
+// the results. Exit status: 0 mission succeeded, 1 flown but goal not met, 2 error
+// (bad input, UAVs not ready), 3 aborted (operator or Ctrl-C).
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "swarm/dds/participant.hpp"
+#include "swarm/groundstation/controller.hpp"
+#include "swarm/groundstation/gs_node.hpp"
+#include "swarm/groundstation/launcher.hpp"
+#include "swarm/groundstation/mission_run.hpp"
+#include "swarm/groundstation/outputs.hpp"
+#include "swarm/groundstation/run_config.hpp"
+#include "swarm/link/signals.hpp"
+#include "swarm/trainer/train.hpp"
+#include "swarm/world/config.hpp"
+
+namespace sg = swarm::groundstation;
+namespace fs = std::filesystem;
+
+namespace {
+
+int exit_code(swarm::link::Outcome o) {
+  switch (o) {
+    case swarm::link::Outcome::kSucceeded: return 0;
+    case swarm::link::Outcome::kAborted: return 3;
+    default: return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-groundstation: runs a mission with onboard UAV processes over DDS"};
+  std::string mission_file, models_dir, out_dir, mode;
+  std::int64_t seed = -1;
+  double rate = 0.0, timeout = 0.0;
+  bool launch = false;
+  swarm::dds::Options options;
+  app.add_option("--mission", mission_file, "mission YAML (config/missions/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--seed", seed, "episode seed (overrides run.seed)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{2147483647}));
+  app.add_option("--mode", mode, "lockstep | realtime (overrides run.mode)")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--rate", rate, "realtime step rate, Hz (overrides run.rate_hz)")
+      ->check(CLI::Range(0.1, 10000.0));
+  app.add_flag("--launch-onboard", launch, "start one swarm-onboard per UAV as a child");
+  app.add_option("--models", models_dir, "model directory (agent<i>.actor) for --launch-onboard");
+  app.add_option("--out", out_dir, "write trajectory.csv, summary.json, trajectory.svg here");
+  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--timeout", timeout, "s to wait for every UAV to be ready (run.ready_timeout)")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
+  app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
+  CLI11_PARSE(app, argc, argv);
+
+  std::atomic<bool> stop{false};
+  std::unique_ptr<sg::GsNode> node;
+  swarm::link::SignalWatcher signals([&] {
+    stop = true;
+    if (node) node->wake();
+  });
+  try {
+    const swarm::world::MissionFile mf = swarm::world::load_mission_file(mission_file);
+    sg::RunConfig config = sg::parse_run(mf.run, mission_file);
+    if (seed >= 0) config.seed = static_cast<std::uint64_t>(seed);
+    if (!mode.empty()) config.mode = mode == "lockstep" ? sg::Mode::kLockstep : sg::Mode::kRealtime;
+    if (rate > 0.0) config.rate_hz = rate;
+    if (timeout > 0.0) config.ready_timeout = timeout;
+    if (launch && models_dir.empty()) throw std::runtime_error("--launch-onboard needs --models DIR");
+
+    options.qos_file = swarm::dds::find_qos_file(options.qos_file);
+    options.name = "swarm-groundstation";
+    node = std::make_unique<sg::GsNode>(options);
+    // Unique per run, so UAVs and tools never mix up two runs' samples.
+    const auto mission_id = static_cast<std::uint32_t>(
+        (static_cast<std::uint32_t>(getpid()) << 12) ^
+        static_cast<std::uint32_t>(std::chrono::system_clock::now().time_since_epoch().count()));
+    sg::MissionRun run(mf.params, config.seed, mission_id == 0 ? 1 : mission_id, config.steps);
+
+    std::unique_ptr<sg::OnboardLauncher> launcher;
+    if (launch) {
+      const int n = run.num_agents();
+      if (!config.models.empty() && static_cast<int>(config.models.size()) != n) {
+        throw std::runtime_error(mission_file + ": run.models lists " +
+                                 std::to_string(config.models.size()) + " files for " +
+                                 std::to_string(n) + " UAVs");
+      }
+      launcher = std::make_unique<sg::OnboardLauncher>(
+          sg::OnboardLauncher::beside_self("swarm-onboard"),
+          std::vector<std::string>{"--domain", std::to_string(options.domain), "--qos",
+                                   options.qos_file, "--topic-prefix", options.topic_prefix});
+      for (int i = 0; i < n; ++i) {
+        const std::string model = config.models.empty()
+                                      ? swarm::trainer::model_path(models_dir, i)
+                                      : (fs::path(models_dir) / config.models[i]).string();
+        launcher->launch(i, model);
+      }
+    }
+
+    std::fprintf(stderr,
+                 "swarm-groundstation: mission %s (id %u), %d UAVs, %d steps, %s, seed %llu, "
+                 "domain %d\n",
+                 swarm::world::to_string(run.params().mission), run.mission_id(), run.num_agents(),
+                 run.steps(), sg::to_string(config.mode),
+                 static_cast<unsigned long long>(config.seed), options.domain);
+    const int every = std::max(1, run.steps() / 5);
+    sg::Hooks hooks;
+    hooks.progress = [every](const sg::MissionRun& r) {
+      if (r.step() % every == 0 || r.finished()) {
+        std::fprintf(stderr, "swarm-groundstation: step %d/%d  R %.3f  occupied %d  captures %d\n",
+                     r.step(), r.steps(), r.metrics().R, r.metrics().landmarks_occupied,
+                     r.metrics().captures);
+      }
+    };
+    if (launcher) {
+      hooks.health = [&launcher]() -> std::string {
+        std::string error;
+        for (const auto& [uav, status] : launcher->exited()) {
+          error += (error.empty() ? "" : "; ") + std::string("swarm-onboard for uav ") +
+                   std::to_string(uav) + " exited with status " + std::to_string(status) +
+                   " before the mission started";
+        }
+        return error;
+      };
+    }
+    const sg::RunResult result = sg::run_mission(run, *node, config, stop, hooks);
+    if (launcher) launcher->stop_all(std::chrono::milliseconds(3000));
+    if (!result.error.empty()) std::fprintf(stderr, "swarm-groundstation: error: %s\n", result.error.c_str());
+
+    const sg::StepTimes t = sg::step_times(result.step_us);
+    std::printf("outcome=%s\nsteps=%d\nR=%.6f\nlandmarks_occupied=%d\ncaptures=%d\n"
+                "collisions=%d\nmissed_deadlines=%u\nrejected_unknown=%u\nstep_median_us=%.1f\n"
+                "step_p99_us=%.1f\n",
+                swarm::link::to_string(result.outcome), run.step(), run.metrics().R,
+                run.metrics().landmarks_occupied, run.metrics().captures, run.metrics().collisions,
+                run.total_missed(), run.rejected_unknown(), t.median_us, t.p99_us);
+    for (const sg::UavRecord& u : run.uavs()) {
+      std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u\n", u.flags.uav_id,
+                  u.flags.alive ? "alive" : "lost",
+                  u.seen ? "" : " (never seen)", u.flags.failsafe_steps,
+                  u.flags.missed_deadlines, u.flags.rejected_actions);
+    }
+    if (!out_dir.empty()) {
+      fs::create_directories(out_dir);
+      sg::write_trajectory_csv((fs::path(out_dir) / "trajectory.csv").string(), run);
+      sg::write_summary_json((fs::path(out_dir) / "summary.json").string(), run, config, result);
+      sg::write_trajectory_svg((fs::path(out_dir) / "trajectory.svg").string(), run);
+      std::printf("out=%s\n", out_dir.c_str());
+    }
+    std::fflush(stdout);
+    if (!result.error.empty()) return 2;
+    return exit_code(result.outcome);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "swarm-groundstation: error: %s\n", e.what());
+    return 2;
+  }
+}

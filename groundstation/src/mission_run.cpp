@@ -1,0 +1,191 @@
+#include "swarm/groundstation/mission_run.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "swarm/trainer/rollout.hpp"
+#include "swarm/world/rng.hpp"
+
+namespace swarm::groundstation {
+
+MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
+                       std::uint32_t mission_id, int steps)
+    : params_(params),
+      seed_(seed),
+      mission_id_(mission_id),
+      n_(world::num_agents(params)),
+      steps_(steps > 0 ? steps : params.episode_length) {
+  world::validate(params_);
+  // The trainer's seeding rule for episode 0, so a lockstep run equals `eval --seed S`.
+  world::Rng rng(trainer::episode_seed(seed, 0));
+  state_ = world::reset(params_, rng);
+  u_.assign(n_, {});
+  answered_.assign(n_, false);
+  valid_.assign(n_, false);
+  uavs_.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    uavs_[i].flags.uav_id = i;
+    uavs_[i].role = world::role_of(params_, i);
+  }
+  rewards_.assign(n_, 0.0);
+  metrics_.returns.assign(n_, 0.0);
+  rows_.reserve(static_cast<std::size_t>(steps_ + 1) * n_);
+  record_rows();
+}
+
+link::MissionInfo MissionRun::mission_info(link::Command command, double state_timeout) const {
+  link::MissionInfo m;
+  m.mission_id = mission_id_;
+  m.revision = revision_;
+  m.command = command;
+  m.kind = params_.mission;
+  m.num_uavs = params_.num_uavs;
+  m.num_targets = params_.mission == world::Mission::kRoundup ? params_.num_targets : 0;
+  m.fixed = state_.fixed;
+  for (int i = 0; i < n_; ++i) {
+    link::Assignment a;
+    a.uav_id = i;
+    a.role = uavs_[i].role;
+    m.uavs.push_back(a);
+  }
+  m.dt = params_.dt;
+  m.step_limit = steps_;
+  m.state_timeout = state_timeout;
+  return m;
+}
+
+void MissionRun::fill_states(std::uint64_t stamp_ns, std::vector<link::StateMsg>& out) const {
+  out.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    link::StateMsg& s = out[i];
+    s.stamp_ns = stamp_ns;
+    s.uav_id = i;
+    s.mission_id = mission_id_;
+    s.step = state_.t;
+    s.p = state_.p[i];
+    s.v = state_.v[i];
+  }
+}
+
+Verdict MissionRun::submit(const link::ActionMsg& a) {
+  if (a.uav_id < 0 || a.uav_id >= n_) {
+    ++rejected_unknown_;
+    return Verdict::kUnknownUav;
+  }
+  if (a.mission_id != mission_id_ || a.step != state_.t || valid_[a.uav_id]) {
+    return Verdict::kIgnored;
+  }
+  UavRecord& r = uavs_[a.uav_id];
+  const bool finite = std::isfinite(a.ax) && std::isfinite(a.ay);
+  if (!finite || std::fabs(a.ax) > 1.0f || std::fabs(a.ay) > 1.0f) {
+    ++r.flags.rejected_actions;
+    answered_[a.uav_id] = true;  // flown with the failsafe action unless a valid one follows
+    return Verdict::kInvalid;
+  }
+  u_[a.uav_id] = {static_cast<double>(a.ax), static_cast<double>(a.ay)};
+  if (a.failsafe) ++r.flags.failsafe_steps;
+  answered_[a.uav_id] = true;
+  valid_[a.uav_id] = true;
+  return Verdict::kAccepted;
+}
+
+bool MissionRun::all_answered() const {
+  for (int i = 0; i < n_; ++i) {
+    if (uavs_[i].flags.alive && !answered_[i]) return false;
+  }
+  return true;
+}
+
+void MissionRun::on_status(const link::AgentStatusMsg& s) {
+  if (s.uav_id < 0 || s.uav_id >= n_) return;
+  uavs_[s.uav_id].last_status = s;
+  uavs_[s.uav_id].seen = true;
+}
+
+void MissionRun::mark_lost(int uav) {
+  if (uav < 0 || uav >= n_ || !uavs_[uav].flags.alive) return;
+  uavs_[uav].flags.alive = false;
+  uavs_[uav].lost_at_step = state_.t;
+}
+
+void MissionRun::replace_fixed(const std::vector<world::Vec2>& fixed) {
+  if (fixed.size() != state_.fixed.size()) {
+    throw std::invalid_argument("replace: " + std::to_string(fixed.size()) +
+                                " places given, the mission has " +
+                                std::to_string(state_.fixed.size()));
+  }
+  for (const world::Vec2& f : fixed) {
+    if (!world::finite(f)) throw std::invalid_argument("replace: non-finite position");
+  }
+  state_.fixed = fixed;
+  ++revision_;
+}
+
+void MissionRun::advance() {
+  for (int i = 0; i < n_; ++i) {
+    if (!valid_[i]) {
+      u_[i] = {0.0, 0.0};  // the failsafe action: zero acceleration
+      ++uavs_[i].flags.failsafe_steps;
+      if (uavs_[i].flags.alive && !answered_[i]) ++uavs_[i].flags.missed_deadlines;
+    }
+  }
+  world::step(params_, state_, u_.data());
+  record_rows();
+  world::rewards(params_, state_, rewards_.data());
+  for (int i = 0; i < n_; ++i) metrics_.returns[i] += rewards_[i];
+  last_ = world::metrics(params_, state_);
+  metrics_.R += last_.literature_reward;
+  metrics_.d_sum += last_.nearest_sum;
+  metrics_.collisions += last_.uav_collisions;
+  metrics_.obstacle_contacts += last_.obstacle_contacts;
+  metrics_.captures += last_.captures;
+  metrics_.landmarks_occupied = last_.landmarks_occupied;
+  if (last_.captures > 0 && metrics_.first_capture_step < 0) metrics_.first_capture_step = state_.t;
+  for (int i = 0; i < n_; ++i) {
+    answered_[i] = false;
+    valid_[i] = false;
+  }
+}
+
+void MissionRun::record_rows() {
+  for (int i = 0; i < n_; ++i) {
+    TrajectoryRow r;
+    r.step = state_.t;
+    r.uav = i;
+    r.p = state_.p[i];
+    r.v = state_.v[i];
+    r.u = state_.t == 0 ? world::Vec2{} : u_[i];
+    rows_.push_back(r);
+  }
+}
+
+link::MissionStatusMsg MissionRun::status(link::Outcome outcome, std::uint64_t stamp_ns) const {
+  link::MissionStatusMsg s;
+  s.stamp_ns = stamp_ns;
+  s.mission_id = mission_id_;
+  s.step = state_.t;
+  s.outcome = outcome;
+  for (double r : metrics_.returns) s.return_sum += r;
+  s.literature_return = metrics_.R;
+  s.landmarks_occupied = metrics_.landmarks_occupied;
+  s.uav_collisions = metrics_.collisions;
+  s.captures = metrics_.captures;
+  s.rejected_unknown = rejected_unknown_;
+  for (const UavRecord& u : uavs_) s.uavs.push_back(u.flags);
+  return s;
+}
+
+bool MissionRun::goal_met() const {
+  if (params_.mission == world::Mission::kNavigate) {
+    return state_.t > 0 && metrics_.landmarks_occupied == params_.num_landmarks;
+  }
+  return metrics_.captures > 0;
+}
+
+std::uint32_t MissionRun::total_missed() const {
+  std::uint32_t n = 0;
+  for (const UavRecord& u : uavs_) n += u.flags.missed_deadlines;
+  return n;
+}
+
+}  // namespace swarm::groundstation

@@ -1,0 +1,105 @@
+#include "swarm/groundstation/outputs.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "swarm/plot/svg.hpp"
+
+namespace swarm::groundstation {
+
+StepTimes step_times(const std::vector<double>& step_us) {
+  StepTimes t;
+  std::vector<double> v;
+  for (double x : step_us) {
+    if (x >= 0.0) v.push_back(x);
+  }
+  if (v.empty()) return t;
+  std::sort(v.begin(), v.end());
+  t.counted = static_cast<int>(v.size());
+  t.median_us = v[v.size() / 2];
+  t.p99_us = v[std::min(v.size() - 1, static_cast<std::size_t>(0.99 * v.size()))];
+  t.max_us = v.back();
+  return t;
+}
+
+void write_trajectory_csv(const std::string& path, const MissionRun& run) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  std::fputs("episode,step,uav,x,y,vx,vy,ax,ay\n", f);
+  for (const TrajectoryRow& r : run.trajectory()) {
+    std::fprintf(f, "0,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r.step, r.uav, r.p.x, r.p.y,
+                 r.v.x, r.v.y, r.u.x, r.u.y);
+  }
+  if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
+}
+
+void write_summary_json(const std::string& path, const MissionRun& run, const RunConfig& config,
+                        const RunResult& result) {
+  using nlohmann::json;
+  const EpisodeMetrics& m = run.metrics();
+  const int steps = std::max(1, run.step());
+  json j;
+  j["mission"] = world::to_string(run.params().mission);
+  j["mode"] = to_string(config.mode);
+  if (config.mode == Mode::kRealtime) j["rate_hz"] = config.rate_hz;
+  j["seed"] = run.seed();
+  j["mission_id"] = run.mission_id();
+  j["steps"] = run.step();
+  j["step_limit"] = run.steps();
+  j["outcome"] = link::to_string(result.outcome);
+  j["success"] = result.outcome == link::Outcome::kSucceeded;
+  if (!result.error.empty()) j["error"] = result.error;
+  // The eval metrics of this one episode, named as in `swarm-trainer eval --json`.
+  j["metrics"] = {{"R", m.R},
+                  {"D_per_step", m.d_sum / steps},
+                  {"collisions", m.collisions},
+                  {"obstacle_contacts", m.obstacle_contacts},
+                  {"landmarks_occupied", m.landmarks_occupied},
+                  {"captures", m.captures},
+                  {"first_capture_step", m.first_capture_step},
+                  {"returns", m.returns}};
+  j["missed_deadlines"] = run.total_missed();
+  j["rejected_unknown"] = run.rejected_unknown();
+  const StepTimes t = step_times(result.step_us);
+  j["step_time_us"] = {{"median", t.median_us}, {"p99", t.p99_us}, {"max", t.max_us},
+                       {"steps", t.counted}};
+  json uavs = json::array();
+  for (const UavRecord& u : run.uavs()) {
+    json x;
+    x["uav_id"] = u.flags.uav_id;
+    x["role"] = world::to_string(u.role);
+    x["alive"] = u.flags.alive;
+    x["lost_at_step"] = u.lost_at_step;
+    x["failsafe_steps"] = u.flags.failsafe_steps;
+    x["missed_deadlines"] = u.flags.missed_deadlines;
+    x["rejected_actions"] = u.flags.rejected_actions;
+    x["state"] = u.seen ? link::to_string(u.last_status.state) : "never seen";
+    x["model_checksum"] = u.last_status.model_checksum;
+    x["onboard_failsafe_count"] = u.last_status.failsafe_count;
+    x["inference_us"] = u.last_status.inference_us;
+    if (!u.last_status.detail.empty()) x["detail"] = u.last_status.detail;
+    uavs.push_back(x);
+  }
+  j["uavs"] = uavs;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+void write_trajectory_svg(const std::string& path, const MissionRun& run) {
+  std::vector<std::vector<world::Vec2>> paths(run.num_agents());
+  for (const TrajectoryRow& r : run.trajectory()) paths[r.uav].push_back(r.p);
+  std::vector<world::Role> roles;
+  for (const UavRecord& u : run.uavs()) roles.push_back(u.role);
+  const std::string title = std::string(world::to_string(run.params().mission)) + ", seed " +
+                            std::to_string(run.seed()) + ", " + std::to_string(run.step()) +
+                            " steps over DDS";
+  plot::write_trajectory_svg(path, run.params(), run.state().fixed, paths, roles, title);
+}
+
+}  // namespace swarm::groundstation

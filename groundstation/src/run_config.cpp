@@ -1,0 +1,29 @@
+#include "swarm/groundstation/run_config.hpp"
+
+namespace swarm::groundstation {
+
+const char* to_string(Mode m) { return m == Mode::kLockstep ? "lockstep" : "realtime"; }
+
+RunConfig parse_run(const YAML::Node& run, const std::string& file) {
+  RunConfig c;
+  if (!run || run.IsNull()) return c;
+  world::MapReader r(run, file, "run");
+  // Seeds up to 2^31: the trainer puts the seed in the high 32 bits of the episode seed.
+  c.seed = static_cast<std::uint64_t>(r.get_int("seed", 1, 0, 2147483647));
+  c.mode = r.get_choice("mode", "lockstep", {"lockstep", "realtime"}) == "lockstep"
+               ? Mode::kLockstep
+               : Mode::kRealtime;
+  c.rate_hz = r.get_double("rate_hz", c.rate_hz, 0.1, 10000.0);
+  c.ready_timeout = r.get_double("ready_timeout", c.ready_timeout, 0.1, 3600.0);
+  c.action_timeout = r.get_double("action_timeout", c.action_timeout, 0.001, 600.0);
+  c.steps = r.get_int("steps", 0, 0, 1000000);
+  if (r.has("models")) {
+    const YAML::Node models = r.raw("models");
+    if (!models.IsSequence()) r.fail("models", "expected a list of file names");
+    for (const YAML::Node& m : models) c.models.push_back(m.as<std::string>());
+  }
+  r.finish();
+  return c;
+}
+
+}  // namespace swarm::groundstation

@@ -1,0 +1,69 @@
+// The onboard agent without DDS: the loaded model, the mission it accepted, the UAV
+// states it received, and the action for each step (the actor's, or the failsafe zero
+// action when the input is stale or non-finite). The DDS adapter (onboard_node.hpp) feeds
+// it messages and publishes what it returns.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm/link/messages.hpp"
+#include "swarm/policy/actor.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::onboard {
+
+class Agent {
+ public:
+  // Configure: loads and verifies the model file. Throws policy::ModelError naming the
+  // file and what is wrong.
+  Agent(int uav_id, const std::string& model_path);
+
+  int uav_id() const { return uav_id_; }
+  const std::string& checksum() const { return checksum_; }
+  const policy::ActorMeta& meta() const { return actor_.meta; }
+
+  // Whether the mission assigns this UAV at all.
+  bool assigned(const link::MissionInfo& m) const;
+  // Accepts a start (or replace) of a mission that assigns this UAV. Returns "" when the
+  // model fits; otherwise the reason (wrong mission, role, dims or checksum).
+  // Allocates the state buffers (configure phase).
+  std::string accept(const link::MissionInfo& m);
+  bool has_mission() const { return has_mission_; }
+  const link::MissionInfo& mission() const { return mission_; }
+  void drop_mission() { has_mission_ = false; }
+
+  // Records one received UAV state (ignored when it belongs to another mission).
+  void on_state(const link::StateMsg& s);
+  // The newest step of this UAV's own state, -1 when none yet.
+  int own_step() const;
+  // True when every agent's state for `step` has arrived.
+  bool complete(int step) const;
+
+  // The action for `step`: the actor's when every state of that step is there and finite,
+  // else the failsafe action. Never allocates; never throws.
+  link::ActionMsg act(int step);
+
+  std::uint32_t failsafe_count() const { return failsafe_count_; }
+  double last_inference_us() const { return last_inference_us_; }
+
+ private:
+  int uav_id_;
+  policy::Actor actor_;
+  std::unique_ptr<policy::ActorRunner> runner_;
+  std::string checksum_;
+
+  bool has_mission_ = false;
+  link::MissionInfo mission_;
+  world::MissionParams params_;
+  std::vector<world::Vec2> p_;  // m, every agent's last received position
+  std::vector<world::Vec2> v_;  // m/s
+  std::vector<int> step_;       // step of each agent's last received state (-1 = none)
+  std::vector<float> obs_;
+  std::uint32_t failsafe_count_ = 0;
+  double last_inference_us_ = 0.0;
+};
+
+}  // namespace swarm::onboard

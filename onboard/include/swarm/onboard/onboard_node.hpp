@@ -1,0 +1,71 @@
+// The onboard process's DDS adapter: reads the mission and the UAV states, publishes this
+// UAV's actions and status. The decisions are made by Agent (no DDS there).
+#pragma once
+
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "swarm/dds/participant.hpp"
+#include "swarm/onboard/agent.hpp"
+
+namespace swarm::onboard {
+
+class OnboardNode {
+ public:
+  // Creates the participant, readers and writers; throws dds::DdsError on failure.
+  OnboardNode(const dds::Options& options, int uav_id);
+  ~OnboardNode();
+
+  // Loads the model, reports ready, flies missions until stop(). Returns the exit status:
+  // 0 after stop(), 2 when the model or a mission does not fit (reported as `error`).
+  int run(const std::string& model_path);
+  // Safe from a signal handler's helper thread: sets the flag and wakes run().
+  void stop();
+
+ private:
+  class Listener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit Listener(OnboardNode& node) : node_(node) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override { node_.wake(); }
+
+   private:
+    OnboardNode& node_;
+  };
+
+  void wake();
+  void publish_status(link::Lifecycle state, const std::string& detail);
+  // Returns false when the process must exit with an error.
+  bool handle_missions();
+  void handle_states();
+
+  int uav_id_;
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool woken_ = false;
+
+  Listener listener_;
+  dds::Participant participant_;
+  eprosima::fastdds::dds::DataWriter* action_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* state_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* mission_reader_ = nullptr;
+
+  std::unique_ptr<Agent> agent_;
+  link::Lifecycle state_ = link::Lifecycle::kConfiguring;
+  int answered_step_ = -1;
+  std::string error_;
+  // Preallocated samples: the active loop does not allocate for them.
+  msg::UavState state_sample_;
+  msg::Mission mission_sample_;
+  msg::ActionCommand action_sample_;
+  link::StateMsg state_msg_;
+  link::MissionInfo mission_msg_;
+};
+
+}  // namespace swarm::onboard

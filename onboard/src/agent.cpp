@@ -1,0 +1,139 @@
+#include "swarm/onboard/agent.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+namespace swarm::onboard {
+
+namespace {
+
+std::vector<std::uint8_t> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw policy::ModelError(path + ": cannot open model file");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+Agent::Agent(int uav_id, const std::string& model_path) : uav_id_(uav_id) {
+  const std::vector<std::uint8_t> bytes = read_file(model_path);
+  actor_ = policy::decode_actor(bytes, model_path);
+  checksum_ = policy::actor_checksum(bytes);
+  runner_ = std::make_unique<policy::ActorRunner>(actor_);
+  if (runner_->act_dim() != world::kActDim) {
+    throw policy::ModelError(model_path + ": act_dim " + std::to_string(runner_->act_dim()) +
+                             ", expected 2");
+  }
+}
+
+bool Agent::assigned(const link::MissionInfo& m) const {
+  for (const link::Assignment& a : m.uavs) {
+    if (a.uav_id == uav_id_) return true;
+  }
+  return false;
+}
+
+std::string Agent::accept(const link::MissionInfo& m) {
+  const link::Assignment* mine = nullptr;
+  for (const link::Assignment& a : m.uavs) {
+    if (a.uav_id == uav_id_) mine = &a;
+  }
+  if (!mine) return "mission " + std::to_string(m.mission_id) + " does not assign this UAV";
+  const world::MissionParams params = link::params_of(m);
+  try {
+    world::validate(params);
+  } catch (const std::exception& e) {
+    return std::string("mission parameters invalid: ") + e.what();
+  }
+  if (uav_id_ >= world::num_agents(params)) {
+    return "uav id " + std::to_string(uav_id_) + " is not an agent of the mission";
+  }
+  if (actor_.meta.mission != world::to_string(m.kind)) {
+    return "model is for mission " + actor_.meta.mission + ", mission is " +
+           world::to_string(m.kind);
+  }
+  if (actor_.meta.role != world::to_string(mine->role)) {
+    return "model role " + actor_.meta.role + ", mission assigns role " +
+           world::to_string(mine->role);
+  }
+  const int dim = world::obs_dim(params, uav_id_);
+  if (runner_->obs_dim() != dim) {
+    return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", mission needs " +
+           std::to_string(dim);
+  }
+  if (!mine->model_checksum.empty() && mine->model_checksum != checksum_) {
+    return "model checksum " + checksum_ + ", mission expects " + mine->model_checksum;
+  }
+  const int n = world::num_agents(params);
+  // A replace keeps the received states; a new mission starts from none.
+  if (!has_mission_ || mission_.mission_id != m.mission_id ||
+      static_cast<int>(step_.size()) != n) {
+    p_.assign(n, {});
+    v_.assign(n, {});
+    step_.assign(n, -1);
+  }
+  obs_.assign(dim, 0.0f);
+  params_ = params;
+  mission_ = m;
+  has_mission_ = true;
+  return "";
+}
+
+void Agent::on_state(const link::StateMsg& s) {
+  if (!has_mission_ || s.mission_id != mission_.mission_id) return;
+  if (s.uav_id < 0 || s.uav_id >= static_cast<int>(step_.size())) return;
+  if (s.step < step_[s.uav_id]) return;  // an older sample never replaces a newer one
+  p_[s.uav_id] = s.p;
+  v_[s.uav_id] = s.v;
+  step_[s.uav_id] = s.step;
+}
+
+int Agent::own_step() const {
+  if (!has_mission_ || uav_id_ >= static_cast<int>(step_.size())) return -1;
+  return step_[uav_id_];
+}
+
+bool Agent::complete(int step) const {
+  if (!has_mission_) return false;
+  for (int k : step_) {
+    if (k != step) return false;
+  }
+  return true;
+}
+
+link::ActionMsg Agent::act(int step) {
+  link::ActionMsg a;
+  a.uav_id = uav_id_;
+  a.mission_id = mission_.mission_id;
+  a.step = step;
+  a.failsafe = true;  // until the actor has produced a finite answer
+  bool usable = complete(step);
+  for (std::size_t i = 0; usable && i < p_.size(); ++i) {
+    usable = world::finite(p_[i]) && world::finite(v_[i]);
+  }
+  for (const world::Vec2& f : mission_.fixed) usable = usable && world::finite(f);
+  if (usable) {
+    world::observe(params_, uav_id_, world::AgentsView{p_.data(), v_.data(), mission_.fixed.data()},
+                   obs_.data());
+    float out[world::kActDim];
+    const auto t0 = std::chrono::steady_clock::now();
+    runner_->run(obs_.data(), out);
+    const auto t1 = std::chrono::steady_clock::now();
+    last_inference_us_ = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    if (std::isfinite(out[0]) && std::isfinite(out[1])) {
+      a.ax = out[0];
+      a.ay = out[1];
+      a.failsafe = false;
+    }
+  }
+  if (a.failsafe) ++failsafe_count_;
+  a.stamp_ns = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(
+          std::chrono::steady_clock::now().time_since_epoch())
+          .count());
+  return a;
+}
+
+}  // namespace swarm::onboard

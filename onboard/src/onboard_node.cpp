@@ -1,0 +1,193 @@
+#include "swarm/onboard/onboard_node.hpp"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+namespace swarm::onboard {
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using TopicId = dds::Participant::TopicId;
+
+namespace {
+
+// Longest sleep of the loop without news: bounds the reaction to stop() and to staleness.
+constexpr std::chrono::milliseconds kIdleWait{20};
+// A status sample at least this often while flying, so operators see progress.
+constexpr std::chrono::milliseconds kStatusPeriod{200};
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+          .count());
+}
+
+}  // namespace
+
+OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
+    : uav_id_(uav_id), listener_(*this), participant_(options) {
+  action_writer_ = participant_.writer(TopicId::kAction, dds::kActionWriterProfile);
+  status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
+  state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &listener_,
+                                      fdds::StatusMask::data_available());
+  mission_reader_ = participant_.reader(TopicId::kMission, dds::kMissionReaderProfile,
+                                        &listener_, fdds::StatusMask::data_available());
+}
+
+// The participant's destructor deletes every entity; readers first lose their listener so
+// no callback reaches a half-destroyed node.
+OnboardNode::~OnboardNode() {
+  state_reader_->set_listener(nullptr);
+  mission_reader_->set_listener(nullptr);
+}
+
+void OnboardNode::wake() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    woken_ = true;
+  }
+  cv_.notify_one();
+}
+
+void OnboardNode::stop() {
+  stop_ = true;
+  wake();
+}
+
+void OnboardNode::publish_status(link::Lifecycle state, const std::string& detail) {
+  state_ = state;
+  link::AgentStatusMsg s;
+  s.stamp_ns = now_ns();
+  s.uav_id = uav_id_;
+  s.state = state;
+  s.detail = detail;
+  s.last_step = answered_step_;
+  if (agent_) {
+    s.mission_id = agent_->has_mission() ? agent_->mission().mission_id : 0;
+    s.model_checksum = agent_->checksum();
+    s.role = agent_->meta().role;
+    s.inference_us = agent_->last_inference_us();
+    s.failsafe_count = agent_->failsafe_count();
+  }
+  msg::AgentStatus m;
+  dds::to_msg(s, m);
+  status_writer_->write(&m);
+}
+
+bool OnboardNode::handle_missions() {
+  fdds::SampleInfo info;
+  while (mission_reader_->take_next_sample(&mission_sample_, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    try {
+      dds::from_msg(mission_sample_, mission_msg_);
+    } catch (const dds::DdsError& e) {
+      std::fprintf(stderr, "swarm-onboard[%d]: ignoring a malformed mission: %s\n", uav_id_,
+                   e.what());
+      continue;
+    }
+    const link::MissionInfo& m = mission_msg_;
+    if (!agent_->assigned(m)) continue;
+    const bool same = agent_->has_mission() && agent_->mission().mission_id == m.mission_id;
+    if (m.command == link::Command::kAbort) {
+      if (same) {
+        publish_status(link::Lifecycle::kFailsafe, "mission aborted by the operator");
+      }
+      continue;
+    }
+    if (m.command == link::Command::kReplace && same && state_ == link::Lifecycle::kFailsafe) {
+      continue;  // an aborted mission stays aborted
+    }
+    const std::string why = agent_->accept(m);
+    if (!why.empty()) {
+      error_ = "uav " + std::to_string(uav_id_) + ": cannot fly mission " +
+               std::to_string(m.mission_id) + ": " + why;
+      publish_status(link::Lifecycle::kError, error_);
+      return false;
+    }
+    if (!same) answered_step_ = -1;
+    publish_status(link::Lifecycle::kActive, m.command == link::Command::kReplace
+                                                 ? "landmarks replaced"
+                                                 : "");
+  }
+  return true;
+}
+
+void OnboardNode::handle_states() {
+  fdds::SampleInfo info;
+  while (state_reader_->take_next_sample(&state_sample_, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    dds::from_msg(state_sample_, state_msg_);
+    agent_->on_state(state_msg_);
+  }
+}
+
+int OnboardNode::run(const std::string& model_path) {
+  publish_status(link::Lifecycle::kConfiguring, "loading " + model_path);
+  try {
+    agent_ = std::make_unique<Agent>(uav_id_, model_path);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    std::fprintf(stderr, "swarm-onboard[%d]: error: %s\n", uav_id_, e.what());
+    publish_status(link::Lifecycle::kError, error_);
+    // Give the ground station the chance to see why this UAV will not be ready.
+    status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
+    return 2;
+  }
+  std::fprintf(stderr, "swarm-onboard[%d]: model %s (%s, %s, obs %d), checksum %s; ready\n",
+               uav_id_, model_path.c_str(), agent_->meta().mission.c_str(),
+               agent_->meta().role.c_str(), agent_->meta().obs_dim, agent_->checksum().c_str());
+  publish_status(link::Lifecycle::kReady, "");
+
+  // Own state of the step being gathered and when it arrived, for the staleness timeout.
+  int pending_step = -1;
+  Clock::time_point pending_since{};
+  Clock::time_point last_status = Clock::now();
+  while (!stop_) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait_for(lock, kIdleWait, [this] { return woken_ || stop_.load(); });
+      woken_ = false;
+    }
+    if (stop_) break;
+    if (!handle_missions()) {
+      std::fprintf(stderr, "swarm-onboard[%d]: error: %s\n", uav_id_, error_.c_str());
+      status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
+      return 2;
+    }
+    handle_states();
+    if (!agent_->has_mission()) continue;
+    const bool flying = state_ == link::Lifecycle::kActive;
+    const int k = agent_->own_step();
+    if (k > answered_step_ && k < agent_->mission().step_limit) {
+      if (k != pending_step) {
+        pending_step = k;
+        pending_since = Clock::now();
+      }
+      const auto waited = std::chrono::duration<double>(Clock::now() - pending_since).count();
+      // Answer when every UAV's state of step k is in, or with the failsafe action once
+      // the others' states are stale (older than k after state_timeout).
+      if (agent_->complete(k) || waited >= agent_->mission().state_timeout || !flying) {
+        link::ActionMsg a = agent_->act(k);
+        if (!flying && !a.failsafe) {
+          a.ax = 0.0f;  // aborted: zero acceleration, whatever the actor says
+          a.ay = 0.0f;
+          a.failsafe = true;
+        }
+        dds::to_msg(a, action_sample_);
+        action_writer_->write(&action_sample_);
+        answered_step_ = k;
+      }
+    }
+    if (Clock::now() - last_status >= kStatusPeriod) {
+      publish_status(state_, "");
+      last_status = Clock::now();
+    }
+  }
+  std::fprintf(stderr, "swarm-onboard[%d]: stopped (last step %d, failsafe %u)\n", uav_id_,
+               answered_step_, agent_->failsafe_count());
+  return 0;
+}
+
+}  // namespace swarm::onboard
