@@ -93,20 +93,39 @@ TEST(TrainerLearner, ActorStepsRaiseTheCriticsValue) {
 }
 
 TEST(TrainerLearner, UpdateIsDeterministicAndIndependentOfThreads) {
+  for (bool shared : {false, true}) {
+    auto c = small_config(st::Algorithm::kMaddpg);
+    c.shared_batch = shared;
+    st::Learner one(c, dims_of(c.params), 9);
+    c.threads = 2;
+    st::Learner two(c, dims_of(c.params), 9);
+    st::ReplayBuffer buf(500, 3, one.obs_total(), 2);
+    fill_buffer(buf, one, 500, 6);
+    const st::Vector start = one.actor(2).params();
+    for (int k = 0; k < 3; ++k) {
+      one.update(buf);
+      two.update(buf);
+    }
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(one.actor(i).params(), two.actor(i).params()) << "shared " << shared;
+      EXPECT_EQ(one.critic(i).params(), two.critic(i).params()) << "shared " << shared;
+    }
+    EXPECT_GT((one.actor(2).params() - start).norm(), 0.0f);
+  }
+}
+
+TEST(TrainerLearner, SharedTargetActionsEqualPerAgentOnes) {
+  // With the same minibatch, the shared path (target actions computed once) and the
+  // per-agent path give the same critic step.
   auto c = small_config(st::Algorithm::kMaddpg);
-  st::Learner one(c, dims_of(c.params), 9);
-  c.threads = 2;
-  st::Learner two(c, dims_of(c.params), 9);
-  st::ReplayBuffer buf(500, 3, one.obs_total(), 2);
-  fill_buffer(buf, one, 500, 6);
-  const st::Vector start = one.actor(2).params();
-  for (int k = 0; k < 3; ++k) {
-    one.update(buf);
-    two.update(buf);
-  }
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(one.actor(i).params(), two.actor(i).params());
-    EXPECT_EQ(one.critic(i).params(), two.critic(i).params());
-  }
-  EXPECT_GT((one.actor(2).params() - start).norm(), 0.0f);
+  st::Learner per_agent(c, dims_of(c.params), 12);
+  const st::Matrix batch = random_batch(per_agent, c.batch_size, 13);
+  c.shared_batch = true;
+  st::Learner shared(c, dims_of(c.params), 12);
+  EXPECT_EQ(per_agent.critic_loss(0, batch), shared.critic_loss(0, batch));
+  st::ReplayBuffer buf(c.batch_size, 3, shared.obs_total(), 2);
+  fill_buffer(buf, shared, c.batch_size, 13);
+  shared.update(buf);
+  EXPECT_GT(shared.last_critic_loss(0), 0.0);
+  EXPECT_NE(shared.critic(0).params(), per_agent.critic(0).params());
 }

@@ -59,21 +59,26 @@ double world_steps_per_s() {
 }
 
 // Milliseconds per learning round (every agent: one critic and one actor step at batch 1024).
-double round_ms(int hidden, int threads, int rounds) {
-  const TrainConfig c = navigate_defaults(hidden, threads);
+double round_ms(int hidden, int threads, int rounds, bool shared) {
+  TrainConfig c = navigate_defaults(hidden, threads);
+  c.shared_batch = shared;
   std::vector<int> dims;
   for (int i = 0; i < world::num_agents(c.params); ++i) dims.push_back(world::obs_dim(c.params, i));
   Learner learner(c, dims, 7);
   const int n = learner.num_agents();
-  ReplayBuffer buffer(50000, n, learner.obs_total(), world::kActDim);
+  // A full buffer, as in most of a real run (its size decides the cache misses of sampling);
+  // 1000 distinct random transitions repeated, so filling it is quick.
+  ReplayBuffer buffer(c.buffer_size, n, learner.obs_total(), world::kActDim);
   world::Rng rng(3);
-  std::vector<float> obs(learner.obs_total()), next(learner.obs_total()), act(2 * n), rew(n);
+  const int kDistinct = 1000;
+  const int rows = 2 * learner.obs_total() + 3 * n;
+  Matrix pool(rows, kDistinct);
+  for (int j = 0; j < kDistinct; ++j)
+    for (int i = 0; i < rows; ++i) pool(i, j) = static_cast<float>(rng.uniform(-1.0, 1.0));
   for (int k = 0; k < buffer.capacity(); ++k) {
-    for (auto& x : obs) x = static_cast<float>(rng.uniform(-1.0, 1.0));
-    for (auto& x : next) x = static_cast<float>(rng.uniform(-1.0, 1.0));
-    for (auto& x : act) x = static_cast<float>(rng.uniform(-1.0, 1.0));
-    for (auto& x : rew) x = static_cast<float>(rng.uniform(-2.0, 0.0));
-    buffer.add(obs.data(), act.data(), rew.data(), next.data());
+    const float* col = pool.col(k % kDistinct).data();
+    buffer.add(col, col + learner.obs_total(), col + learner.obs_total() + 2 * n,
+               col + learner.obs_total() + 3 * n);
   }
   learner.update(buffer);  // warm caches
   const auto t0 = Clock::now();
@@ -106,19 +111,25 @@ int run_bench(const BenchOptions& o) {
   const double loop_sps = tr.env_steps / tr.wall_s;
   std::printf("  training loop without learning (2x64 actors): %.0f env steps/s\n", loop_sps);
 
-  const double ms64 = round_ms(64, o.threads, o.rounds);
-  std::printf("  learning round, 3 agents, batch 1024, 2x64:  %.2f ms\n", ms64);
-  const double ms128 = round_ms(128, o.threads, o.rounds);
-  std::printf("  learning round, 3 agents, batch 1024, 2x128: %.2f ms\n", ms128);
-
+  double ms[2][2];  // [hidden 64, 128][per-agent, shared minibatch]
+  for (int h = 0; h < 2; ++h) {
+    for (int sh = 0; sh < 2; ++sh) {
+      ms[h][sh] = round_ms(h == 0 ? 64 : 128, o.threads, o.rounds, sh == 1);
+      std::printf("  learning round, 3 agents, batch 1024, 2x%d, %s: %.2f ms\n", h == 0 ? 64 : 128,
+                  sh == 1 ? "shared minibatch  " : "minibatch per agent", ms[h][sh]);
+    }
+  }
   // openai settings: 60,000 episodes x 25 steps; a round every 100 steps after the
   // 25,600-transition warm-up.
   const double steps = 60000.0 * 25.0;
   const double rounds = (steps - 1024.0 * 25.0) / 100.0;
-  const double proj64 = steps / loop_sps + rounds * ms64 / 1e3;
-  const double proj128 = steps / loop_sps + rounds * ms128 / 1e3;
-  std::printf("  projected 60,000-episode navigate run: 2x64 %.0f s (%.1f min), 2x128 %.0f s (%.1f min)\n", proj64,
-              proj64 / 60.0, proj128, proj128 / 60.0);
+  for (int h = 0; h < 2; ++h) {
+    for (int sh = 0; sh < 2; ++sh) {
+      const double t = steps / loop_sps + rounds * ms[h][sh] / 1e3;
+      std::printf("  projected 60,000-episode navigate run, 2x%d, %s: %.0f s (%.1f min)\n", h == 0 ? 64 : 128,
+                  sh == 1 ? "shared minibatch  " : "minibatch per agent", t, t / 60.0);
+    }
+  }
 
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);

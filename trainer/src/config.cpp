@@ -90,6 +90,7 @@ TrainConfig load_train_config(const std::string& path) {
   c.seed = static_cast<std::uint64_t>(t.get_int("seed", static_cast<int>(c.seed), 0, 2147483647));
   c.checkpoint_every = t.get_int("checkpoint_every", c.checkpoint_every, 1, 100000000);
   c.threads = t.get_int("threads", c.threads, 1, 64);
+  c.shared_batch = t.get_bool("shared_batch", c.shared_batch);
   c.warmup = t.get_int("warmup", c.batch_size * c.params.episode_length, 1, 100000000);
   t.finish();
   top.finish();

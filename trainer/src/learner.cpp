@@ -117,6 +117,12 @@ Learner::Learner(const TrainConfig& config, const std::vector<int>& obs_dims, st
     agents_.push_back(std::move(ag));
   }
   if (config.threads > 1) pool_ = std::make_unique<WorkerPool>(config.threads - 1);
+  if (config.shared_batch) {
+    shared_rng_.reseed(seed * 1000003ULL);
+    shared_batch_.resize(2 * obs_total_ + 3 * n, batch);
+    shared_tact_.resize(n * a, batch);
+    shared_tactor_w_.resize(agents_[0]->actor, batch);
+  }
 }
 
 Learner::~Learner() = default;
@@ -141,7 +147,10 @@ void Learner::fill_target_input(int i, const Matrix& batch) {
     Agent& other = *agents_[k];
     forward(other.actor, other.actor_target, ag.tactor_w, batch.middleRows(next_row + obs_off_[k], obs_dim_[k]));
   };
-  if (centralised(config_.algorithm)) {
+  if (centralised(config_.algorithm) && use_shared_tact_) {
+    ag.tq_in.topRows(obs_total_) = batch.middleRows(next_row, obs_total_);
+    ag.tq_in.bottomRows(a * num_agents()) = shared_tact_;
+  } else if (centralised(config_.algorithm)) {
     ag.tq_in.topRows(obs_total_) = batch.middleRows(next_row, obs_total_);
     for (int k = 0; k < num_agents(); ++k) {
       target_action(k);
@@ -226,23 +235,51 @@ void Learner::update_agent(int i, const ReplayBuffer& buffer) {
   }
 }
 
+void Learner::step_agent_on_shared(int i) {
+  critic_step(i, shared_batch_);
+  actor_step(i, shared_batch_);
+}
+
 namespace {
 struct UpdateCtx {
   Learner* learner;
   const ReplayBuffer* buffer;
-  void (Learner::*fn)(int, const ReplayBuffer&);
+  void (*fn)(Learner&, int, const ReplayBuffer&);
 };
 }  // namespace
 
-void Learner::update(const ReplayBuffer& buffer) {
+void Learner::run_on_agents(void (*fn)(Learner&, int, const ReplayBuffer&), const ReplayBuffer& buffer) {
   if (pool_) {
-    UpdateCtx ctx{this, &buffer, &Learner::update_agent};
+    UpdateCtx ctx{this, &buffer, fn};
     pool_->run([](void* c, int i) {
       auto* x = static_cast<UpdateCtx*>(c);
-      (x->learner->*(x->fn))(i, *x->buffer);
+      x->fn(*x->learner, i, *x->buffer);
     }, &ctx, num_agents());
   } else {
-    for (int i = 0; i < num_agents(); ++i) update_agent(i, buffer);
+    for (int i = 0; i < num_agents(); ++i) fn(*this, i, buffer);
+  }
+}
+
+void Learner::update(const ReplayBuffer& buffer) {
+  if (config_.shared_batch) {
+    const int a = world::kActDim;
+    const int next_row = obs_total_ + num_agents() * (a + 1);
+    for (int k = 0; k < config_.updates_per_round; ++k) {
+      buffer.sample(shared_rng_, shared_batch_);
+      if (centralised(config_.algorithm)) {
+        for (int j = 0; j < num_agents(); ++j) {
+          Agent& other = *agents_[j];
+          forward(other.actor, other.actor_target, shared_tactor_w_,
+                  shared_batch_.middleRows(next_row + obs_off_[j], obs_dim_[j]));
+          shared_tact_.middleRows(a * j, a) = shared_tactor_w_.out();
+        }
+        use_shared_tact_ = true;
+      }
+      run_on_agents([](Learner& l, int i, const ReplayBuffer&) { l.step_agent_on_shared(i); }, buffer);
+      use_shared_tact_ = false;
+    }
+  } else {
+    run_on_agents([](Learner& l, int i, const ReplayBuffer& b) { l.update_agent(i, b); }, buffer);
   }
   // Targets move after every agent has stepped (the paper's step vi), so the agents of
   // one round see the same target networks whatever the order or thread count.

@@ -57,6 +57,7 @@ void MlpWork::resize(const Mlp& net, int batch_size) {
     delta[l].resize(net.width(l + 1), batch_size);
   }
   z_out.resize(net.out_dim(), batch_size);
+  ones = Vector::Ones(batch_size);
 }
 
 void forward(const Mlp& net, const Vector& params, MlpWork& work, const ConstBatch& x) {
@@ -97,13 +98,19 @@ void backward_pre(const Mlp& net, const Vector& params, MlpWork& work, const Con
       } else {
         gw.noalias() += d * work.a[l - 1].transpose();
       }
-      net.b(*grad, l).noalias() += d.rowwise().sum();
+      // Bias gradient = row sums, as a GEMV with a ones vector (rowwise().sum() of a
+      // column-major matrix walks it with a stride and was 15% of a learning round).
+      net.b(*grad, l).noalias() += d * work.ones;
     }
     if (l > 0) {
       Matrix& prev = work.delta[l - 1];
       prev.noalias() = net.w(params, l).transpose() * d;
       // Hidden layers are ReLU: the derivative is 1 where the output was positive.
-      prev = (work.a[l - 1].array() > 0.0f).select(prev, 0.0f);
+      // (A plain loop: GCC turns it into compare+and; Eigen's select() stayed scalar with
+      // a branch per element.)
+      const float* act = work.a[l - 1].data();
+      float* g = prev.data();
+      for (Eigen::Index k = 0, n_el = prev.size(); k < n_el; ++k) g[k] = act[k] > 0.0f ? g[k] : 0.0f;
     } else if (dx != nullptr) {
       const auto w0 = net.w(params, 0);
       if (dx_rows < 0) {

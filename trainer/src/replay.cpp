@@ -23,8 +23,29 @@ void ReplayBuffer::add(const float* obs, const float* act, const float* rew, con
 
 void ReplayBuffer::sample(world::Rng& rng, Eigen::MatrixXf& batch) const {
   if (size_ == 0) throw std::logic_error("ReplayBuffer: sample from an empty buffer");
-  for (Eigen::Index j = 0; j < batch.cols(); ++j)
-    batch.col(j) = data_.col(static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(size_))));
+  // Columns are drawn in order j = 0, 1, ... but each is prefetched kAhead draws early: a
+  // full buffer is ~0.5 GB, so without prefetching every column is a DRAM miss.
+  constexpr int kAhead = 8;
+  const auto n = static_cast<std::uint64_t>(size_);
+  const Eigen::Index cols = batch.cols();
+  const std::size_t col_bytes = static_cast<std::size_t>(data_.rows()) * sizeof(float);
+  auto prefetch = [&](std::uint64_t c) {
+    const char* p = reinterpret_cast<const char*>(data_.col(static_cast<Eigen::Index>(c)).data());
+    for (std::size_t off = 0; off < col_bytes; off += 64) __builtin_prefetch(p + off);
+  };
+  std::uint64_t ring[kAhead];
+  for (Eigen::Index j = 0; j < std::min<Eigen::Index>(kAhead, cols); ++j) {
+    ring[j] = rng.below(n);
+    prefetch(ring[j]);
+  }
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    const std::uint64_t c = ring[j % kAhead];
+    if (j + kAhead < cols) {
+      ring[j % kAhead] = rng.below(n);
+      prefetch(ring[j % kAhead]);
+    }
+    batch.col(j) = data_.col(static_cast<Eigen::Index>(c));
+  }
 }
 
 void ReplayBuffer::gather(const std::int64_t* index, int n, Eigen::MatrixXf& batch) const {

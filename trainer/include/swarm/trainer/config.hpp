@@ -41,6 +41,9 @@ struct TrainConfig {
   std::uint64_t seed = 1;
   int checkpoint_every = 1000;  // episodes between actor checkpoints
   int threads = 1;              // learner threads (agents are updated in parallel)
+  // One minibatch per round for all agents instead of one per agent (openai/maddpg), so
+  // the target actors run once per round instead of once per agent: ~15% faster rounds.
+  bool shared_batch = false;
 
   // The mission, with the reward scheme and episode length of this config applied.
   world::MissionParams params;

@@ -36,8 +36,9 @@ class Learner {
   // The deterministic action of one agent (no noise), act_dim floats in [-1,1].
   void act(int agent, const float* obs, float* u);
 
-  // One learning round: for every agent, updates_per_round times: sample its own minibatch,
-  // one critic step, one actor step; then every target network moves by tau.
+  // One learning round: for every agent, updates_per_round times: sample its own minibatch
+  // (or, with shared_batch, one minibatch for all agents whose target actions are computed
+  // once), one critic step, one actor step; then every target network moves by tau.
   void update(const ReplayBuffer& buffer);
 
   // The pieces of update(), on a given minibatch (batch_rows() x batch_size). Each returns
@@ -71,12 +72,19 @@ class Learner {
   void fill_target_input(int agent, const Matrix& batch);
   double critic_forward_loss(int agent, const Matrix& batch);
   void update_agent(int agent, const ReplayBuffer& buffer);
+  void step_agent_on_shared(int agent);
+  void run_on_agents(void (*fn)(Learner&, int, const ReplayBuffer&), const ReplayBuffer& buffer);
 
   TrainConfig config_;
   std::vector<int> obs_dim_, obs_off_;
   int obs_total_ = 0;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::unique_ptr<WorkerPool> pool_;
+  // shared_batch: the round's minibatch and every agent's target action on it (2N x batch).
+  world::Rng shared_rng_;
+  Matrix shared_batch_, shared_tact_;
+  MlpWork shared_tactor_w_;
+  bool use_shared_tact_ = false;
 };
 
 }  // namespace swarm::trainer

@@ -64,6 +64,7 @@ struct MlpWork {
   std::vector<Matrix> a;      // a[l] = output of layer l (post-activation), l = 0..L-1
   Matrix z_out;               // output layer pre-activation (e.g. before tanh)
   std::vector<Matrix> delta;  // gradient w.r.t. layer l's pre-activation
+  Vector ones;                // batch ones, for bias gradients
 };
 
 // out = net(x) with parameters `params` (net.params() or a target copy); x is (in x batch).
