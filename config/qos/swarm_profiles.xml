@@ -167,10 +167,13 @@
 
     <!-- Agent status (UAV -> ground station), one instance per UAV. TRANSIENT_LOCAL: a
          ground station started after the UAVs still sees that they are ready.
-         Liveliness AUTOMATIC with a 500 ms lease (announced every 200 ms by the
-         participant): a killed onboard process is noticed within about 0.5 s, long before
-         the participant lease; the ground station flags it and flies it with the failsafe
-         action. -->
+         Liveliness MANUAL_BY_TOPIC with a 500 ms lease: the onboard loop asserts it every
+         100 ms, so a killed or hung onboard process is noticed within about 0.5 s, long
+         before the participant lease; the ground station flags it and flies it with the
+         failsafe action. Not AUTOMATIC: in Fast DDS 2.9 any other live participant's
+         automatic writers keep every automatic writer of the same reader "alive"
+         (eProsima/Fast-DDS#4373, fixed in later releases), so with several UAVs a killed
+         one was never reported; per-writer manual liveliness does not have that flaw. -->
     <data_writer profile_name="status_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -184,9 +187,8 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
-          <kind>AUTOMATIC</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><nanosec>500000000</nanosec></lease_duration>
-          <announcement_period><nanosec>200000000</nanosec></announcement_period>
         </liveliness>
       </qos>
     </data_writer>
@@ -204,7 +206,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <!-- Requested lease: must be at least the offered 500 ms for the match. -->
         <liveliness>
-          <kind>AUTOMATIC</kind>
+          <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>

@@ -17,6 +17,9 @@ namespace {
 constexpr std::chrono::milliseconds kIdleWait{20};
 // A status sample at least this often while flying, so operators see progress.
 constexpr std::chrono::milliseconds kStatusPeriod{200};
+// Liveliness assertion period of the status writer: well inside its 500 ms lease
+// (MANUAL_BY_TOPIC, config/qos/swarm_profiles.xml), so only a dead or hung loop loses it.
+constexpr std::chrono::milliseconds kAssertPeriod{100};
 
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(
@@ -106,7 +109,11 @@ bool OnboardNode::handle_missions() {
       publish_status(link::Lifecycle::kError, error_);
       return false;
     }
-    if (!same) answered_step_ = -1;
+    if (!same) {
+      answered_step_ = -1;
+      std::fprintf(stderr, "swarm-onboard[%d]: mission %u accepted (%s, %d steps); active\n",
+                   uav_id_, m.mission_id, world::to_string(m.kind), m.step_limit);
+    }
     publish_status(link::Lifecycle::kActive, m.command == link::Command::kReplace
                                                  ? "landmarks replaced"
                                                  : "");
@@ -144,7 +151,12 @@ int OnboardNode::run(const std::string& model_path) {
   int pending_step = -1;
   Clock::time_point pending_since{};
   Clock::time_point last_status = Clock::now();
+  Clock::time_point last_assert = Clock::now();
   while (!stop_) {
+    if (Clock::now() - last_assert >= kAssertPeriod) {
+      status_writer_->assert_liveliness();
+      last_assert = Clock::now();
+    }
     {
       std::unique_lock<std::mutex> lock(mutex_);
       cv_.wait_for(lock, kIdleWait, [this] { return woken_ || stop_.load(); });

@@ -1,0 +1,240 @@
+#!/usr/bin/env python3
+"""Loopback DDS tests of swarm-onboard and swarm-groundstation (functional: fresh processes).
+
+Each test gets its own DDS domain (from the PID and a per-test offset) and its own topic
+prefix, generates small random-weight models with `swarm-model random` (valid files with
+the right dims; no dependence on shipped models), and bounds every wait with a timeout.
+Usage: loopback_test.py BIN_DIR SOURCE_DIR TEST_NAME
+"""
+import csv
+import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
+QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
+OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
+           "corrupt_model": 4, "bad_actions": 5}
+DOMAIN = (os.getpid() % 35) * 6 + OFFSETS[NAME]  # 0..209, distinct per test for one PID
+PREFIX = f"loopback_{NAME}_{os.getpid()}"
+TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
+CHILDREN = []
+
+
+def fail(msg):
+    print(f"FAIL {NAME}: {msg}")
+    sys.exit(1)
+
+
+def dds_args():
+    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+
+
+def make_models(mission):
+    d = TMP / "models"
+    d.mkdir(exist_ok=True)
+    if mission == "navigate":
+        spec = [("uav", 18)] * 3
+    else:
+        spec = [("pursuer", 16)] * 3 + [("target", 14)]
+    for i, (role, obs) in enumerate(spec):
+        subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(d / f"agent{i}.actor"),
+                        "--mission", mission, "--role", role, "--agent", str(i), "--agents",
+                        str(len(spec)), "--obs", str(obs), "--seed", str(100 + i)],
+                       check=True, stdout=subprocess.DEVNULL, timeout=30)
+    return d
+
+
+def spawn(args, log):
+    f = open(TMP / log, "w")
+    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT)
+    CHILDREN.append(p)
+    return p
+
+
+def wait_for_line(log, text, timeout):
+    """Polls a child's log for `text` (10 ms granularity); False after `timeout` s."""
+    until = time.monotonic() + timeout
+    while time.monotonic() < until:
+        if text in (TMP / log).read_text():
+            return True
+        time.sleep(0.01)
+    return False
+
+
+def groundstation(mission_file, extra, log="gs.log"):
+    return spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission_file),
+                  "--out", str(TMP / "out")] + extra + dds_args(), log)
+
+
+def onboard(uav, models, log=None):
+    return spawn([str(BIN / "swarm-onboard"), "--uav", str(uav), "--model",
+                  str(models / f"agent{uav}.actor")] + dds_args(), log or f"onboard{uav}.log")
+
+
+def finish(p, timeout, log="gs.log"):
+    try:
+        return p.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        fail(f"timed out after {timeout} s; log:\n" + (TMP / log).read_text())
+
+
+def summary():
+    return json.loads((TMP / "out" / "summary.json").read_text())
+
+
+def offline_matches(mission_file, models, seed):
+    """The lockstep trajectory equals `swarm-trainer eval --dump` byte for byte."""
+    dump = TMP / "eval"
+    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
+                    str(mission_file), "--episodes", "1", "--seed", str(seed), "--dump", str(dump)],
+                   check=True, stdout=subprocess.DEVNULL, timeout=60)
+    offline = (dump / "trajectories.csv").read_bytes()
+    online = (TMP / "out" / "trajectory.csv").read_bytes()
+    if offline != online:
+        fail("trajectory over DDS differs from the offline rollout")
+
+
+def mission_copy(name, run_yaml):
+    """The shipped mission file with its run: section replaced by `run_yaml`."""
+    text = (SRC / "config" / "missions" / f"{name}.yaml").read_text()
+    text = text.split("\nrun:")[0].rsplit("\n# `run:`", 1)[0]
+    path = TMP / f"{name}.yaml"
+    path.write_text(text + "\nrun:\n" + run_yaml)
+    return path
+
+
+def check_completed(s, steps):
+    if s["outcome"] not in ("succeeded", "failed") or s["steps"] != steps:
+        fail(f"mission did not complete: outcome {s['outcome']}, steps {s['steps']}")
+
+
+def test_full(mission, seed):
+    models = make_models(mission)
+    mf = SRC / "config" / "missions" / f"{mission}.yaml"
+    gs = groundstation(mf, ["--seed", str(seed), "--launch-onboard", "--models", str(models),
+                            "--timeout", "20"])
+    rc = finish(gs, 60)
+    s = summary()
+    check_completed(s, 25)
+    if rc != (0 if s["success"] else 1):
+        fail(f"exit status {rc} does not match outcome {s['outcome']}")
+    if any(not u["alive"] or u["failsafe_steps"] or u["missed_deadlines"] for u in s["uavs"]):
+        fail(f"a UAV was lost or flown with failsafe: {s['uavs']}")
+    if len(s["uavs"]) != (3 if mission == "navigate" else 4):
+        fail("wrong number of UAVs")
+    offline_matches(mf, models, seed)
+
+
+def test_late_onboard():
+    models = make_models("navigate")
+    mf = SRC / "config" / "missions" / "navigate.yaml"
+    gs = groundstation(mf, ["--seed", "4", "--timeout", "20"])
+    onboard(0, models)
+    onboard(1, models)
+    # The mission is out once UAV 0 accepted it; UAV 2 starts only then.
+    if not wait_for_line("onboard0.log", "accepted", 20):
+        fail("UAV 0 never accepted the mission")
+    onboard(2, models)
+    finish(gs, 40)
+    if not wait_for_line("onboard2.log", "accepted", 1):
+        fail("the late UAV did not get the mission")
+    check_completed(summary(), 25)
+    offline_matches(mf, models, 4)
+
+
+def test_killed_onboard():
+    models = make_models("navigate")
+    # Realtime, 20 Hz, 60 steps (3 s): the kill lands mid-mission.
+    mf = mission_copy("navigate", "  mode: realtime\n  rate_hz: 20\n  steps: 60\n")
+    gs = groundstation(mf, ["--seed", "5", "--timeout", "20"])
+    victim = None
+    for i in range(3):
+        p = onboard(i, models)
+        victim = p if i == 1 else victim
+    if not wait_for_line("gs.log", "step 12/60", 30):
+        fail("mission did not start")
+    victim.send_signal(signal.SIGKILL)
+    t_kill = time.monotonic()
+    finish(gs, 30)
+    s = summary()
+    check_completed(s, 60)
+    u = s["uavs"][1]
+    if u["alive"] or u["lost_at_step"] < 12 or u["failsafe_steps"] < 10:
+        fail(f"killed UAV not flagged/flown with failsafe: {u}")
+    # Liveliness lease 500 ms: detected within about a second (20 steps at 20 Hz).
+    if u["lost_at_step"] > 12 + 25:
+        fail(f"loss detected late, at step {u['lost_at_step']}")
+    if not s["uavs"][0]["alive"] or not s["uavs"][2]["alive"]:
+        fail("a live UAV was flagged")
+    print(f"killed UAV 1 detected at step {u['lost_at_step']} (kill near step 12), "
+          f"mission ended {time.monotonic() - t_kill:.2f} s after the kill")
+
+
+def test_corrupt_model():
+    models = make_models("navigate")
+    bad = models / "agent1.actor"
+    data = bytearray(bad.read_bytes())
+    data[len(data) // 2] ^= 0xFF  # one flipped byte: the checksum must catch it
+    bad.write_bytes(bytes(data))
+    mf = SRC / "config" / "missions" / "navigate.yaml"
+    gs = groundstation(mf, ["--launch-onboard", "--models", str(models), "--timeout", "15"])
+    rc = finish(gs, 40)
+    log = (TMP / "gs.log").read_text()
+    if rc != 2:
+        fail(f"exit status {rc}, expected 2")
+    if "uav 1" not in log or "error" not in log:
+        fail("the ground station did not name UAV 1:\n" + log)
+    print([l for l in log.splitlines() if "error" in l])
+
+
+def test_bad_actions():
+    models = make_models("navigate")
+    mf = SRC / "config" / "missions" / "navigate.yaml"
+    gs = groundstation(mf, ["--seed", "6", "--timeout", "20"])
+    onboard(0, models)
+    onboard(1, models)
+    spawn([str(BIN / "loopback_fault_uav"), "--uav", "2"] + dds_args(), "fault.log")
+    finish(gs, 40)
+    s = summary()
+    check_completed(s, 25)
+    u = s["uavs"][2]
+    if u["rejected_actions"] < 25 or u["failsafe_steps"] < 25:
+        fail(f"invalid actions not rejected/flown with failsafe: {u}")
+    if s["rejected_unknown"] < 12:
+        fail(f"unknown-id actions not counted: {s['rejected_unknown']}")
+    with open(TMP / "out" / "trajectory.csv") as f:
+        for row in csv.DictReader(f):
+            if row["uav"] == "2" and (float(row["ax"]) != 0.0 or float(row["ay"]) != 0.0):
+                fail(f"an invalid action was applied at step {row['step']}")
+    if s["uavs"][0]["rejected_actions"] or s["uavs"][1]["rejected_actions"]:
+        fail("valid UAVs had actions rejected")
+
+
+def main():
+    try:
+        {"navigate3": lambda: test_full("navigate", 7),
+         "roundup4": lambda: test_full("roundup", 8),
+         "late_onboard": test_late_onboard,
+         "killed_onboard": test_killed_onboard,
+         "corrupt_model": test_corrupt_model,
+         "bad_actions": test_bad_actions}[NAME]()
+        print(f"PASS {NAME} (domain {DOMAIN}, files in {TMP})")
+    finally:
+        for p in CHILDREN:
+            if p.poll() is None:
+                p.terminate()
+                try:
+                    p.wait(timeout=5)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+                    p.wait()
+
+
+if __name__ == "__main__":
+    main()
