@@ -1,0 +1,128 @@
+// swarm-ctl: the operator's tool. `abort` and `replace FILE` send a command to the running
+// ground station (which passes it on to the UAVs); `status` prints the live mission status.
+// A replace FILE is YAML with `places: [[x, y], ...]` in m (landmarks for navigate,
+// obstacles for roundup; as many as the mission has).
+#include <CLI/CLI.hpp>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "swarm/dds/participant.hpp"
+#include "swarm/world/config.hpp"
+
+namespace fdds = eprosima::fastdds::dds;
+using TopicId = swarm::dds::Participant::TopicId;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::vector<swarm::world::Vec2> read_places(const std::string& path) {
+  const YAML::Node root = swarm::world::load_yaml_file(path);
+  swarm::world::MapReader r(root, path);
+  const YAML::Node places = r.raw("places");
+  if (!places.IsSequence() || places.size() == 0) r.fail("places", "expected a list of [x, y]");
+  std::vector<swarm::world::Vec2> out;
+  for (const YAML::Node& p : places) {
+    if (!p.IsSequence() || p.size() != 2) {
+      throw swarm::world::ConfigError(path + ":" + std::to_string(p.Mark().line + 1) +
+                                      ": places: each entry is [x, y] in m");
+    }
+    out.push_back({p[0].as<double>(), p[1].as<double>()});
+  }
+  r.finish();
+  return out;
+}
+
+int send_command(swarm::dds::Participant& p, swarm::link::MissionInfo command, double timeout) {
+  fdds::DataWriter* w = p.writer(TopicId::kCommand, swarm::dds::kCommandWriterProfile);
+  const Clock::time_point until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(timeout));
+  fdds::PublicationMatchedStatus matched;
+  for (;;) {
+    w->get_publication_matched_status(matched);
+    if (matched.current_count > 0) break;
+    if (Clock::now() >= until) {
+      std::fprintf(stderr, "swarm-ctl: no ground station on this domain within %.1f s\n", timeout);
+      return 1;
+    }
+    // Discovery has no blocking wait with a timeout in this API; poll every 20 ms.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  swarm::msg::Mission m;
+  swarm::dds::to_msg(command, m);
+  w->write(&m);
+  if (w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)) !=
+      ReturnCode_t::RETCODE_OK) {
+    std::fprintf(stderr, "swarm-ctl: the ground station did not acknowledge the command\n");
+    return 1;
+  }
+  std::printf("sent=%s\n", swarm::link::to_string(command.command));
+  return 0;
+}
+
+int print_status(swarm::dds::Participant& p, double timeout) {
+  fdds::DataReader* r =
+      p.reader(TopicId::kMissionStatus, swarm::dds::kMissionStatusReaderProfile);
+  const auto ns = static_cast<std::int64_t>(timeout * 1e9);
+  if (!r->wait_for_unread_message(
+          eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                         static_cast<std::uint32_t>(ns % 1000000000)))) {
+    std::fprintf(stderr, "swarm-ctl: no mission status within %.1f s\n", timeout);
+    return 1;
+  }
+  swarm::msg::MissionStatus m;
+  fdds::SampleInfo info;
+  if (r->take_next_sample(&m, &info) != ReturnCode_t::RETCODE_OK || !info.valid_data) return 1;
+  swarm::link::MissionStatusMsg s;
+  swarm::dds::from_msg(m, s);
+  std::printf("mission_id=%u\nstep=%d\noutcome=%s\nR=%.6f\nreturn_sum=%.6f\n"
+              "landmarks_occupied=%d\ncollisions=%d\ncaptures=%d\nrejected_unknown=%u\n",
+              s.mission_id, s.step, swarm::link::to_string(s.outcome), s.literature_return,
+              s.return_sum, s.landmarks_occupied, s.uav_collisions, s.captures, s.rejected_unknown);
+  for (const swarm::link::UavFlags& u : s.uavs) {
+    std::printf("uav%d=%s failsafe_steps=%u missed=%u rejected=%u\n", u.uav_id,
+                u.alive ? "alive" : "lost", u.failsafe_steps, u.missed_deadlines,
+                u.rejected_actions);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-ctl: abort, replace the landmarks of, or show a running mission"};
+  app.require_subcommand(1);
+  swarm::dds::Options options;
+  double timeout = 5.0;
+  std::string file;
+  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
+  app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
+  app.add_option("--timeout", timeout, "s to wait for the ground station")->check(CLI::Range(0.1, 600.0));
+  CLI::App* abort = app.add_subcommand("abort", "UAVs go to failsafe, the mission ends");
+  CLI::App* replace = app.add_subcommand("replace", "new landmarks/obstacles; UAVs continue");
+  replace->add_option("FILE", file, "YAML with places: [[x, y], ...]")->required()->check(CLI::ExistingFile);
+  CLI::App* status = app.add_subcommand("status", "print the live mission status");
+  for (CLI::App* sub : {abort, replace, status}) sub->fallthrough();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    swarm::link::MissionInfo command;
+    if (*replace) {
+      command.command = swarm::link::Command::kReplace;
+      command.fixed = read_places(file);
+    } else {
+      command.command = swarm::link::Command::kAbort;
+    }
+    options.qos_file = swarm::dds::find_qos_file(options.qos_file);
+    options.name = "swarm-ctl";
+    swarm::dds::Participant p(options);
+    if (*status) return print_status(p, timeout);
+    return send_command(p, command, timeout);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "swarm-ctl: error: %s\n", e.what());
+    return 2;
+  }
+}
