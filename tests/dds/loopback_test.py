@@ -10,6 +10,7 @@ import csv
 import json
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
@@ -217,6 +218,7 @@ def test_bad_actions():
 
 
 def main():
+    passed = False
     try:
         {"navigate3": lambda: test_full("navigate", 7),
          "roundup4": lambda: test_full("roundup", 8),
@@ -224,7 +226,8 @@ def main():
          "killed_onboard": test_killed_onboard,
          "corrupt_model": test_corrupt_model,
          "bad_actions": test_bad_actions}[NAME]()
-        print(f"PASS {NAME} (domain {DOMAIN}, files in {TMP})")
+        print(f"PASS {NAME} (domain {DOMAIN})")
+        passed = True
     finally:
         for p in CHILDREN:
             if p.poll() is None:
@@ -234,6 +237,10 @@ def main():
                 except subprocess.TimeoutExpired:
                     p.kill()
                     p.wait()
+        if passed:
+            shutil.rmtree(TMP, ignore_errors=True)  # kept on failure, for the logs
+        else:
+            print(f"files kept in {TMP}")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,232 @@
+// swarm-bench: the runtime's speed in one run, one `key=value` per line.
+//  raw_rtt_*    Fast DDS round trip of a UavState out and an ActionCommand back between
+//               this process and an echo child (same payloads and QoS as a mission step)
+//  step3_*, step10_*  closed-loop lockstep step time (states out -> all actions in) of
+//               swarm-groundstation with 3 / 10 swarm-onboard processes
+//  inference_us actor forward pass per call (navigate actor, 64x64 hidden)
+//  realtime10_missed  missed deadlines at 100 Hz, 10 UAVs, 1000 steps
+// Models are random-weight actors made with swarm-model; everything runs on loopback.
+#include <CLI/CLI.hpp>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "swarm/dds/participant.hpp"
+#include "swarm/policy/actor.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+namespace fdds = eprosima::fastdds::dds;
+using TopicId = swarm::dds::Participant::TopicId;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::string exe_dir() { return fs::read_symlink("/proc/self/exe").parent_path().string(); }
+
+// Runs a program to its end, returning its stdout; throws when it cannot start.
+std::string run_capture(const std::vector<std::string>& args, int* rc) {
+  std::string cmd;
+  for (const std::string& a : args) cmd += "'" + a + "' ";
+  cmd += "2>/dev/null";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + args[0]);
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  *rc = pclose(p);
+  return out;
+}
+
+std::map<std::string, std::string> key_values(const std::string& text) {
+  std::map<std::string, std::string> kv;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return kv;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+}
+
+// The echo child: answers each UavState with an ActionCommand of the same step.
+int echo(swarm::dds::Options options, int count) {
+  swarm::dds::Participant p(options);
+  auto* w = p.writer(TopicId::kAction, swarm::dds::kActionWriterProfile);
+  auto* r = p.reader(TopicId::kState, swarm::dds::kStateReaderProfile);
+  swarm::msg::UavState s;
+  swarm::msg::ActionCommand a;
+  fdds::SampleInfo info;
+  const auto until = Clock::now() + std::chrono::seconds(60);
+  int answered = 0;
+  while (answered < count && Clock::now() < until) {
+    if (!r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100000000))) continue;
+    while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      a.uav_id(s.uav_id());
+      a.step(s.step());
+      w->write(&a);
+      ++answered;
+    }
+  }
+  return 0;
+}
+
+std::vector<double> raw_rtt(const swarm::dds::Options& options, int count) {
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  std::vector<std::string> args = {self, "--echo", "--count", std::to_string(count + 50),
+                                   "--domain", std::to_string(options.domain), "--qos",
+                                   options.qos_file};
+  std::vector<char*> argv;
+  for (std::string& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+    throw std::runtime_error("cannot start the echo process");
+  }
+  std::vector<double> rtt;
+  {
+    swarm::dds::Participant p(options);
+    auto* w = p.writer(TopicId::kState, swarm::dds::kStateWriterProfile);
+    auto* r = p.reader(TopicId::kAction, swarm::dds::kActionReaderProfile);
+    fdds::PublicationMatchedStatus pm;
+    const auto until = Clock::now() + std::chrono::seconds(20);
+    do {
+      w->get_publication_matched_status(pm);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));  // discovery poll, bounded
+    } while (pm.current_count == 0 && Clock::now() < until);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the reverse path match
+    swarm::msg::UavState s;
+    swarm::msg::ActionCommand a;
+    fdds::SampleInfo info;
+    for (int i = 0; i < count + 50; ++i) {
+      s.uav_id(0);
+      s.step(i);
+      const auto t0 = Clock::now();
+      w->write(&s);
+      bool got = false;
+      while (!got && r->wait_for_unread_message(eprosima::fastrtps::Duration_t(1, 0))) {
+        while (r->take_next_sample(&a, &info) == ReturnCode_t::RETCODE_OK) {
+          got = got || (info.valid_data && a.step() == i);
+        }
+      }
+      const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+      if (got && i >= 50) rtt.push_back(us);  // the first 50: warm-up
+    }
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return rtt;
+}
+
+std::string make_models(const fs::path& dir, int n) {
+  fs::create_directories(dir);
+  for (int i = 0; i < n; ++i) {
+    int rc = 0;
+    run_capture({exe_dir() + "/swarm-model", "random", "--out",
+                 (dir / ("agent" + std::to_string(i) + ".actor")).string(), "--mission", "navigate",
+                 "--role", "uav", "--agent", std::to_string(i), "--agents", std::to_string(n),
+                 "--obs", std::to_string(4 + 2 * n + 4 * (n - 1)), "--seed", std::to_string(i + 1)},
+                &rc);
+    if (rc != 0) throw std::runtime_error("swarm-model random failed");
+  }
+  return dir.string();
+}
+
+std::map<std::string, std::string> mission(const fs::path& tmp, int n, const std::string& mode,
+                                           int steps, int domain, const std::string& qos) {
+  const fs::path models = tmp / ("models" + std::to_string(n));
+  make_models(models, n);
+  const fs::path yaml = tmp / ("mission" + std::to_string(n) + mode + ".yaml");
+  std::ofstream(yaml) << "mission: navigate\nworld:\n  uavs: " << n << "\n  landmarks: " << n
+                      << "\nrun:\n  mode: " << mode << "\n  rate_hz: 100\n  steps: " << steps
+                      << "\n";
+  int rc = 0;
+  const std::string out =
+      run_capture({exe_dir() + "/swarm-groundstation", "--mission", yaml.string(),
+                   "--launch-onboard", "--models", models.string(), "--domain",
+                   std::to_string(domain), "--qos", qos},
+                  &rc);
+  return key_values(out);
+}
+
+double inference_us(const fs::path& tmp) {
+  const swarm::policy::Actor actor =
+      swarm::policy::load_actor(make_models(tmp / "models3", 3) + "/agent0.actor");
+  swarm::policy::ActorRunner runner(actor);
+  std::vector<float> obs(runner.obs_dim(), 0.1f);
+  float act[2];
+  constexpr int kCalls = 200000;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < kCalls; ++i) {
+    obs[0] = static_cast<float>(i % 7) * 0.01f;  // vary the input so nothing is hoisted
+    runner.run(obs.data(), act);
+  }
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / kCalls;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"swarm-bench: DDS round trip, closed-loop step time, inference time"};
+  swarm::dds::Options options;
+  options.domain = 200;
+  bool is_echo = false;
+  int count = 2000;
+  int steps = 1000;
+  app.add_option("--domain", options.domain, "DDS domain id (bench uses D..D+3)")
+      ->check(CLI::Range(0, 228));
+  app.add_option("--qos", options.qos_file, "QoS profile XML");
+  app.add_option("--count", count, "round trips to measure");
+  app.add_option("--steps", steps, "closed-loop steps per measurement");
+  app.add_flag("--echo", is_echo, "internal: run as the echo process");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    options.qos_file = swarm::dds::find_qos_file(options.qos_file);
+    options.topic_prefix = "swarm_bench";
+    if (is_echo) return echo(options, count);
+
+    const fs::path tmp = fs::temp_directory_path() / ("swarm-bench-" + std::to_string(getpid()));
+    const std::vector<double> rtt = raw_rtt(options, count);
+    std::printf("raw_rtt_median_us=%.1f\nraw_rtt_p99_us=%.1f\nraw_rtt_samples=%zu\n",
+                percentile(rtt, 0.5), percentile(rtt, 0.99), rtt.size());
+    std::fflush(stdout);
+    auto s3 = mission(tmp, 3, "lockstep", steps, options.domain + 1, options.qos_file);
+    std::printf("step3_median_us=%s\nstep3_p99_us=%s\n", s3["step_median_us"].c_str(),
+                s3["step_p99_us"].c_str());
+    std::fflush(stdout);
+    auto s10 = mission(tmp, 10, "lockstep", steps, options.domain + 2, options.qos_file);
+    std::printf("step10_median_us=%s\nstep10_p99_us=%s\n", s10["step_median_us"].c_str(),
+                s10["step_p99_us"].c_str());
+    std::fflush(stdout);
+    std::printf("inference_us=%.3f\n", inference_us(tmp));
+    std::fflush(stdout);
+    auto rt = mission(tmp, 10, "realtime", steps, options.domain + 3, options.qos_file);
+    std::printf("realtime10_100hz_steps=%s\nrealtime10_100hz_missed=%s\n", rt["steps"].c_str(),
+                rt["missed_deadlines"].c_str());
+    fs::remove_all(tmp);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "swarm-bench: error: %s\n", e.what());
+    return 2;
+  }
+}
