@@ -124,17 +124,17 @@ int main(int argc, char** argv) {
   TrainArgs ta;
   CLI::App* train = app.add_subcommand("train", "train actors from a config/train/*.yaml file");
   train->add_option("--config", ta.config, "training config YAML")->required()->check(CLI::ExistingFile);
-  train->add_option("--seed", ta.seed, "seed (overrides train.seed)");
-  train->add_option("--episodes", ta.episodes, "episodes (overrides train.episodes)");
+  train->add_option("--seed", ta.seed, "seed (overrides train.seed)")->check(CLI::Range(0LL, 2147483647LL));
+  train->add_option("--episodes", ta.episodes, "episodes (overrides train.episodes)")->check(CLI::Range(1, 100000000));
   train->add_option("--out", ta.out, "output directory (default runs/<config name>)");
-  train->add_option("--threads", ta.threads, "learner threads (overrides train.threads)");
+  train->add_option("--threads", ta.threads, "learner threads (overrides train.threads)")->check(CLI::Range(1, 64));
 
   EvalArgs ea;
   CLI::App* eval = app.add_subcommand("eval", "evaluate deterministic actors (or a reference policy)");
   eval->add_option("--models", ea.models, "directory with agent<i>.actor files");
   eval->add_option("--mission", ea.mission, "mission file (default: the one stored in the models)");
-  eval->add_option("--episodes", ea.episodes, "episodes")->check(CLI::PositiveNumber);
-  eval->add_option("--seed", ea.seed, "seed: episode e resets with Rng((seed << 32) + e)")->check(CLI::NonNegativeNumber);
+  eval->add_option("--episodes", ea.episodes, "episodes")->check(CLI::Range(1, 100000000));
+  eval->add_option("--seed", ea.seed, "seed: episode e resets with Rng((seed << 32) + e)")->check(CLI::Range(0LL, 4294967295LL));
   eval->add_option("--policy", ea.policy, "actor | random | noop | oracle")
       ->check(CLI::IsMember({"actor", "random", "noop", "oracle"}));
   eval->add_option("--json", ea.json, "write the summary as JSON to this file");
@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
   swarm::trainer::BenchOptions bo;
   CLI::App* bench = app.add_subcommand("bench", "speed: env steps/s, learning-round time, projected run time");
   bench->add_option("--threads", bo.threads, "learner threads")->check(CLI::Range(1, 64));
-  bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")->check(CLI::PositiveNumber);
+  bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")->check(CLI::Range(1, 100000));
 
   CLI11_PARSE(app, argc, argv);
   try {
