@@ -6,7 +6,7 @@ SWARM_BUILD="${SWARM_BUILD:-$SWARM_ROOT/build}"
 
 # Debian 12 packages the project builds and runs with.
 SWARM_PACKAGES=(
-  build-essential cmake git
+  build-essential cmake git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   googletest libgtest-dev libbenchmark-dev
