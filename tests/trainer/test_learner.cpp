@@ -129,3 +129,34 @@ TEST(TrainerLearner, SharedTargetActionsEqualPerAgentOnes) {
   EXPECT_GT(shared.last_critic_loss(0), 0.0);
   EXPECT_NE(shared.critic(0).params(), per_agent.critic(0).params());
 }
+
+TEST(TrainerLearner, ActorGradientThroughTheCriticMatchesFiniteDifferences) {
+  // The composed actor loss -mean Q(o, .., mu_i(o_i), ..) + reg * mean z^2, for an agent
+  // whose action is not the first critic input block, centralised and independent.
+  for (auto algo : {st::Algorithm::kMaddpg, st::Algorithm::kDdpg}) {
+    auto c = small_config(algo);
+    c.actor_hidden = {8};
+    c.critic_hidden = {8};
+    c.batch_size = 16;
+    c.actor_reg = 0.1;  // large enough that a wrong regulariser gradient shows
+    st::Learner l(c, dims_of(c.params), 21);
+    const st::Matrix batch = random_batch(l, c.batch_size, 22);
+    l.actor_gradient(2, batch);
+    const st::Vector grad = l.actor_grad(2);
+    ASSERT_GT(grad.norm(), 0.0f);
+    const float eps = 1e-3f;
+    int bad = 0;
+    for (Eigen::Index k = 0; k < grad.size(); ++k) {
+      const float keep = l.actor_params(2)(k);
+      l.actor_params(2)(k) = keep + eps;
+      const double up = l.actor_loss(2, batch);
+      l.actor_params(2)(k) = keep - eps;
+      const double down = l.actor_loss(2, batch);
+      l.actor_params(2)(k) = keep;
+      const double fd = (up - down) / (2.0 * eps);
+      // ReLU kinks can spoil a few differences; a wrong formula spoils most.
+      if (std::abs(grad(k) - fd) > 2e-3 + 5e-2 * std::abs(fd)) ++bad;
+    }
+    EXPECT_LE(bad, grad.size() / 20) << st::to_string(algo) << ": " << bad << " of " << grad.size();
+  }
+}

@@ -191,7 +191,7 @@ double Learner::critic_step(int i, const Matrix& batch) {
   return loss;
 }
 
-double Learner::actor_step(int i, const Matrix& batch) {
+double Learner::actor_gradient(int i, const Matrix& batch, bool with_gradient) {
   Agent& ag = *agents_[i];
   const int a = world::kActDim;
   const int act_row = centralised(config_.algorithm) ? obs_total_ + a * i : obs_dim_[i];
@@ -205,6 +205,7 @@ double Learner::actor_step(int i, const Matrix& batch) {
   const Matrix& z = ag.actor_w.z_out;
   const double loss = -static_cast<double>(ag.critic_w.out().mean()) +
                       config_.actor_reg * static_cast<double>(z.squaredNorm()) / (b * a);
+  if (!with_gradient) return loss;
   // dLoss/da_i through the critic (no critic gradient), then through tanh, plus the
   // pre-activation regulariser d(reg * mean z^2)/dz.
   backward_pre(ag.critic, ag.critic.params(), ag.critic_w, ag.q_in, ag.dq_actor, nullptr, &ag.da, act_row, a);
@@ -213,6 +214,14 @@ double Learner::actor_step(int i, const Matrix& batch) {
           static_cast<float>(2.0 * config_.actor_reg / (b * a)) * z.array();
   ag.actor_grad.setZero();
   backward_pre(ag.actor, ag.actor.params(), ag.actor_w, obs, ag.dz, &ag.actor_grad, nullptr);
+  return loss;
+}
+
+double Learner::actor_loss(int i, const Matrix& batch) { return actor_gradient(i, batch, false); }
+
+double Learner::actor_step(int i, const Matrix& batch) {
+  Agent& ag = *agents_[i];
+  const double loss = actor_gradient(i, batch, true);
   clip_by_global_norm(ag.actor_grad, config_.grad_clip);
   ag.actor_opt.step(ag.actor.params(), ag.actor_grad);
   ag.actor_loss = loss;

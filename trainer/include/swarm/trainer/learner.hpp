@@ -45,8 +45,14 @@ class Learner {
   // its loss before the step: critic mean squared TD error; actor -mean Q + reg term.
   double critic_step(int agent, const Matrix& batch);
   double actor_step(int agent, const Matrix& batch);
-  // Critic loss on a batch without a step (for tests).
+  // Losses on a batch without a step (for tests).
   double critic_loss(int agent, const Matrix& batch);
+  double actor_loss(int agent, const Matrix& batch);
+  // The actor loss and its gradient (before clipping), left in actor_grad(agent); no step.
+  double actor_gradient(int agent, const Matrix& batch, bool with_gradient = true);
+  const Vector& actor_grad(int agent) const { return agents_[agent]->actor_grad; }
+  // Mutable parameters, for tests that perturb them.
+  Vector& actor_params(int agent) { return agents_[agent]->actor.params(); }
   void update_targets();
 
   const Mlp& actor(int agent) const { return agents_[agent]->actor; }
