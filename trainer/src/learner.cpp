@@ -117,6 +117,7 @@ Learner::Learner(const TrainConfig& config, const std::vector<int>& obs_dims, st
     agents_.push_back(std::move(ag));
   }
   if (config.threads > 1) pool_ = std::make_unique<WorkerPool>(config.threads - 1);
+  target_ready_ = std::make_unique<std::atomic<int>[]>(static_cast<std::size_t>(n));
   if (config.shared_batch) {
     shared_rng_.reseed(seed * 1000003ULL);
     shared_batch_.resize(2 * obs_total_ + 3 * n, batch);
@@ -163,14 +164,21 @@ void Learner::fill_target_input(int i, const Matrix& batch) {
   }
 }
 
-// Leaves q - y in ag.dq; returns the mean squared TD error.
-double Learner::critic_forward_loss(int i, const Matrix& batch) {
+// ag.y = r_i + gamma * Q'_i(o', mu'(o')): reads only target networks, so the agents'
+// targets can be computed in any order or in parallel with other agents' steps.
+void Learner::compute_target(int i, const Matrix& batch) {
   Agent& ag = *agents_[i];
   const int rew_row = obs_total_ + num_agents() * world::kActDim + i;
   fill_target_input(i, batch);
   forward(ag.critic, ag.critic_target, ag.tcritic_w, ag.tq_in);
   // Episodes end by truncation only, so the target always bootstraps (as openai/maddpg).
   ag.y = batch.row(rew_row) + static_cast<float>(config_.gamma) * ag.tcritic_w.out();
+}
+
+// Leaves q - y in ag.dq; returns the mean squared TD error.
+double Learner::critic_forward_loss(int i, const Matrix& batch, bool have_target) {
+  Agent& ag = *agents_[i];
+  if (!have_target) compute_target(i, batch);
   fill_critic_input(i, batch, ag.q_in);
   forward(ag.critic, ag.critic_w, ag.q_in);
   ag.dq = ag.critic_w.out() - ag.y;
@@ -179,9 +187,11 @@ double Learner::critic_forward_loss(int i, const Matrix& batch) {
 
 double Learner::critic_loss(int i, const Matrix& batch) { return critic_forward_loss(i, batch); }
 
-double Learner::critic_step(int i, const Matrix& batch) {
+double Learner::critic_step(int i, const Matrix& batch) { return critic_step_impl(i, batch, false); }
+
+double Learner::critic_step_impl(int i, const Matrix& batch, bool have_target) {
   Agent& ag = *agents_[i];
-  const double loss = critic_forward_loss(i, batch);
+  const double loss = critic_forward_loss(i, batch, have_target);
   ag.dq *= 2.0f / static_cast<float>(ag.dq.cols());  // d(mean (q-y)^2)/dq
   ag.critic_grad.setZero();
   backward_pre(ag.critic, ag.critic.params(), ag.critic_w, ag.q_in, ag.dq, &ag.critic_grad, nullptr);
@@ -235,12 +245,22 @@ void Learner::update_targets() {
   }
 }
 
-void Learner::update_agent(int i, const ReplayBuffer& buffer) {
-  Agent& ag = *agents_[i];
-  for (int k = 0; k < config_.updates_per_round; ++k) {
+// Tasks 0..N-1 sample agent t's minibatch and compute its TD target; task N+i waits for
+// target i, then takes agent i's critic and actor steps. The pool hands out tasks in index
+// order, so every awaited target is already running: with 2 threads and 3 agents this
+// keeps both threads busy (~1.8x) where one task per agent would leave one idle (1.5x).
+void Learner::run_task(int t, const ReplayBuffer& buffer) {
+  const int n = num_agents();
+  if (t < n) {
+    Agent& ag = *agents_[t];
     buffer.sample(ag.rng, ag.batch);
-    critic_step(i, ag.batch);
-    actor_step(i, ag.batch);
+    compute_target(t, ag.batch);
+    target_ready_[t].store(1, std::memory_order_release);
+  } else {
+    const int i = t - n;
+    while (target_ready_[i].load(std::memory_order_acquire) == 0) std::this_thread::yield();
+    critic_step_impl(i, agents_[i]->batch, true);
+    actor_step(i, agents_[i]->batch);
   }
 }
 
@@ -257,15 +277,15 @@ struct UpdateCtx {
 };
 }  // namespace
 
-void Learner::run_on_agents(void (*fn)(Learner&, int, const ReplayBuffer&), const ReplayBuffer& buffer) {
+void Learner::run_tasks(void (*fn)(Learner&, int, const ReplayBuffer&), const ReplayBuffer& buffer, int count) {
   if (pool_) {
     UpdateCtx ctx{this, &buffer, fn};
     pool_->run([](void* c, int i) {
       auto* x = static_cast<UpdateCtx*>(c);
       x->fn(*x->learner, i, *x->buffer);
-    }, &ctx, num_agents());
+    }, &ctx, count);
   } else {
-    for (int i = 0; i < num_agents(); ++i) fn(*this, i, buffer);
+    for (int i = 0; i < count; ++i) fn(*this, i, buffer);
   }
 }
 
@@ -284,11 +304,14 @@ void Learner::update(const ReplayBuffer& buffer) {
         }
         use_shared_tact_ = true;
       }
-      run_on_agents([](Learner& l, int i, const ReplayBuffer&) { l.step_agent_on_shared(i); }, buffer);
+      run_tasks([](Learner& l, int i, const ReplayBuffer&) { l.step_agent_on_shared(i); }, buffer, num_agents());
       use_shared_tact_ = false;
     }
   } else {
-    run_on_agents([](Learner& l, int i, const ReplayBuffer& b) { l.update_agent(i, b); }, buffer);
+    for (int k = 0; k < config_.updates_per_round; ++k) {
+      for (int i = 0; i < num_agents(); ++i) target_ready_[i].store(0);
+      run_tasks([](Learner& l, int t, const ReplayBuffer& b) { l.run_task(t, b); }, buffer, 2 * num_agents());
+    }
   }
   // Targets move after every agent has stepped (the paper's step vi), so the agents of
   // one round see the same target networks whatever the order or thread count.

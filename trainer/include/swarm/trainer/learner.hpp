@@ -4,6 +4,7 @@
 // Configure (allocate everything) in the constructor; update() never allocates.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -76,16 +77,19 @@ class Learner {
 
   void fill_critic_input(int agent, const Matrix& batch, Matrix& q_in) const;
   void fill_target_input(int agent, const Matrix& batch);
-  double critic_forward_loss(int agent, const Matrix& batch);
-  void update_agent(int agent, const ReplayBuffer& buffer);
+  void compute_target(int agent, const Matrix& batch);
+  double critic_forward_loss(int agent, const Matrix& batch, bool have_target = false);
+  double critic_step_impl(int agent, const Matrix& batch, bool have_target);
+  void run_task(int task, const ReplayBuffer& buffer);
   void step_agent_on_shared(int agent);
-  void run_on_agents(void (*fn)(Learner&, int, const ReplayBuffer&), const ReplayBuffer& buffer);
+  void run_tasks(void (*fn)(Learner&, int, const ReplayBuffer&), const ReplayBuffer& buffer, int count);
 
   TrainConfig config_;
   std::vector<int> obs_dim_, obs_off_;
   int obs_total_ = 0;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::unique_ptr<WorkerPool> pool_;
+  std::unique_ptr<std::atomic<int>[]> target_ready_;  // per agent: TD target computed this round
   // shared_batch: the round's minibatch and every agent's target action on it (2N x batch).
   world::Rng shared_rng_;
   Matrix shared_batch_, shared_tact_;
