@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 
 namespace swarm::groundstation {
 
@@ -26,11 +25,6 @@ GsNode::GsNode(const dds::Options& options) : listener_(*this), participant_(opt
                                          << fdds::StatusMask::subscription_matched());
   command_reader_ = participant_.reader(TopicId::kCommand, dds::kCommandReaderProfile, &listener_,
                                         fdds::StatusMask::data_available());
-  if (std::getenv("SWARM_DEBUG_LIVELINESS")) {
-    const auto q = agent_reader_->get_qos().liveliness();
-    std::fprintf(stderr, "status reader liveliness kind %d lease %d.%09u s\n", q.kind,
-                 q.lease_duration.seconds, q.lease_duration.nanosec);
-  }
 }
 
 GsNode::~GsNode() {
@@ -45,10 +39,6 @@ GsNode::~GsNode() {
 
 void GsNode::Listener::on_liveliness_changed(fdds::DataReader*,
                                              const fdds::LivelinessChangedStatus& status) {
-  if (std::getenv("SWARM_DEBUG_LIVELINESS")) {
-    std::fprintf(stderr, "liveliness: alive %d (%+d) not_alive %d (%+d)\n", status.alive_count,
-                 status.alive_count_change, status.not_alive_count, status.not_alive_count_change);
-  }
   if (status.not_alive_count_change > 0) node_.lost_writer(status.last_publication_handle);
 }
 
