@@ -1,4 +1,5 @@
 // swarm-trainer: train, evaluate and benchmark MADDPG / improved MADDPG / DDPG actors.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -35,9 +36,19 @@ struct TrainArgs {
 
 int cmd_train(const TrainArgs& a) {
   trainer::TrainConfig c = trainer::load_train_config(a.config);
-  if (a.seed >= 0) c.seed = static_cast<std::uint64_t>(a.seed);
-  if (a.episodes > 0) c.episodes = a.episodes;
-  if (a.threads > 0) c.threads = a.threads;
+  // Overrides are appended to the config text stored in the model files, so a model
+  // says exactly how it was trained.
+  std::string overrides;
+  if (a.seed >= 0) {
+    c.seed = static_cast<std::uint64_t>(a.seed);
+    overrides += " seed=" + std::to_string(a.seed);
+  }
+  if (a.episodes > 0) {
+    c.episodes = a.episodes;
+    overrides += " episodes=" + std::to_string(a.episodes);
+  }
+  if (a.threads > 0) c.threads = a.threads;  // does not change the result
+  if (!overrides.empty()) c.config_text += "\n# swarm-trainer train command-line overrides:" + overrides + "\n";
   trainer::TrainOptions o;
   o.out_dir = a.out.empty() ? "runs/" + std::filesystem::path(a.config).stem().string() : a.out;
   o.git_commit = SWARM_GIT_COMMIT;
@@ -46,8 +57,10 @@ int cmd_train(const TrainArgs& a) {
                world::to_string(c.params.mission), c.episodes, static_cast<unsigned long long>(c.seed),
                o.out_dir.c_str());
   const trainer::TrainResult r = trainer::train(c, o);
-  std::fprintf(stderr, "done: %d episodes, %lld env steps, %lld learning rounds, %.1f s (%.1f s learning)\n",
-               r.episodes, r.env_steps, r.learning_rounds, r.wall_s, r.learn_s);
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  std::fprintf(stderr, "done: %d episodes, %lld env steps, %lld learning rounds, %.1f s (%.1f s learning), peak RSS %.0f MiB\n",
+               r.episodes, r.env_steps, r.learning_rounds, r.wall_s, r.learn_s, ru.ru_maxrss / 1024.0);
   return 0;
 }
 

@@ -35,15 +35,17 @@ std::string format_duration(double s) {
 // Running means over the last kWindow episodes, for the progress line.
 constexpr std::size_t kWindow = 100;
 struct Recent {
-  std::deque<double> R, reward, collisions;
-  void push(double r, double rew, double col) {
+  std::deque<double> R, reward, collisions, captures;
+  void push(double r, double rew, double col, double cap) {
     R.push_back(r);
     reward.push_back(rew);
     collisions.push_back(col);
+    captures.push_back(cap);
     if (R.size() > kWindow) {
       R.pop_front();
       reward.pop_front();
       collisions.pop_front();
+      captures.pop_front();
     }
   }
   static double mean(const std::deque<double>& d) {
@@ -56,6 +58,13 @@ struct Recent {
 // Seed offsets of the trainer's random streams (episode resets use episode_seed()).
 constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;  // "noise"
 constexpr std::uint64_t kInitStream = 0x696e6974ULL;     // "init"
+
+std::string captures_text(const Recent& r) {
+  if (r.captures.empty() || Recent::mean(r.captures) == 0.0) return "";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "  captures(100) %.2f", Recent::mean(r.captures));
+  return buf;
+}
 
 }  // namespace
 
@@ -194,7 +203,7 @@ TrainResult train(const TrainConfig& config, const TrainOptions& options) {
       reward_sum += ep_reward[i];
     }
     std::fprintf(csv, ",%.6g,%d,%d,%d,%d,%.3f\n", R, collisions, contacts, captures, m.landmarks_occupied, wall);
-    recent.push(R, reward_sum, collisions);
+    recent.push(R, reward_sum, collisions, captures);
 
     const auto now = Clock::now();
     // Flush about once a second so a crash loses little.
@@ -210,9 +219,9 @@ TrainResult train(const TrainConfig& config, const TrainOptions& options) {
       const double eta = (config.episodes - ep - 1) / std::max(eps, 1e-9);
       char line[256];
       std::snprintf(line, sizeof line,
-                    "episode %d/%d  %.0f ep/s  ETA %s  R(100) %.1f  reward(100) %.2f  collisions(100) %.2f  noise %.3f",
+                    "episode %d/%d  %.0f ep/s  ETA %s  R(100) %.1f  reward(100) %.2f  collisions(100) %.2f%s  noise %.3f",
                     ep + 1, config.episodes, eps, format_duration(eta).c_str(), Recent::mean(recent.R),
-                    Recent::mean(recent.reward), Recent::mean(recent.collisions), noise);
+                    Recent::mean(recent.reward), Recent::mean(recent.collisions), captures_text(recent).c_str(), noise);
       if (options.progress_tty) {
         if (now - last_progress > std::chrono::milliseconds(250) || ep + 1 == config.episodes) {
           std::fprintf(stderr, "\r%s\x1b[K", line);
