@@ -6,7 +6,8 @@ add_executable(trainer_tests
   test_learner.cpp
   test_config.cpp
   test_training_run.cpp
-  test_cli.cpp)
+  test_cli.cpp
+  test_eval.cpp)
 target_link_libraries(trainer_tests PRIVATE swarm::trainer swarm::warnings GTest::gtest_main
   nlohmann_json::nlohmann_json)
 # test_cli.cpp runs the real program.
