@@ -31,8 +31,17 @@ bool ready_state(const UavRecord& u, std::uint32_t mission_id) {
 
 class Loop {
  public:
+  // Configure: every buffer the loop touches is allocated here, so go()'s steps do not
+  // allocate (STYLE.md habit 3). Operator commands are the exception (see handle_inbox).
   Loop(MissionRun& run, GsLink& link, const RunConfig& config, const std::atomic<bool>& stop)
-      : run_(run), link_(link), config_(config), stop_(stop) {}
+      : run_(run), link_(link), config_(config), stop_(stop) {
+    const int n = run_.num_agents();
+    inbox_.reserve(n);
+    states_.reserve(n);
+    run_.fill_states(0, states_);
+    status_.uavs.reserve(n);
+    run_.fill_status(link::Outcome::kWaiting, 0, status_);
+  }
 
   RunResult go(const Hooks& hooks) {
     RunResult result;
@@ -40,10 +49,11 @@ class Loop {
     // In realtime a UAV waits at most half a period for the other states of a step.
     state_timeout_ = config_.mode == Mode::kLockstep ? config_.action_timeout
                                                      : 0.5 / config_.rate_hz;
-    link_.publish_mission(run_.mission_info(link::Command::kStart, state_timeout_));
-    link_.publish_status(run_.status(link::Outcome::kWaiting, since_ns(t0_)));
+    mission_ = run_.mission_info(link::Command::kStart, state_timeout_);
+    link_.publish_mission(mission_);
+    publish_status(link::Outcome::kWaiting);
     if (!wait_ready(result, hooks)) {
-      link_.publish_status(run_.status(link::Outcome::kFailed, since_ns(t0_)));
+      publish_status(link::Outcome::kFailed);
       result.outcome = link::Outcome::kFailed;
       return result;
     }
@@ -89,20 +99,26 @@ class Loop {
       if (aborted) break;
       result.step_us.push_back(all_in ? step_us : -1.0);
       run_.advance();
-      link_.publish_status(run_.status(link::Outcome::kRunning, since_ns(t0_)));
+      publish_status(link::Outcome::kRunning);
       if (hooks.progress) hooks.progress(run_);
     }
     if (aborted) {
-      link_.publish_mission(run_.mission_info(link::Command::kAbort, state_timeout_));
+      mission_.command = link::Command::kAbort;
+      link_.publish_mission(mission_);
       result.outcome = link::Outcome::kAborted;
     } else {
       result.outcome = run_.goal_met() ? link::Outcome::kSucceeded : link::Outcome::kFailed;
     }
-    link_.publish_status(run_.status(result.outcome, since_ns(t0_)));
+    publish_status(result.outcome);
     return result;
   }
 
  private:
+  void publish_status(link::Outcome outcome) {
+    run_.fill_status(outcome, since_ns(t0_), status_);
+    link_.publish_status(status_);
+  }
+
   bool wait_ready(RunResult& result, const Hooks& hooks) {
     const Clock::time_point until = Clock::now() + seconds(config_.ready_timeout);
     while (!stop_) {
@@ -145,7 +161,7 @@ class Loop {
 
   // Returns true when the mission must end now (operator abort).
   bool handle_inbox() {
-    for (const link::AgentStatusMsg& s : inbox_.statuses) run_.on_status(s);
+    for (std::size_t i = 0; i < inbox_.status_count; ++i) run_.on_status(inbox_.statuses[i]);
     for (const link::ActionMsg& a : inbox_.actions) {
       const Verdict v = run_.submit(a);
       if (v == Verdict::kUnknownUav || v == Verdict::kInvalid) {
@@ -171,7 +187,10 @@ class Loop {
       } else if (c.command == link::Command::kReplace) {
         try {
           run_.replace_fixed(c.fixed);
-          link_.publish_mission(run_.mission_info(link::Command::kReplace, state_timeout_));
+          mission_.command = link::Command::kReplace;
+          mission_.revision = run_.revision();
+          mission_.fixed = run_.state().fixed;  // same count: no allocation
+          link_.publish_mission(mission_);
           std::fprintf(stderr, "swarm-groundstation: places replaced at step %d (revision %u)\n",
                        run_.step(), run_.revision());
         } catch (const std::exception& e) {
@@ -190,9 +209,24 @@ class Loop {
   double state_timeout_ = 1.0;
   Inbox inbox_;
   std::vector<link::StateMsg> states_;
+  link::MissionStatusMsg status_;
+  link::MissionInfo mission_;  // as last published
 };
 
 }  // namespace
+
+void Inbox::reserve(int uavs) {
+  actions.reserve(4 * static_cast<std::size_t>(uavs) + 16);
+  lost.reserve(static_cast<std::size_t>(uavs));
+  // Status slots with room for their strings (bounds from AgentStatus.idl).
+  statuses.resize(2 * static_cast<std::size_t>(uavs) + 8);
+  for (link::AgentStatusMsg& s : statuses) {
+    s.model_checksum.reserve(32);
+    s.role.reserve(16);
+    s.detail.reserve(200);
+  }
+  status_count = 0;
+}
 
 RunResult run_mission(MissionRun& run, GsLink& link, const RunConfig& config,
                       const std::atomic<bool>& stop, const Hooks& hooks) {

@@ -103,10 +103,11 @@ void GsNode::drain(Inbox& inbox) {
   fdds::SampleInfo info;
   while (agent_reader_->take_next_sample(&agent_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    link::AgentStatusMsg s;
+    link::AgentStatusMsg& s = inbox.next_status();
     try {
       dds::from_msg(agent_sample_, s);
     } catch (const dds::DdsError&) {
+      --inbox.status_count;  // the slot is reused by the next one
       continue;
     }
     {
@@ -116,13 +117,10 @@ void GsNode::drain(Inbox& inbox) {
       });
       if (known == writer_uav_.end()) writer_uav_.emplace_back(info.publication_handle, s.uav_id);
     }
-    inbox.statuses.push_back(std::move(s));
   }
   while (action_reader_->take_next_sample(&action_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    link::ActionMsg a;
-    dds::from_msg(action_sample_, a);
-    inbox.actions.push_back(a);
+    dds::from_msg(action_sample_, inbox.actions.emplace_back());
   }
   while (command_reader_->take_next_sample(&mission_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;

@@ -26,6 +26,11 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
   for (int i = 0; i < n_; ++i) {
     uavs_[i].flags.uav_id = i;
     uavs_[i].role = world::role_of(params_, i);
+    // Room for the status strings (bounds from AgentStatus.idl): on_status() copies into
+    // them during the loop without allocating.
+    uavs_[i].last_status.model_checksum.reserve(32);
+    uavs_[i].last_status.role.reserve(16);
+    uavs_[i].last_status.detail.reserve(200);
   }
   rewards_.assign(n_, 0.0);
   metrics_.returns.assign(n_, 0.0);
@@ -159,19 +164,26 @@ void MissionRun::record_rows() {
   }
 }
 
-link::MissionStatusMsg MissionRun::status(link::Outcome outcome, std::uint64_t stamp_ns) const {
-  link::MissionStatusMsg s;
+void MissionRun::fill_status(link::Outcome outcome, std::uint64_t stamp_ns,
+                             link::MissionStatusMsg& s) const {
   s.stamp_ns = stamp_ns;
   s.mission_id = mission_id_;
   s.step = state_.t;
   s.outcome = outcome;
+  s.return_sum = 0.0;
   for (double r : metrics_.returns) s.return_sum += r;
   s.literature_return = metrics_.R;
   s.landmarks_occupied = metrics_.landmarks_occupied;
   s.uav_collisions = metrics_.collisions;
   s.captures = metrics_.captures;
   s.rejected_unknown = rejected_unknown_;
-  for (const UavRecord& u : uavs_) s.uavs.push_back(u.flags);
+  s.uavs.resize(uavs_.size());  // no allocation when the capacity is there
+  for (std::size_t i = 0; i < uavs_.size(); ++i) s.uavs[i] = uavs_[i].flags;
+}
+
+link::MissionStatusMsg MissionRun::status(link::Outcome outcome, std::uint64_t stamp_ns) const {
+  link::MissionStatusMsg s;
+  fill_status(outcome, stamp_ns, s);
   return s;
 }
 

@@ -132,7 +132,7 @@ void to_msg(const link::AgentStatusMsg& in, msg::AgentStatus& out) {
   out.inference_us(in.inference_us);
   out.failsafe_count(in.failsafe_count);
   // string<200>: fixed_string truncates, which is acceptable for a human-readable detail.
-  out.detail(in.detail.substr(0, 200));
+  out.detail(in.detail);
 }
 
 void from_msg(const msg::AgentStatus& in, link::AgentStatusMsg& out) {
@@ -140,12 +140,13 @@ void from_msg(const msg::AgentStatus& in, link::AgentStatusMsg& out) {
   out.uav_id = in.uav_id();
   out.mission_id = in.mission_id();
   out.state = checked_enum<link::Lifecycle>(in.state(), 5, "lifecycle");
-  out.model_checksum = in.model_checksum().to_string();
-  out.role = in.role().to_string();
+  // assign(): the strings keep their capacity, so a reused message does not allocate.
+  out.model_checksum.assign(in.model_checksum().c_str());
+  out.role.assign(in.role().c_str());
   out.last_step = in.last_step();
   out.inference_us = in.inference_us();
   out.failsafe_count = in.failsafe_count();
-  out.detail = in.detail().to_string();
+  out.detail.assign(in.detail().c_str());
 }
 
 void to_msg(const link::MissionStatusMsg& in, msg::MissionStatus& out) {

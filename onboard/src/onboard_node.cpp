@@ -35,6 +35,9 @@ OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
   status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
   state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &listener_,
                                       fdds::StatusMask::data_available());
+  status_msg_.model_checksum.reserve(32);  // bounds from AgentStatus.idl
+  status_msg_.role.reserve(16);
+  status_msg_.detail.reserve(200);
   mission_reader_ = participant_.reader(TopicId::kMission, dds::kMissionReaderProfile,
                                         &listener_, fdds::StatusMask::data_available());
 }
@@ -59,24 +62,24 @@ void OnboardNode::stop() {
   wake();
 }
 
-void OnboardNode::publish_status(link::Lifecycle state, const std::string& detail) {
+void OnboardNode::publish_status(link::Lifecycle state, const char* detail) {
   state_ = state;
-  link::AgentStatusMsg s;
+  // status_msg_'s strings were reserved in the constructor: no allocation while flying.
+  link::AgentStatusMsg& s = status_msg_;
   s.stamp_ns = now_ns();
   s.uav_id = uav_id_;
   s.state = state;
-  s.detail = detail;
+  s.detail.assign(detail);
   s.last_step = answered_step_;
   if (agent_) {
     s.mission_id = agent_->has_mission() ? agent_->mission().mission_id : 0;
-    s.model_checksum = agent_->checksum();
-    s.role = agent_->meta().role;
+    s.model_checksum.assign(agent_->checksum());
+    s.role.assign(agent_->meta().role);
     s.inference_us = agent_->last_inference_us();
     s.failsafe_count = agent_->failsafe_count();
   }
-  msg::AgentStatus m;
-  dds::to_msg(s, m);
-  status_writer_->write(&m);
+  dds::to_msg(s, status_sample_);
+  status_writer_->write(&status_sample_);
 }
 
 bool OnboardNode::handle_missions() {
@@ -106,7 +109,7 @@ bool OnboardNode::handle_missions() {
     if (!why.empty()) {
       error_ = "uav " + std::to_string(uav_id_) + ": cannot fly mission " +
                std::to_string(m.mission_id) + ": " + why;
-      publish_status(link::Lifecycle::kError, error_);
+      publish_status(link::Lifecycle::kError, error_.c_str());
       return false;
     }
     if (!same) {
@@ -131,13 +134,13 @@ void OnboardNode::handle_states() {
 }
 
 int OnboardNode::run(const std::string& model_path) {
-  publish_status(link::Lifecycle::kConfiguring, "loading " + model_path);
+  publish_status(link::Lifecycle::kConfiguring, (std::string("loading ") + model_path).c_str());
   try {
     agent_ = std::make_unique<Agent>(uav_id_, model_path);
   } catch (const std::exception& e) {
     error_ = e.what();
     std::fprintf(stderr, "swarm-onboard[%d]: error: %s\n", uav_id_, e.what());
-    publish_status(link::Lifecycle::kError, error_);
+    publish_status(link::Lifecycle::kError, error_.c_str());
     // Give the ground station the chance to see why this UAV will not be ready.
     status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
     return 2;

@@ -15,16 +15,25 @@
 
 namespace swarm::groundstation {
 
-// Everything that arrived since the last poll. Vectors are cleared, not freed, so the
-// loop reuses their memory.
+// Everything that arrived since the last poll. Nothing is freed between polls, so the
+// loop reuses the memory: vectors are cleared, and agent statuses (which carry strings)
+// are overwritten in place, `status_count` of them valid (next_status()).
 struct Inbox {
   std::vector<link::ActionMsg> actions;
-  std::vector<link::AgentStatusMsg> statuses;
+  std::vector<link::AgentStatusMsg> statuses;  // the first status_count are valid
+  std::size_t status_count = 0;
   std::vector<int> lost;                   // UAV ids whose liveliness was lost
-  std::vector<link::MissionInfo> commands; // operator commands (abort / replace)
+  std::vector<link::MissionInfo> commands; // operator commands (abort / replace); rare
+  // A slot for one more status, reusing an earlier one's string capacity.
+  link::AgentStatusMsg& next_status() {
+    if (status_count == statuses.size()) statuses.emplace_back();
+    return statuses[status_count++];
+  }
+  // Room for the statuses and actions of `uavs` UAVs (configure phase).
+  void reserve(int uavs);
   void clear() {
     actions.clear();
-    statuses.clear();
+    status_count = 0;
     lost.clear();
     commands.clear();
   }

@@ -85,6 +85,10 @@ class MissionRun {
   void advance();
   bool finished() const { return state_.t >= steps_; }
 
+  // Fills `out` in place: once its `uavs` has room for every UAV (reserve in configure),
+  // this never allocates, so the loop can publish a status every step.
+  void fill_status(link::Outcome outcome, std::uint64_t stamp_ns,
+                   link::MissionStatusMsg& out) const;
   link::MissionStatusMsg status(link::Outcome outcome, std::uint64_t stamp_ns) const;
   // Navigate: every landmark occupied at the last step (as the trainer's success);
   // roundup: at least one capture in the episode.

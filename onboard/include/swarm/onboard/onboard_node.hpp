@@ -38,7 +38,7 @@ class OnboardNode {
   };
 
   void wake();
-  void publish_status(link::Lifecycle state, const std::string& detail);
+  void publish_status(link::Lifecycle state, const char* detail);
   // Returns false when the process must exit with an error.
   bool handle_missions();
   void handle_states();
@@ -64,6 +64,8 @@ class OnboardNode {
   msg::UavState state_sample_;
   msg::Mission mission_sample_;
   msg::ActionCommand action_sample_;
+  msg::AgentStatus status_sample_;
+  link::AgentStatusMsg status_msg_;
   link::StateMsg state_msg_;
   link::MissionInfo mission_msg_;
 };
