@@ -47,6 +47,8 @@ class Agent {
   link::ActionMsg act(int step);
 
   std::uint32_t failsafe_count() const { return failsafe_count_; }
+  // The observation of the last act() that reached the actor (for tests and tools).
+  const std::vector<float>& last_observation() const { return obs_; }
   double last_inference_us() const { return last_inference_us_; }
 
  private:

@@ -1,0 +1,12 @@
+# Unit tests of the DDS-free cores of the onboard process and the ground station.
+# alloc_counter.cpp replaces the global operator new to count allocations, so it is
+# linked into this one executable only.
+add_executable(onboard_gs_tests
+  alloc_counter.cpp
+  test_agent.cpp
+  test_mission_run.cpp
+  test_controller.cpp)
+target_link_libraries(onboard_gs_tests PRIVATE
+  swarm::onboard_core swarm::gs_core swarm::policy swarm::world
+  nlohmann_json::nlohmann_json swarm::warnings GTest::gtest_main)
+gtest_discover_tests(onboard_gs_tests TEST_PREFIX "unit_")

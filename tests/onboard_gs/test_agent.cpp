@@ -1,0 +1,170 @@
+// swarm::onboard::Agent without DDS: it builds exactly world::observe's vector from the
+// states it received, runs the actor on it, and answers stale or non-finite input with
+// the failsafe action, counting it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "swarm/onboard/agent.hpp"
+#include "swarm/policy/actor.hpp"
+#include "swarm/world/rng.hpp"
+#include "swarm/world/world.hpp"
+
+namespace {
+
+using swarm::link::MissionInfo;
+using swarm::link::StateMsg;
+namespace world = swarm::world;
+namespace policy = swarm::policy;
+
+constexpr std::uint32_t kMission = 7;
+
+world::MissionParams navigate3() { return world::default_params(world::Mission::kNavigate); }
+
+// A random-weight navigate actor for agent `i` of 3, saved where the Agent can load it.
+std::string model_file(int i, policy::Actor* out = nullptr) {
+  const world::MissionParams p = navigate3();
+  policy::ActorMeta meta;
+  meta.mission = "navigate";
+  meta.role = "uav";
+  meta.agent_index = i;
+  meta.num_agents = 3;
+  meta.obs_dim = world::obs_dim(p, i);
+  meta.algorithm = "random";
+  meta.git_commit = "unknown";
+  const policy::Actor a = policy::make_actor(meta, {16, 16}, 40 + i);
+  const std::string path = ::testing::TempDir() + "unit_agent" + std::to_string(i) + ".actor";
+  policy::save_actor(path, a);
+  if (out) *out = a;
+  return path;
+}
+
+MissionInfo mission_of(const world::State& s, std::uint32_t revision = 0) {
+  MissionInfo m;
+  m.mission_id = kMission;
+  m.revision = revision;
+  m.kind = world::Mission::kNavigate;
+  m.num_uavs = 3;
+  m.fixed = s.fixed;
+  for (int i = 0; i < 3; ++i) m.uavs.push_back({i, world::Role::kUav, ""});
+  m.dt = 0.1;
+  m.step_limit = 25;
+  return m;
+}
+
+StateMsg state_msg(const world::State& s, int i, int step) {
+  StateMsg m;
+  m.uav_id = i;
+  m.mission_id = kMission;
+  m.step = step;
+  m.p = s.p[i];
+  m.v = s.v[i];
+  return m;
+}
+
+world::State some_state(std::uint64_t seed) {
+  world::Rng rng(seed);
+  world::State s = world::reset(navigate3(), rng);
+  for (int i = 0; i < 3; ++i) s.v[i] = {0.1 * i - 0.05, 0.2 - 0.1 * i};  // non-zero velocities
+  return s;
+}
+
+TEST(OnboardAgent, ObservationIsWorldObserveOfReceivedStates) {
+  const world::State s = some_state(3);
+  for (int me = 0; me < 3; ++me) {
+    policy::Actor actor;
+    swarm::onboard::Agent agent(me, model_file(me, &actor));
+    ASSERT_EQ(agent.accept(mission_of(s)), "");
+    for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 0));
+    ASSERT_TRUE(agent.complete(0));
+    const swarm::link::ActionMsg a = agent.act(0);
+
+    std::vector<float> all;
+    world::observe_all(navigate3(), s, all);
+    const int dim = world::obs_dim(navigate3(), me);
+    const std::vector<float> expected(all.begin() + me * dim, all.begin() + (me + 1) * dim);
+    EXPECT_EQ(agent.last_observation(), expected) << "agent " << me;
+
+    policy::ActorRunner runner(actor);
+    float out[2];
+    runner.run(expected.data(), out);
+    EXPECT_FALSE(a.failsafe);
+    EXPECT_EQ(a.ax, out[0]);
+    EXPECT_EQ(a.ay, out[1]);
+    EXPECT_EQ(a.step, 0);
+    EXPECT_EQ(a.uav_id, me);
+    EXPECT_EQ(a.mission_id, kMission);
+    EXPECT_EQ(agent.failsafe_count(), 0u);
+  }
+}
+
+TEST(OnboardAgent, StaleInputGivesCountedFailsafe) {
+  const world::State s = some_state(4);
+  swarm::onboard::Agent agent(0, model_file(0));
+  ASSERT_EQ(agent.accept(mission_of(s)), "");
+  agent.on_state(state_msg(s, 0, 5));
+  agent.on_state(state_msg(s, 1, 5));
+  agent.on_state(state_msg(s, 2, 4));  // uav 2's state of step 5 never came
+  EXPECT_EQ(agent.own_step(), 5);
+  EXPECT_FALSE(agent.complete(5));
+  const swarm::link::ActionMsg a = agent.act(5);
+  EXPECT_TRUE(a.failsafe);
+  EXPECT_EQ(a.ax, 0.0f);
+  EXPECT_EQ(a.ay, 0.0f);
+  EXPECT_EQ(agent.failsafe_count(), 1u);
+}
+
+TEST(OnboardAgent, NonFiniteInputGivesCountedFailsafe) {
+  const world::State s = some_state(5);
+  swarm::onboard::Agent agent(1, model_file(1));
+  ASSERT_EQ(agent.accept(mission_of(s)), "");
+  StateMsg bad = state_msg(s, 2, 0);
+  bad.v.x = std::numeric_limits<double>::quiet_NaN();
+  agent.on_state(state_msg(s, 0, 0));
+  agent.on_state(state_msg(s, 1, 0));
+  agent.on_state(bad);
+  const swarm::link::ActionMsg a = agent.act(0);
+  EXPECT_TRUE(a.failsafe);
+  EXPECT_EQ(a.ax, 0.0f);
+  EXPECT_EQ(a.ay, 0.0f);
+  EXPECT_EQ(agent.failsafe_count(), 1u);
+  // The next step with finite input flies the actor again.
+  for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 1));
+  EXPECT_FALSE(agent.act(1).failsafe);
+  EXPECT_EQ(agent.failsafe_count(), 1u);
+}
+
+TEST(OnboardAgent, IgnoresStatesOfAnotherMissionAndOlderSteps) {
+  const world::State s = some_state(6);
+  swarm::onboard::Agent agent(0, model_file(0));
+  ASSERT_EQ(agent.accept(mission_of(s)), "");
+  StateMsg other = state_msg(s, 0, 3);
+  other.mission_id = kMission + 1;
+  agent.on_state(other);
+  EXPECT_EQ(agent.own_step(), -1);
+  agent.on_state(state_msg(s, 0, 4));
+  agent.on_state(state_msg(s, 0, 2));  // late duplicate: never replaces the newer one
+  EXPECT_EQ(agent.own_step(), 4);
+}
+
+TEST(OnboardAgent, RefusesMissionsItsModelDoesNotFit) {
+  const world::State s = some_state(7);
+  swarm::onboard::Agent agent(0, model_file(0));
+  MissionInfo wrong_role = mission_of(s);
+  wrong_role.uavs[0].role = world::Role::kPursuer;
+  EXPECT_NE(agent.accept(wrong_role).find("role"), std::string::npos);
+  MissionInfo four = mission_of(s);
+  four.num_uavs = 4;
+  four.fixed.push_back({0.0, 0.0});
+  four.uavs.push_back({3, world::Role::kUav, ""});
+  EXPECT_NE(agent.accept(four).find("obs_dim"), std::string::npos);
+  MissionInfo checksum = mission_of(s);
+  checksum.uavs[0].model_checksum = "0000000000000000";
+  EXPECT_NE(agent.accept(checksum).find("checksum"), std::string::npos);
+  EXPECT_FALSE(agent.has_mission());
+}
+
+}  // namespace

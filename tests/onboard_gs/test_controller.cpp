@@ -1,0 +1,131 @@
+// The ground station's loop (run_mission) against a fake GsLink: lockstep flies every
+// step with the UAVs' actions, and the execution phase does not allocate (STYLE.md
+// habit 3), statuses and actions included.
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "alloc_counter.hpp"
+#include "swarm/groundstation/controller.hpp"
+
+namespace {
+
+namespace gs = swarm::groundstation;
+namespace link = swarm::link;
+namespace world = swarm::world;
+using Clock = std::chrono::steady_clock;
+
+// Plays every UAV: reports it active once the mission is out, answers each published
+// state with a fixed action, and sends a status with full-length strings every step.
+class FakeLink : public gs::GsLink {
+ public:
+  explicit FakeLink(int n) : n_(n) {}
+  void publish_mission(const link::MissionInfo& m) override {
+    mission_id_ = m.mission_id;
+    ++missions_;
+  }
+  void publish_states(const std::vector<link::StateMsg>& states) override {
+    step_ = states.front().step;
+    pending_ = true;
+    ++state_batches_;
+    if (step_ == 1) swarm::test::start_counting_allocations();  // step 0 may warm up
+  }
+  void publish_status(const link::MissionStatusMsg& s) override {
+    last_status_step_ = s.step;
+    if (s.outcome != link::Outcome::kRunning && s.outcome != link::Outcome::kWaiting) {
+      allocations_ = swarm::test::stop_counting_allocations();
+    }
+  }
+  int matched_uavs() const override { return n_; }
+  void poll(Clock::time_point, gs::Inbox& inbox) override {
+    for (int i = 0; i < n_; ++i) {
+      link::AgentStatusMsg& s = inbox.next_status();
+      s.uav_id = i;
+      s.mission_id = mission_id_;
+      s.state = link::Lifecycle::kActive;
+      s.model_checksum.assign("0123456789abcdef");  // longer than the small-string buffer
+      s.role.assign("uav");
+      s.detail.assign("flying with a long enough detail string to need the heap");
+    }
+    if (pending_) {
+      for (int i = 0; i < n_; ++i) {
+        link::ActionMsg& a = inbox.actions.emplace_back();
+        a.uav_id = i;
+        a.mission_id = mission_id_;
+        a.step = step_;
+        a.ax = 0.5f;
+        a.ay = -0.5f;
+      }
+      pending_ = false;
+    }
+  }
+  void wake() override {}
+
+  int n_;
+  std::uint32_t mission_id_ = 0;
+  int step_ = -1;
+  bool pending_ = false;
+  int missions_ = 0;
+  int state_batches_ = 0;
+  int last_status_step_ = -1;
+  std::size_t allocations_ = 12345;
+};
+
+TEST(Controller, LockstepFliesEveryStepWithoutAllocating) {
+  constexpr int kSteps = 20;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 11, kSteps);
+  FakeLink fake(run.num_agents());
+  gs::RunConfig config;
+  config.mode = gs::Mode::kLockstep;
+  config.ready_timeout = 2.0;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), kSteps);
+  EXPECT_EQ(fake.state_batches_, kSteps);
+  EXPECT_EQ(fake.last_status_step_, kSteps);
+  EXPECT_EQ(r.step_us.size(), static_cast<std::size_t>(kSteps));
+  EXPECT_EQ(run.total_missed(), 0u);
+  for (const gs::UavRecord& u : run.uavs()) EXPECT_EQ(u.flags.failsafe_steps, 0u);
+  EXPECT_EQ(run.trajectory().back().u.x, 0.5);
+  EXPECT_EQ(fake.allocations_, 0u) << "the execution phase allocated";
+}
+
+TEST(Controller, RealtimeCountsMissesOfASilentUav) {
+  constexpr int kSteps = 5;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 12, kSteps);
+  // Answers for 2 of the 3 UAVs only: the third is always late.
+  class Partial : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      FakeLink::poll(until, inbox);
+      if (!inbox.actions.empty() && inbox.actions.back().uav_id == 2) inbox.actions.pop_back();
+    }
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  config.mode = gs::Mode::kRealtime;
+  config.rate_hz = 200.0;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), kSteps);
+  EXPECT_EQ(run.uavs()[2].flags.missed_deadlines, static_cast<std::uint32_t>(kSteps));
+  EXPECT_EQ(run.uavs()[0].flags.missed_deadlines, 0u);
+  EXPECT_EQ(run.total_missed(), static_cast<std::uint32_t>(kSteps));
+}
+
+}  // namespace
+
+namespace {
+
+// The counter itself: a zero above means nothing was allocated, not that nothing counts.
+TEST(AllocCounter, CountsAHeapAllocation) {
+  swarm::test::start_counting_allocations();
+  int* volatile p = new int(3);
+  const std::size_t n = swarm::test::stop_counting_allocations();
+  delete p;
+  EXPECT_EQ(n, 1u);
+}
+
+}  // namespace

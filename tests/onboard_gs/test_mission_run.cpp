@@ -1,0 +1,191 @@
+// swarm::groundstation::MissionRun without DDS: validation of incoming actions (NaN, out of
+// range, unknown id: rejected, counted, never applied), deadline-miss and failsafe
+// accounting, the status message and summary.json.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "alloc_counter.hpp"
+#include "swarm/groundstation/mission_run.hpp"
+#include "swarm/groundstation/outputs.hpp"
+
+namespace {
+
+namespace gs = swarm::groundstation;
+namespace world = swarm::world;
+using swarm::link::ActionMsg;
+
+constexpr std::uint32_t kMission = 42;
+
+gs::MissionRun navigate_run(int steps = 5) {
+  return gs::MissionRun(world::default_params(world::Mission::kNavigate), 9, kMission, steps);
+}
+
+ActionMsg action(int uav, int step, float ax, float ay) {
+  ActionMsg a;
+  a.uav_id = uav;
+  a.mission_id = kMission;
+  a.step = step;
+  a.ax = ax;
+  a.ay = ay;
+  return a;
+}
+
+// The u applied to `uav` in the last step, from the recorded trajectory.
+world::Vec2 applied(const gs::MissionRun& run, int uav) {
+  const auto& rows = run.trajectory();
+  return rows[rows.size() - run.num_agents() + uav].u;
+}
+
+TEST(MissionRun, AcceptsAndAppliesAValidAction) {
+  gs::MissionRun run = navigate_run();
+  EXPECT_EQ(run.submit(action(0, 0, 0.5f, -0.25f)), gs::Verdict::kAccepted);
+  EXPECT_TRUE(run.answered(0));
+  EXPECT_FALSE(run.all_answered());
+  run.advance();
+  EXPECT_EQ(applied(run, 0).x, 0.5);
+  EXPECT_EQ(applied(run, 0).y, -0.25);
+  EXPECT_EQ(run.uavs()[0].flags.failsafe_steps, 0u);
+}
+
+TEST(MissionRun, RejectsNanAndOutOfRangeAndNeverAppliesThem) {
+  gs::MissionRun run = navigate_run();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(run.submit(action(0, 0, nan, 0.0f)), gs::Verdict::kInvalid);
+  EXPECT_EQ(run.submit(action(1, 0, 1.5f, 0.0f)), gs::Verdict::kInvalid);
+  EXPECT_EQ(run.submit(action(2, 0, 0.0f, -std::numeric_limits<float>::infinity())),
+            gs::Verdict::kInvalid);
+  EXPECT_TRUE(run.all_answered());  // rejected answers end the wait; failsafe is flown
+  run.advance();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(run.uavs()[i].flags.rejected_actions, 1u) << i;
+    EXPECT_EQ(run.uavs()[i].flags.failsafe_steps, 1u) << i;
+    EXPECT_EQ(run.uavs()[i].flags.missed_deadlines, 0u) << i;  // it did answer
+    EXPECT_EQ(applied(run, i).x, 0.0) << i;
+    EXPECT_EQ(applied(run, i).y, 0.0) << i;
+  }
+}
+
+TEST(MissionRun, CountsUnknownIdsAndIgnoresOtherStepsAndMissions) {
+  gs::MissionRun run = navigate_run();
+  EXPECT_EQ(run.submit(action(3, 0, 0.0f, 0.0f)), gs::Verdict::kUnknownUav);
+  EXPECT_EQ(run.submit(action(-1, 0, 0.0f, 0.0f)), gs::Verdict::kUnknownUav);
+  EXPECT_EQ(run.rejected_unknown(), 2u);
+  EXPECT_EQ(run.submit(action(0, 1, 0.1f, 0.1f)), gs::Verdict::kIgnored);  // future step
+  ActionMsg other = action(0, 0, 0.1f, 0.1f);
+  other.mission_id = kMission + 1;
+  EXPECT_EQ(run.submit(other), gs::Verdict::kIgnored);
+  EXPECT_FALSE(run.answered(0));
+  EXPECT_EQ(run.submit(action(0, 0, 0.1f, 0.1f)), gs::Verdict::kAccepted);
+  EXPECT_EQ(run.submit(action(0, 0, 0.9f, 0.9f)), gs::Verdict::kIgnored);  // duplicate
+  run.advance();
+  EXPECT_FLOAT_EQ(static_cast<float>(applied(run, 0).x), 0.1f);
+}
+
+TEST(MissionRun, CountsMissedDeadlinesOfLiveUavsOnly) {
+  gs::MissionRun run = navigate_run();
+  run.mark_lost(2);
+  EXPECT_FALSE(run.alive(2));
+  run.submit(action(0, 0, 0.2f, 0.2f));
+  EXPECT_FALSE(run.all_answered());  // uav 1 is alive and silent
+  run.advance();
+  EXPECT_EQ(run.uavs()[0].flags.missed_deadlines, 0u);
+  EXPECT_EQ(run.uavs()[1].flags.missed_deadlines, 1u);
+  EXPECT_EQ(run.uavs()[1].flags.failsafe_steps, 1u);
+  EXPECT_EQ(run.uavs()[2].flags.missed_deadlines, 0u);  // lost: failsafe, not a miss
+  EXPECT_EQ(run.uavs()[2].flags.failsafe_steps, 1u);
+  EXPECT_EQ(run.uavs()[2].lost_at_step, 0);
+  EXPECT_EQ(run.total_missed(), 1u);
+  EXPECT_EQ(applied(run, 1).x, 0.0);
+}
+
+TEST(MissionRun, FailsafeFlaggedActionIsAppliedAndCounted) {
+  gs::MissionRun run = navigate_run();
+  ActionMsg a = action(0, 0, 0.0f, 0.0f);
+  a.failsafe = true;
+  EXPECT_EQ(run.submit(a), gs::Verdict::kAccepted);
+  run.advance();
+  EXPECT_EQ(run.uavs()[0].flags.failsafe_steps, 1u);
+}
+
+TEST(MissionRun, FillStatusCarriesTheAccountingWithoutAllocating) {
+  gs::MissionRun run = navigate_run();
+  run.submit(action(7, 0, 0.0f, 0.0f));
+  run.advance();
+  swarm::link::MissionStatusMsg s;
+  s.uavs.reserve(run.num_agents());
+  swarm::test::start_counting_allocations();
+  run.fill_status(swarm::link::Outcome::kRunning, 123, s);
+  EXPECT_EQ(swarm::test::stop_counting_allocations(), 0u);
+  EXPECT_EQ(s.step, 1);
+  EXPECT_EQ(s.mission_id, kMission);
+  EXPECT_EQ(s.stamp_ns, 123u);
+  EXPECT_EQ(s.rejected_unknown, 1u);
+  ASSERT_EQ(s.uavs.size(), 3u);
+  EXPECT_EQ(s.uavs[1].missed_deadlines, 1u);
+  EXPECT_EQ(s.literature_return, run.metrics().R);
+}
+
+TEST(MissionRun, ReplaceChecksTheCountAndBumpsTheRevision) {
+  gs::MissionRun run = navigate_run();
+  EXPECT_THROW(run.replace_fixed({{0.0, 0.0}}), std::invalid_argument);
+  EXPECT_THROW(run.replace_fixed({{0.0, 0.0}, {NAN, 0.0}, {0.0, 0.0}}), std::invalid_argument);
+  EXPECT_EQ(run.revision(), 0u);
+  run.replace_fixed({{0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}});
+  EXPECT_EQ(run.revision(), 1u);
+  EXPECT_EQ(run.state().fixed[2].x, 0.3);
+}
+
+TEST(Outputs, SummaryJsonHasTheEpisodeAndPerUavFields) {
+  gs::MissionRun run = navigate_run(2);
+  run.submit(action(0, 0, 2.0f, 0.0f));  // rejected
+  run.submit(action(9, 0, 0.0f, 0.0f));  // unknown id
+  run.advance();
+  run.mark_lost(2);
+  run.submit(action(0, 1, 0.1f, 0.0f));
+  run.submit(action(1, 1, 0.1f, 0.0f));
+  run.advance();
+  gs::RunConfig config;
+  config.mode = gs::Mode::kRealtime;
+  config.rate_hz = 50.0;
+  gs::RunResult result;
+  result.outcome = swarm::link::Outcome::kFailed;
+  result.step_us = {100.0, -1.0};
+  const std::string path = ::testing::TempDir() + "unit_summary.json";
+  gs::write_summary_json(path, run, config, result);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("mission"), "navigate");
+  EXPECT_EQ(j.at("mode"), "realtime");
+  EXPECT_EQ(j.at("rate_hz"), 50.0);
+  EXPECT_EQ(j.at("seed"), 9);
+  EXPECT_EQ(j.at("mission_id"), kMission);
+  EXPECT_EQ(j.at("steps"), 2);
+  EXPECT_EQ(j.at("outcome"), "failed");
+  EXPECT_EQ(j.at("success"), false);
+  EXPECT_EQ(j.at("missed_deadlines"), 2);  // uav 1 at step 0, uav 2 at step 0
+  EXPECT_EQ(j.at("rejected_unknown"), 1);
+  EXPECT_EQ(j.at("metrics").at("R"), run.metrics().R);
+  EXPECT_EQ(j.at("metrics").at("returns").size(), 3u);
+  EXPECT_EQ(j.at("step_time_us").at("steps"), 1);  // the -1 step is not counted
+  EXPECT_EQ(j.at("step_time_us").at("median"), 100.0);
+  ASSERT_EQ(j.at("uavs").size(), 3u);
+  EXPECT_EQ(j.at("uavs")[0].at("rejected_actions"), 1);
+  EXPECT_EQ(j.at("uavs")[0].at("failsafe_steps"), 1);
+  EXPECT_EQ(j.at("uavs")[2].at("alive"), false);
+  EXPECT_EQ(j.at("uavs")[2].at("lost_at_step"), 1);
+  EXPECT_EQ(j.at("uavs")[2].at("state"), "never seen");
+}
+
+TEST(Outputs, StepTimesSkipUnansweredSteps) {
+  const gs::StepTimes t = gs::step_times({-1.0, 30.0, 10.0, 20.0, -1.0});
+  EXPECT_EQ(t.counted, 3);
+  EXPECT_EQ(t.median_us, 20.0);
+  EXPECT_EQ(t.max_us, 30.0);
+}
+
+}  // namespace
