@@ -41,6 +41,7 @@ class Loop {
     run_.fill_states(0, states_);
     status_.uavs.reserve(n);
     run_.fill_status(link::Outcome::kWaiting, 0, status_);
+    pending_fixed_.reserve(run_.state().fixed.size());
   }
 
   RunResult go(const Hooks& hooks) {
@@ -62,6 +63,7 @@ class Loop {
     Clock::time_point tick = Clock::now();
     bool aborted = false;
     while (!run_.finished() && !aborted) {
+      apply_replace();
       run_.fill_states(since_ns(t0_), states_);
       const Clock::time_point sent = Clock::now();
       link_.publish_states(states_);
@@ -114,6 +116,26 @@ class Loop {
   }
 
  private:
+  // A replace takes effect at a step boundary: the states of the next step carry the new
+  // revision, and the world step that follows uses its places (the step in flight keeps
+  // the places its observations were built with).
+  void apply_replace() {
+    if (!replace_pending_) return;
+    replace_pending_ = false;
+    try {
+      run_.replace_fixed(pending_fixed_);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "swarm-groundstation: replace refused: %s\n", e.what());
+      return;
+    }
+    mission_.command = link::Command::kReplace;
+    mission_.revision = run_.revision();
+    mission_.fixed = run_.state().fixed;  // same count: no allocation
+    link_.publish_mission(mission_);
+    std::fprintf(stderr, "swarm-groundstation: places replaced from step %d (revision %u)\n",
+                 run_.step(), run_.revision());
+  }
+
   void publish_status(link::Outcome outcome) {
     run_.fill_status(outcome, since_ns(t0_), status_);
     link_.publish_status(status_);
@@ -185,17 +207,8 @@ class Loop {
                      run_.step());
         abort = true;
       } else if (c.command == link::Command::kReplace) {
-        try {
-          run_.replace_fixed(c.fixed);
-          mission_.command = link::Command::kReplace;
-          mission_.revision = run_.revision();
-          mission_.fixed = run_.state().fixed;  // same count: no allocation
-          link_.publish_mission(mission_);
-          std::fprintf(stderr, "swarm-groundstation: places replaced at step %d (revision %u)\n",
-                       run_.step(), run_.revision());
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "swarm-groundstation: replace refused: %s\n", e.what());
-        }
+        pending_fixed_ = c.fixed;  // applied before the next step's states
+        replace_pending_ = true;
       }
     }
     return abort;
@@ -211,6 +224,8 @@ class Loop {
   std::vector<link::StateMsg> states_;
   link::MissionStatusMsg status_;
   link::MissionInfo mission_;  // as last published
+  std::vector<world::Vec2> pending_fixed_;  // places of a replace not applied yet
+  bool replace_pending_ = false;
 };
 
 }  // namespace

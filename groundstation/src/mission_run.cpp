@@ -66,6 +66,7 @@ void MissionRun::fill_states(std::uint64_t stamp_ns, std::vector<link::StateMsg>
     s.stamp_ns = stamp_ns;
     s.uav_id = i;
     s.mission_id = mission_id_;
+    s.revision = revision_;
     s.step = state_.t;
     s.p = state_.p[i];
     s.v = state_.v[i];
@@ -82,7 +83,10 @@ Verdict MissionRun::submit(const link::ActionMsg& a) {
   }
   UavRecord& r = uavs_[a.uav_id];
   const bool finite = std::isfinite(a.ax) && std::isfinite(a.ay);
-  if (!finite || std::fabs(a.ax) > 1.0f || std::fabs(a.ay) > 1.0f) {
+  // An actor's answer computed with another revision's places is not an answer to this
+  // step's observation; the failsafe zero action is the same under any revision.
+  const bool stale_places = !a.failsafe && a.revision != revision_;
+  if (!finite || std::fabs(a.ax) > 1.0f || std::fabs(a.ay) > 1.0f || stale_places) {
     ++r.flags.rejected_actions;
     answered_[a.uav_id] = true;  // flown with the failsafe action unless a valid one follows
     return Verdict::kInvalid;

@@ -32,6 +32,7 @@ void to_msg(const link::StateMsg& in, msg::UavState& out) {
   out.stamp_ns(in.stamp_ns);
   out.uav_id(static_cast<std::uint16_t>(in.uav_id));
   out.mission_id(in.mission_id);
+  out.revision(in.revision);
   out.step(in.step);
   out.px(in.p.x);
   out.py(in.p.y);
@@ -43,6 +44,7 @@ void from_msg(const msg::UavState& in, link::StateMsg& out) {
   out.stamp_ns = in.stamp_ns();
   out.uav_id = in.uav_id();
   out.mission_id = in.mission_id();
+  out.revision = in.revision();
   out.step = in.step();
   out.p = {in.px(), in.py()};
   out.v = {in.vx(), in.vy()};
@@ -52,6 +54,7 @@ void to_msg(const link::ActionMsg& in, msg::ActionCommand& out) {
   out.stamp_ns(in.stamp_ns);
   out.uav_id(static_cast<std::uint16_t>(in.uav_id));
   out.mission_id(in.mission_id);
+  out.revision(in.revision);
   out.step(in.step);
   out.ax(in.ax);
   out.ay(in.ay);
@@ -62,6 +65,7 @@ void from_msg(const msg::ActionCommand& in, link::ActionMsg& out) {
   out.stamp_ns = in.stamp_ns();
   out.uav_id = in.uav_id();
   out.mission_id = in.mission_id();
+  out.revision = in.revision();
   out.step = in.step();
   out.ax = in.ax();
   out.ay = in.ay();

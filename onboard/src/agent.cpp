@@ -73,7 +73,13 @@ std::string Agent::accept(const link::MissionInfo& m) {
     p_.assign(n, {});
     v_.assign(n, {});
     step_.assign(n, -1);
+    revision_.assign(n, 0);
+    for (Places& pl : places_) pl.known = false;
   }
+  Places& slot = places_[m.revision % kRevisions];
+  slot.revision = m.revision;
+  slot.fixed = m.fixed;
+  slot.known = true;
   obs_.assign(dim, 0.0f);
   params_ = params;
   mission_ = m;
@@ -88,6 +94,12 @@ void Agent::on_state(const link::StateMsg& s) {
   p_[s.uav_id] = s.p;
   v_[s.uav_id] = s.v;
   step_[s.uav_id] = s.step;
+  revision_[s.uav_id] = s.revision;
+}
+
+const Agent::Places* Agent::places_of(std::uint32_t revision) const {
+  const Places& pl = places_[revision % kRevisions];
+  return pl.known && pl.revision == revision ? &pl : nullptr;
 }
 
 int Agent::own_step() const {
@@ -100,7 +112,11 @@ bool Agent::complete(int step) const {
   for (int k : step_) {
     if (k != step) return false;
   }
-  return true;
+  const std::uint32_t rev = revision_[uav_id_];
+  for (std::uint32_t r : revision_) {
+    if (r != rev) return false;
+  }
+  return has_revision(rev);
 }
 
 link::ActionMsg Agent::act(int step) {
@@ -110,12 +126,16 @@ link::ActionMsg Agent::act(int step) {
   a.step = step;
   a.failsafe = true;  // until the actor has produced a finite answer
   bool usable = complete(step);
+  a.revision = revision_[uav_id_];  // the step's revision, also on a failsafe answer
+  const Places* places = usable ? places_of(a.revision) : nullptr;
   for (std::size_t i = 0; usable && i < p_.size(); ++i) {
     usable = world::finite(p_[i]) && world::finite(v_[i]);
   }
-  for (const world::Vec2& f : mission_.fixed) usable = usable && world::finite(f);
   if (usable) {
-    world::observe(params_, uav_id_, world::AgentsView{p_.data(), v_.data(), mission_.fixed.data()},
+    for (const world::Vec2& f : places->fixed) usable = usable && world::finite(f);
+  }
+  if (usable) {
+    world::observe(params_, uav_id_, world::AgentsView{p_.data(), v_.data(), places->fixed.data()},
                    obs_.data());
     float out[world::kActDim];
     const auto t0 = std::chrono::steady_clock::now();

@@ -20,8 +20,8 @@ import time
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
-           "corrupt_model": 4, "bad_actions": 5}
-DOMAIN = (os.getpid() % 35) * 6 + OFFSETS[NAME]  # 0..209, distinct per test for one PID
+           "corrupt_model": 4, "bad_actions": 5, "replace": 6}
+DOMAIN = (os.getpid() % 29) * 7 + OFFSETS[NAME]  # 0..202, distinct per test for one PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
 CHILDREN = []
@@ -217,6 +217,44 @@ def test_bad_actions():
         fail("valid UAVs had actions rejected")
 
 
+def test_replace():
+    """swarm-ctl replace mid-mission: the UAVs continue, and every answer uses the places
+    of the revision its step was flown with (the ground station rejects any other)."""
+    models = make_models("navigate")
+    # Realtime, 50 Hz, 150 steps (3 s): the replace (swarm-ctl needs about a second for
+    # discovery) lands mid-mission.
+    mf = mission_copy("navigate", "  mode: realtime\n  rate_hz: 50\n  steps: 150\n")
+    gs = groundstation(mf, ["--seed", "9", "--timeout", "20"])
+    for i in range(3):
+        onboard(i, models)
+    if not wait_for_line("gs.log", "step 30/150", 30):
+        fail("mission did not start")
+    places = TMP / "places.yaml"
+    places.write_text("places: [[0.5, 0.5], [-0.5, 0.5], [0.0, -0.6]]\n")
+    ctl = subprocess.run([str(BIN / "swarm-ctl")] + dds_args() + ["--timeout", "5", "replace",
+                         str(places)], capture_output=True, text=True, timeout=20)
+    if ctl.returncode != 0:
+        fail(f"swarm-ctl replace failed: {ctl.stderr}")
+    finish(gs, 30)
+    s = summary()
+    check_completed(s, 150)
+    log = (TMP / "gs.log").read_text()
+    if "places replaced from step" not in log:
+        fail("the ground station did not apply the replace:\n" + log)
+    step = int(log.split("places replaced from step ")[1].split()[0])
+    if not 30 <= step < 150:
+        fail(f"replace applied at step {step}, not mid-mission")
+    if any(u["rejected_actions"] for u in s["uavs"]) or not all(u["alive"] for u in s["uavs"]):
+        fail(f"an answer used the wrong revision, or a UAV was lost: {s['uavs']}")
+    if not all(wait_for_line(f"onboard{i}.log", "accepted", 1) for i in range(3)):
+        fail("a UAV restarted its mission")
+    rows = [r for r in csv.DictReader(open(TMP / "out" / "trajectory.csv"))
+            if int(r["step"]) > step]
+    if not any(float(r["ax"]) != 0.0 for r in rows):
+        fail("the UAVs stopped flying after the replace")
+    print(f"replaced from step {step}; failsafe steps {[u['failsafe_steps'] for u in s['uavs']]}")
+
+
 def main():
     passed = False
     try:
@@ -225,7 +263,8 @@ def main():
          "late_onboard": test_late_onboard,
          "killed_onboard": test_killed_onboard,
          "corrupt_model": test_corrupt_model,
-         "bad_actions": test_bad_actions}[NAME]()
+         "bad_actions": test_bad_actions,
+         "replace": test_replace}[NAME]()
         print(f"PASS {NAME} (domain {DOMAIN})")
         passed = True
     finally:

@@ -55,10 +55,11 @@ MissionInfo mission_of(const world::State& s, std::uint32_t revision = 0) {
   return m;
 }
 
-StateMsg state_msg(const world::State& s, int i, int step) {
+StateMsg state_msg(const world::State& s, int i, int step, std::uint32_t revision = 0) {
   StateMsg m;
   m.uav_id = i;
   m.mission_id = kMission;
+  m.revision = revision;
   m.step = step;
   m.p = s.p[i];
   m.v = s.v[i];
@@ -165,6 +166,74 @@ TEST(OnboardAgent, RefusesMissionsItsModelDoesNotFit) {
   checksum.uavs[0].model_checksum = "0000000000000000";
   EXPECT_NE(agent.accept(checksum).find("checksum"), std::string::npos);
   EXPECT_FALSE(agent.has_mission());
+}
+
+// The observation agent `me` must build from `s` with `fixed` as the places.
+std::vector<float> expected_obs(world::State s, const std::vector<world::Vec2>& fixed, int me) {
+  s.fixed = fixed;
+  std::vector<float> all;
+  world::observe_all(navigate3(), s, all);
+  const int dim = world::obs_dim(navigate3(), me);
+  return {all.begin() + me * dim, all.begin() + (me + 1) * dim};
+}
+
+TEST(OnboardAgent, ReplaceUsesThePlacesOfTheRevisionTheStepWasComputedWith) {
+  const world::State s = some_state(8);
+  swarm::onboard::Agent agent(0, model_file(0));
+  ASSERT_EQ(agent.accept(mission_of(s, 0)), "");
+  for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 5, 0));
+  // The replace reaches the UAV before it answered step 5, which was flown with rev 0.
+  MissionInfo replaced = mission_of(s, 1);
+  replaced.command = swarm::link::Command::kReplace;
+  replaced.fixed = {{0.5, 0.5}, {-0.5, 0.5}, {0.0, -0.7}};
+  ASSERT_NE(replaced.fixed, s.fixed);
+  ASSERT_EQ(agent.accept(replaced), "");
+  swarm::link::ActionMsg a = agent.act(5);
+  EXPECT_FALSE(a.failsafe);
+  EXPECT_EQ(a.revision, 0u);
+  EXPECT_EQ(agent.last_observation(), expected_obs(s, s.fixed, 0));
+  // Step 6 is flown with revision 1: its places.
+  for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 6, 1));
+  a = agent.act(6);
+  EXPECT_FALSE(a.failsafe);
+  EXPECT_EQ(a.revision, 1u);
+  EXPECT_EQ(agent.last_observation(), expected_obs(s, replaced.fixed, 0));
+}
+
+TEST(OnboardAgent, StatesOfARevisionNotReceivedYetWaitThenFailsafe) {
+  const world::State s = some_state(9);
+  swarm::onboard::Agent agent(2, model_file(2));
+  ASSERT_EQ(agent.accept(mission_of(s, 0)), "");
+  for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 3, 1));  // rev 1 not here yet
+  EXPECT_FALSE(agent.complete(3));
+  EXPECT_FALSE(agent.has_revision(1));
+  MissionInfo replaced = mission_of(s, 1);
+  replaced.command = swarm::link::Command::kReplace;
+  replaced.fixed = {{0.1, 0.2}, {0.3, 0.4}, {0.5, 0.6}};
+  // Without the revision (the onboard's state timeout expired): failsafe, counted.
+  swarm::onboard::Agent late(2, model_file(2));
+  ASSERT_EQ(late.accept(mission_of(s, 0)), "");
+  for (int i = 0; i < 3; ++i) late.on_state(state_msg(s, i, 3, 1));
+  EXPECT_TRUE(late.act(3).failsafe);
+  EXPECT_EQ(late.failsafe_count(), 1u);
+  // With it (it arrived while waiting): the actor, on the new places.
+  ASSERT_EQ(agent.accept(replaced), "");
+  EXPECT_TRUE(agent.complete(3));
+  EXPECT_FALSE(agent.act(3).failsafe);
+  EXPECT_EQ(agent.last_observation(), expected_obs(s, replaced.fixed, 2));
+}
+
+TEST(OnboardAgent, MixedRevisionsInOneStepAreIncomplete) {
+  const world::State s = some_state(10);
+  swarm::onboard::Agent agent(0, model_file(0));
+  MissionInfo m = mission_of(s, 0);
+  ASSERT_EQ(agent.accept(m), "");
+  m.revision = 1;
+  ASSERT_EQ(agent.accept(m), "");
+  agent.on_state(state_msg(s, 0, 2, 1));
+  agent.on_state(state_msg(s, 1, 2, 1));
+  agent.on_state(state_msg(s, 2, 2, 0));
+  EXPECT_FALSE(agent.complete(2));
 }
 
 }  // namespace

@@ -19,13 +19,16 @@ using Clock = std::chrono::steady_clock;
 // state with a fixed action, and sends a status with full-length strings every step.
 class FakeLink : public gs::GsLink {
  public:
-  explicit FakeLink(int n) : n_(n) {}
+  explicit FakeLink(int n) : n_(n) { state_revisions_.reserve(1024); }
   void publish_mission(const link::MissionInfo& m) override {
     mission_id_ = m.mission_id;
     ++missions_;
+    if (m.command == link::Command::kReplace) replaced_before_step_ = step_ + 1;
   }
   void publish_states(const std::vector<link::StateMsg>& states) override {
     step_ = states.front().step;
+    revision_ = states.front().revision;
+    for (const link::StateMsg& s : states) state_revisions_.push_back(s.revision);
     pending_ = true;
     ++state_batches_;
     if (step_ == 1) swarm::test::start_counting_allocations();  // step 0 may warm up
@@ -53,6 +56,7 @@ class FakeLink : public gs::GsLink {
         a.uav_id = i;
         a.mission_id = mission_id_;
         a.step = step_;
+        a.revision = revision_;
         a.ax = 0.5f;
         a.ay = -0.5f;
       }
@@ -64,11 +68,14 @@ class FakeLink : public gs::GsLink {
   int n_;
   std::uint32_t mission_id_ = 0;
   int step_ = -1;
+  std::uint32_t revision_ = 0;
   bool pending_ = false;
   int missions_ = 0;
   int state_batches_ = 0;
   int last_status_step_ = -1;
   std::size_t allocations_ = 12345;
+  std::vector<std::uint32_t> state_revisions_;  // of every state sent, in order
+  int replaced_before_step_ = -1;
 };
 
 TEST(Controller, LockstepFliesEveryStepWithoutAllocating) {
@@ -89,6 +96,40 @@ TEST(Controller, LockstepFliesEveryStepWithoutAllocating) {
   for (const gs::UavRecord& u : run.uavs()) EXPECT_EQ(u.flags.failsafe_steps, 0u);
   EXPECT_EQ(run.trajectory().back().u.x, 0.5);
   EXPECT_EQ(fake.allocations_, 0u) << "the execution phase allocated";
+}
+
+TEST(Controller, ReplaceTakesEffectAtTheNextStepBoundary) {
+  constexpr int kSteps = 6;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 13, kSteps);
+  // An operator replace arrives while step 2's actions are awaited.
+  class Replacing : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      if (step_ == 2 && pending_ && !sent_) {
+        link::MissionInfo c;
+        c.command = link::Command::kReplace;
+        c.fixed = {{0.4, 0.4}, {-0.4, 0.4}, {0.0, -0.4}};
+        inbox.commands.push_back(c);
+        sent_ = true;
+      }
+      FakeLink::poll(until, inbox);
+    }
+    bool sent_ = false;
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  gs::run_mission(run, fake, config, stop);
+  EXPECT_EQ(run.revision(), 1u);
+  EXPECT_EQ(fake.replaced_before_step_, 3);
+  ASSERT_EQ(fake.state_revisions_.size(), static_cast<std::size_t>(3 * kSteps));
+  for (int k = 0; k < kSteps; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(fake.state_revisions_[3 * k + i], k <= 2 ? 0u : 1u) << "step " << k;
+    }
+  }
+  EXPECT_EQ(run.state().fixed[0].x, 0.4);
+  for (const gs::UavRecord& u : run.uavs()) EXPECT_EQ(u.flags.rejected_actions, 0u);
 }
 
 TEST(Controller, RealtimeCountsMissesOfASilentUav) {

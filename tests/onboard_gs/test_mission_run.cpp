@@ -140,6 +140,29 @@ TEST(MissionRun, ReplaceChecksTheCountAndBumpsTheRevision) {
   EXPECT_EQ(run.state().fixed[2].x, 0.3);
 }
 
+TEST(MissionRun, StatesCarryTheRevisionAndStaleRevisionActionsAreRejected) {
+  gs::MissionRun run = navigate_run();
+  std::vector<swarm::link::StateMsg> states;
+  run.fill_states(0, states);
+  EXPECT_EQ(states[0].revision, 0u);
+  run.replace_fixed({{0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}});
+  run.fill_states(0, states);
+  ASSERT_EQ(states.size(), 3u);
+  for (const auto& s : states) EXPECT_EQ(s.revision, 1u);
+  ActionMsg old = action(0, 0, 0.3f, 0.3f);  // computed with revision 0's places
+  EXPECT_EQ(run.submit(old), gs::Verdict::kInvalid);
+  ActionMsg failsafe = action(1, 0, 0.0f, 0.0f);
+  failsafe.failsafe = true;  // zero under any revision
+  EXPECT_EQ(run.submit(failsafe), gs::Verdict::kAccepted);
+  ActionMsg fresh = action(2, 0, 0.3f, 0.3f);
+  fresh.revision = 1;
+  EXPECT_EQ(run.submit(fresh), gs::Verdict::kAccepted);
+  run.advance();
+  EXPECT_EQ(run.uavs()[0].flags.rejected_actions, 1u);
+  EXPECT_EQ(applied(run, 0).x, 0.0);
+  EXPECT_FLOAT_EQ(static_cast<float>(applied(run, 2).x), 0.3f);
+}
+
 TEST(Outputs, SummaryJsonHasTheEpisodeAndPerUavFields) {
   gs::MissionRun run = navigate_run(2);
   run.submit(action(0, 0, 2.0f, 0.0f));  // rejected

@@ -16,7 +16,8 @@ namespace swarm::groundstation {
 enum class Verdict {
   kAccepted,
   kUnknownUav,   // uav_id not in the mission: counted, never applied
-  kInvalid,      // NaN/inf or outside [-1, 1]: counted, never applied; failsafe this step
+  kInvalid,      // NaN/inf, outside [-1, 1], or computed with another mission revision's
+                 // places: counted, never applied; failsafe this step
   kIgnored,      // another mission or another step: late or duplicate, harmless
 };
 
@@ -75,7 +76,9 @@ class MissionRun {
   void mark_lost(int uav);
   bool alive(int uav) const { return uavs_[uav].flags.alive; }
 
-  // Replaces the landmarks/obstacles (count must match; throws std::invalid_argument).
+  // Replaces the landmarks/obstacles from the current step on (count must match; throws
+  // std::invalid_argument). Call it between steps (before fill_states), so every state
+  // of a step carries the revision its world step is flown with.
   void replace_fixed(const std::vector<world::Vec2>& fixed);
   std::uint32_t revision() const { return revision_; }
 

@@ -45,6 +45,7 @@ struct StateMsg {
   std::uint64_t stamp_ns = 0;
   int uav_id = 0;
   std::uint32_t mission_id = 0;
+  std::uint32_t revision = 0;  // mission revision of this step (see UavState.idl)
   int step = 0;
   world::Vec2 p;  // m
   world::Vec2 v;  // m/s
@@ -54,6 +55,7 @@ struct ActionMsg {
   std::uint64_t stamp_ns = 0;
   int uav_id = 0;
   std::uint32_t mission_id = 0;
+  std::uint32_t revision = 0;  // mission revision whose places the observation used
   int step = 0;
   float ax = 0.0f;  // normalised, [-1, 1]
   float ay = 0.0f;

@@ -4,6 +4,7 @@
 // it messages and publishes what it returns.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -39,11 +40,16 @@ class Agent {
   void on_state(const link::StateMsg& s);
   // The newest step of this UAV's own state, -1 when none yet.
   int own_step() const;
-  // True when every agent's state for `step` has arrived.
+  // True when every agent's state for `step` has arrived, all of the same mission
+  // revision, and this agent has that revision's places (a replace may reach it after
+  // the first states flown with it: then it waits, see OnboardNode).
   bool complete(int step) const;
+  // Whether the places of mission revision `revision` are known.
+  bool has_revision(std::uint32_t revision) const { return places_of(revision) != nullptr; }
 
   // The action for `step`: the actor's when every state of that step is there and finite,
-  // else the failsafe action. Never allocates; never throws.
+  // else the failsafe action. The observation uses the places of the revision the
+  // step's states carry, never newer or older ones. Never allocates; never throws.
   link::ActionMsg act(int step);
 
   std::uint32_t failsafe_count() const { return failsafe_count_; }
@@ -64,6 +70,17 @@ class Agent {
   std::vector<world::Vec2> v_;  // m/s
   std::vector<int> step_;       // step of each agent's last received state (-1 = none)
   std::vector<float> obs_;
+  // Places of the last few mission revisions: a replace can arrive while the states of
+  // the step before it (flown with the old places) are still being answered.
+  struct Places {
+    std::uint32_t revision = 0;
+    bool known = false;
+    std::vector<world::Vec2> fixed;  // m
+  };
+  static constexpr std::size_t kRevisions = 4;
+  const Places* places_of(std::uint32_t revision) const;
+  std::array<Places, kRevisions> places_;
+  std::vector<std::uint32_t> revision_;  // revision of each agent's last received state
   std::uint32_t failsafe_count_ = 0;
   double last_inference_us_ = 0.0;
 };
