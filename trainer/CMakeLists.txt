@@ -22,12 +22,9 @@ target_link_libraries(swarm_trainer
 # Portable optimisation only (no -march=native): the models must train identically on
 # any x86-64 machine of the CI kind.
 target_compile_options(swarm_trainer PRIVATE -O3)
-# Opt-in, for long local runs only: e.g. -DSWARM_TRAINER_ARCH=x86-64-v3 (AVX2+FMA) makes
-# learning rounds ~2-3x faster, but the binary then needs that CPU. Empty = portable.
-set(SWARM_TRAINER_ARCH "" CACHE STRING "optional -march for the trainer library (empty: portable)")
-if(SWARM_TRAINER_ARCH)
-  target_compile_options(swarm_trainer PRIVATE -march=${SWARM_TRAINER_ARCH})
-endif()
+# For long local runs, a whole separate build may use -DCMAKE_CXX_FLAGS=-march=x86-64-v3
+# (~2x faster rounds). It must be the whole build: Eigen's alignment depends on the flags,
+# and objects cross library boundaries (policy::Layer), so mixing flags corrupts the heap.
 
 add_executable(swarm-trainer src/main.cpp)
 target_link_libraries(swarm-trainer PRIVATE swarm::trainer swarm::warnings CLI11::CLI11)
