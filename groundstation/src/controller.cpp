@@ -65,6 +65,7 @@ class Loop {
     while (!run_.finished() && !aborted) {
       apply_replace();
       run_.fill_states(since_ns(t0_), states_);
+      link_.expect_actions(run_.alive_count());
       const Clock::time_point sent = Clock::now();
       link_.publish_states(states_);
       Clock::time_point deadline;

@@ -13,11 +13,12 @@ namespace swarm::groundstation {
 namespace fdds = eprosima::fastdds::dds;
 using TopicId = dds::Participant::TopicId;
 
-GsNode::GsNode(const dds::Options& options) : listener_(*this), participant_(options) {
+GsNode::GsNode(const dds::Options& options)
+    : listener_(*this), action_listener_(*this), participant_(options) {
   mission_writer_ = participant_.writer(TopicId::kMission, dds::kMissionWriterProfile);
   state_writer_ = participant_.writer(TopicId::kState, dds::kStateWriterProfile);
   status_writer_ = participant_.writer(TopicId::kMissionStatus, dds::kMissionStatusWriterProfile);
-  action_reader_ = participant_.reader(TopicId::kAction, dds::kActionReaderProfile, &listener_,
+  action_reader_ = participant_.reader(TopicId::kAction, dds::kActionReaderProfile, &action_listener_,
                                        fdds::StatusMask::data_available());
   agent_reader_ = participant_.reader(
       TopicId::kAgentStatus, dds::kStatusReaderProfile, &listener_,
@@ -63,6 +64,11 @@ void GsNode::wake() {
     woken_ = true;
   }
   cv_.notify_one();
+}
+
+void GsNode::expect_actions(int count) {
+  actions_arrived_ = 0;
+  actions_expected_ = count;
 }
 
 void GsNode::publish_mission(const link::MissionInfo& m) {

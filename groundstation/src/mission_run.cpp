@@ -105,6 +105,12 @@ bool MissionRun::all_answered() const {
   return true;
 }
 
+int MissionRun::alive_count() const {
+  int n = 0;
+  for (const UavRecord& u : uavs_) n += u.flags.alive ? 1 : 0;
+  return n;
+}
+
 void MissionRun::on_status(const link::AgentStatusMsg& s) {
   if (s.uav_id < 0 || s.uav_id >= n_) return;
   uavs_[s.uav_id].last_status = s;

@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -30,10 +31,10 @@ std::uint64_t now_ns() {
 }  // namespace
 
 OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
-    : uav_id_(uav_id), listener_(*this), participant_(options) {
+    : uav_id_(uav_id), listener_(*this), state_listener_(*this), participant_(options) {
   action_writer_ = participant_.writer(TopicId::kAction, dds::kActionWriterProfile);
   status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
-  state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &listener_,
+  state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &state_listener_,
                                       fdds::StatusMask::data_available());
   status_msg_.model_checksum.reserve(32);  // bounds from AgentStatus.idl
   status_msg_.role.reserve(16);
@@ -55,6 +56,51 @@ void OnboardNode::wake() {
     woken_ = true;
   }
   cv_.notify_one();
+}
+
+void OnboardNode::on_state_data() {
+  // Never block a DDS thread on the main loop: it may hold agent_mutex_ while it takes from
+  // a reader whose lock this thread holds. When busy, the loop handles the data instead.
+  std::unique_lock<std::mutex> lock(agent_mutex_, std::try_to_lock);
+  if (!lock.owns_lock() || !agent_ready_) {
+    lock = {};
+    wake();
+    return;
+  }
+  handle_states();
+  const int before = pending_step_;
+  answer_if_due();
+  // A step left waiting with a timeout shorter than the loop's idle wait: let the loop
+  // time it (once per step).
+  if (agent_->has_mission() && pending_step_ != before && pending_step_ > answered_step_ &&
+      std::chrono::duration<double>(agent_->mission().state_timeout) < kIdleWait) {
+    lock.unlock();
+    wake();
+  }
+}
+
+void OnboardNode::answer_if_due() {
+  if (!agent_->has_mission()) return;
+  const bool flying = state_ == link::Lifecycle::kActive;
+  const int k = agent_->own_step();
+  if (k <= answered_step_ || k >= agent_->mission().step_limit) return;
+  if (k != pending_step_) {
+    pending_step_ = k;
+    pending_since_ = Clock::now();
+  }
+  const auto waited = std::chrono::duration<double>(Clock::now() - pending_since_).count();
+  // Answer when every UAV's state of step k is in, or with the failsafe action once the
+  // others' states are stale (older than k after state_timeout).
+  if (!agent_->complete(k) && waited < agent_->mission().state_timeout && flying) return;
+  link::ActionMsg a = agent_->act(k);
+  if (!flying && !a.failsafe) {
+    a.ax = 0.0f;  // aborted: zero acceleration, whatever the actor says
+    a.ay = 0.0f;
+    a.failsafe = true;
+  }
+  dds::to_msg(a, action_sample_);
+  action_writer_->write(&action_sample_);
+  answered_step_ = k;
 }
 
 void OnboardNode::stop() {
@@ -114,6 +160,7 @@ bool OnboardNode::handle_missions() {
     }
     if (!same) {
       answered_step_ = -1;
+      pending_step_ = -1;
       std::fprintf(stderr, "swarm-onboard[%d]: mission %u accepted (%s, %d steps); active\n",
                    uav_id_, m.mission_id, world::to_string(m.kind), m.step_limit);
     }
@@ -135,6 +182,7 @@ void OnboardNode::handle_states() {
 
 int OnboardNode::run(const std::string& model_path) {
   publish_status(link::Lifecycle::kConfiguring, (std::string("loading ") + model_path).c_str());
+  std::unique_lock<std::mutex> agent_lock(agent_mutex_);
   try {
     agent_ = std::make_unique<Agent>(uav_id_, model_path);
   } catch (const std::exception& e) {
@@ -149,12 +197,12 @@ int OnboardNode::run(const std::string& model_path) {
                uav_id_, model_path.c_str(), agent_->meta().mission.c_str(),
                agent_->meta().role.c_str(), agent_->meta().obs_dim, agent_->checksum().c_str());
   publish_status(link::Lifecycle::kReady, "");
+  agent_ready_ = true;
+  agent_lock.unlock();
 
-  // Own state of the step being gathered and when it arrived, for the staleness timeout.
-  int pending_step = -1;
-  Clock::time_point pending_since{};
   Clock::time_point last_status = Clock::now();
   Clock::time_point last_assert = Clock::now();
+  Clock::time_point wait_until = Clock::now() + kIdleWait;
   while (!stop_) {
     if (Clock::now() - last_assert >= kAssertPeriod) {
       status_writer_->assert_liveliness();
@@ -162,44 +210,36 @@ int OnboardNode::run(const std::string& model_path) {
     }
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      cv_.wait_for(lock, kIdleWait, [this] { return woken_ || stop_.load(); });
+      cv_.wait_until(lock, wait_until, [this] { return woken_ || stop_.load(); });
       woken_ = false;
     }
     if (stop_) break;
+    agent_lock.lock();
     if (!handle_missions()) {
       std::fprintf(stderr, "swarm-onboard[%d]: error: %s\n", uav_id_, error_.c_str());
+      agent_ready_ = false;
+      agent_lock.unlock();
       status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
       return 2;
     }
+    // States the listener could not take (it never waits for this lock), and the timeout.
     handle_states();
-    if (!agent_->has_mission()) continue;
-    const bool flying = state_ == link::Lifecycle::kActive;
-    const int k = agent_->own_step();
-    if (k > answered_step_ && k < agent_->mission().step_limit) {
-      if (k != pending_step) {
-        pending_step = k;
-        pending_since = Clock::now();
-      }
-      const auto waited = std::chrono::duration<double>(Clock::now() - pending_since).count();
-      // Answer when every UAV's state of step k is in, or with the failsafe action once
-      // the others' states are stale (older than k after state_timeout).
-      if (agent_->complete(k) || waited >= agent_->mission().state_timeout || !flying) {
-        link::ActionMsg a = agent_->act(k);
-        if (!flying && !a.failsafe) {
-          a.ax = 0.0f;  // aborted: zero acceleration, whatever the actor says
-          a.ay = 0.0f;
-          a.failsafe = true;
-        }
-        dds::to_msg(a, action_sample_);
-        action_writer_->write(&action_sample_);
-        answered_step_ = k;
-      }
+    answer_if_due();
+    wait_until = Clock::now() + kIdleWait;
+    if (agent_->has_mission() && pending_step_ > answered_step_) {
+      const auto due = pending_since_ + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>(
+                                                agent_->mission().state_timeout));
+      wait_until = std::min(wait_until, due);
     }
     if (Clock::now() - last_status >= kStatusPeriod) {
       publish_status(state_, "");
       last_status = Clock::now();
     }
+    agent_lock.unlock();
   }
+  agent_lock.lock();
+  agent_ready_ = false;
   std::fprintf(stderr, "swarm-onboard[%d]: stopped (last step %d, failsafe %u)\n", uav_id_,
                answered_step_, agent_->failsafe_count());
   return 0;

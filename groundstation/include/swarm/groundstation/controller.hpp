@@ -51,6 +51,10 @@ class GsLink {
   // everything received to `inbox`.
   virtual void poll(std::chrono::steady_clock::time_point until, Inbox& inbox) = 0;
   virtual void wake() = 0;
+  // The next step's states are about to go out and `count` actions are awaited: a link may
+  // hold back poll()'s wake-up until that many arrived (one wake-up per step, not one per
+  // action). Other news (statuses, commands, lost UAVs) still wakes it at once.
+  virtual void expect_actions(int count) { (void)count; }
 };
 
 struct RunResult {

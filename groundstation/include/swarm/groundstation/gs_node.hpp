@@ -5,6 +5,7 @@
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <utility>
@@ -27,8 +28,23 @@ class GsNode : public GsLink {
   int matched_uavs() const override;
   void poll(std::chrono::steady_clock::time_point until, Inbox& inbox) override;
   void wake() override;
+  void expect_actions(int count) override;
 
  private:
+  // Actions wake poll() only when the step's last expected one is in.
+  class ActionListener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit ActionListener(GsNode& node) : node_(node) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+      if (node_.actions_arrived_.fetch_add(1) + 1 >= node_.actions_expected_.load()) {
+        node_.wake();
+      }
+    }
+
+   private:
+    GsNode& node_;
+  };
+
   class Listener : public eprosima::fastdds::dds::DataReaderListener {
    public:
     explicit Listener(GsNode& node) : node_(node) {}
@@ -55,7 +71,10 @@ class GsNode : public GsLink {
   std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, int>> writer_uav_;
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> lost_;
 
+  std::atomic<int> actions_expected_{0};
+  std::atomic<int> actions_arrived_{0};
   Listener listener_;
+  ActionListener action_listener_;
   dds::Participant participant_;
   eprosima::fastdds::dds::DataWriter* mission_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;

@@ -75,6 +75,7 @@ class MissionRun {
   void on_status(const link::AgentStatusMsg& s);
   void mark_lost(int uav);
   bool alive(int uav) const { return uavs_[uav].flags.alive; }
+  int alive_count() const;
 
   // Replaces the landmarks/obstacles from the current step on (count must match; throws
   // std::invalid_argument). Call it between steps (before fill_states), so every state

@@ -28,6 +28,7 @@ class OnboardNode {
   void stop();
 
  private:
+  // Missions (and anything else) wake the main loop.
   class Listener : public eprosima::fastdds::dds::DataReaderListener {
    public:
     explicit Listener(OnboardNode& node) : node_(node) {}
@@ -36,8 +37,24 @@ class OnboardNode {
    private:
     OnboardNode& node_;
   };
+  // States are taken and answered on the DDS thread that delivers them: no thread hop
+  // between the last state of a step and its action.
+  class StateListener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit StateListener(OnboardNode& node) : node_(node) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+      node_.on_state_data();
+    }
+
+   private:
+    OnboardNode& node_;
+  };
 
   void wake();
+  void on_state_data();
+  // With agent_mutex_ held: answers the newest own step when its states are complete,
+  // stale (state_timeout passed) or the mission is aborted. Never allocates.
+  void answer_if_due();
   void publish_status(link::Lifecycle state, const char* detail);
   // Returns false when the process must exit with an error.
   bool handle_missions();
@@ -50,15 +67,23 @@ class OnboardNode {
   bool woken_ = false;
 
   Listener listener_;
+  StateListener state_listener_;
   dds::Participant participant_;
   eprosima::fastdds::dds::DataWriter* action_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* state_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* mission_reader_ = nullptr;
 
+  // Guards the agent and the answering state below: both the main loop and the state
+  // listener's DDS thread use them.
+  std::mutex agent_mutex_;
   std::unique_ptr<Agent> agent_;
+  bool agent_ready_ = false;  // agent_ loaded and the loop running
   link::Lifecycle state_ = link::Lifecycle::kConfiguring;
   int answered_step_ = -1;
+  // Own state of the step being gathered and when it arrived, for the staleness timeout.
+  int pending_step_ = -1;
+  std::chrono::steady_clock::time_point pending_since_{};
   std::string error_;
   // Preallocated samples: the active loop does not allocate for them.
   msg::UavState state_sample_;
