@@ -19,6 +19,29 @@ find_package(fastrtps REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+# Instruction set for the whole build (it must be the whole build: Eigen's alignment
+# depends on it and Eigen objects cross library boundaries). x86-64-v3 (AVX2 + FMA) makes
+# the trainer's matrix products about 2x faster than baseline x86-64, and is a fixed target,
+# so training gives the same numbers on every x86-64-v3 CPU (unlike -march=native).
+# The default is chosen only when this CPU can run it; -DSWARM_ARCH= turns it off.
+if(NOT DEFINED SWARM_ARCH)
+  set(SWARM_ARCH "")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)
+    file(READ /proc/cpuinfo cpuinfo)
+    if(cpuinfo MATCHES " avx2" AND cpuinfo MATCHES " fma" AND cpuinfo MATCHES " bmi2")
+      set(SWARM_ARCH "x86-64-v3")
+    endif()
+  endif()
+endif()
+set(SWARM_ARCH "${SWARM_ARCH}" CACHE STRING "-march value for the whole build (empty: compiler default)")
+if(SWARM_ARCH)
+  add_compile_options(-march=${SWARM_ARCH})
+endif()
+message(STATUS "swarm: -march=${SWARM_ARCH}")
+# No contraction of a*b+c into FMA: the world must compute exactly what the reference
+# computes (golden episodes replay bit-exactly). Eigen's kernels use FMA explicitly.
+add_compile_options(-ffp-contract=off)
+
 # Warnings on every target of ours, applied through this interface target.
 add_library(swarm_warnings INTERFACE)
 add_library(swarm::warnings ALIAS swarm_warnings)

@@ -19,12 +19,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(swarm_trainer
   PUBLIC swarm::world swarm::policy Eigen3::Eigen yaml-cpp
   PRIVATE swarm::warnings nlohmann_json::nlohmann_json Threads::Threads)
-# Portable optimisation only (no -march=native): the models must train identically on
-# any x86-64 machine of the CI kind.
+# The instruction set is chosen for the whole build in the root CMakeLists (SWARM_ARCH).
 target_compile_options(swarm_trainer PRIVATE -O3)
-# For long local runs, a whole separate build may use -DCMAKE_CXX_FLAGS=-march=x86-64-v3
-# (~2x faster rounds). It must be the whole build: Eigen's alignment depends on the flags,
-# and objects cross library boundaries (policy::Layer), so mixing flags corrupts the heap.
 
 add_executable(swarm-trainer src/main.cpp)
 target_link_libraries(swarm-trainer PRIVATE swarm::trainer swarm::warnings CLI11::CLI11)
