@@ -7,6 +7,7 @@
 #include <string>
 
 #include "swarm/trainer/config.hpp"
+#include "swarm/trainer/train.hpp"
 
 namespace st = swarm::trainer;
 
@@ -69,4 +70,17 @@ TEST(TrainerConfig, UnknownKeyIsAnErrorWithFileKeyAndLine) {
   }
   EXPECT_THROW(st::load_train_config(path), swarm::world::ConfigError);
   std::filesystem::remove_all(dir);
+}
+
+TEST(TrainerTeamReward, MixesWithinTeamsOnly) {
+  const auto p = swarm::world::default_params(swarm::world::Mission::kRoundup);
+  const double r[4] = {1.0, 2.0, 4.0, -8.0};  // three pursuers, then the target
+  float out[4];
+  swarm::trainer::mix_team_rewards(p, 0.0, r, out);
+  EXPECT_FLOAT_EQ(out[1], 2.0f);
+  swarm::trainer::mix_team_rewards(p, 1.0, r, out);
+  for (int i = 0; i < 3; ++i) EXPECT_FLOAT_EQ(out[i], 7.0f);
+  EXPECT_FLOAT_EQ(out[3], -8.0f);  // alone in its team
+  swarm::trainer::mix_team_rewards(p, 0.5, r, out);
+  EXPECT_FLOAT_EQ(out[0], 0.5f * 1.0f + 0.5f * 7.0f);
 }

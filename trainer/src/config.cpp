@@ -91,6 +91,7 @@ TrainConfig load_train_config(const std::string& path) {
   c.checkpoint_every = t.get_int("checkpoint_every", c.checkpoint_every, 1, 100000000);
   c.threads = t.get_int("threads", c.threads, 1, 64);
   c.shared_batch = t.get_bool("shared_batch", c.shared_batch);
+  c.team_reward = t.get_double("team_reward", c.team_reward, 0.0, 1.0);
   c.warmup = t.get_int("warmup", c.batch_size * c.params.episode_length, 1, 100000000);
   t.finish();
   top.finish();

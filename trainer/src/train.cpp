@@ -68,6 +68,16 @@ std::string captures_text(const Recent& r) {
 
 }  // namespace
 
+void mix_team_rewards(const world::MissionParams& p, double w, const double* r, float* out) {
+  const int n = world::num_agents(p);
+  double team_total[2] = {0.0, 0.0};  // [UAVs or pursuers, targets]
+  auto team = [&](int i) { return world::role_of(p, i) == world::Role::kTarget ? 1 : 0; };
+  for (int i = 0; i < n; ++i) team_total[team(i)] += r[i];
+  for (int i = 0; i < n; ++i) {
+    out[i] = static_cast<float>(w == 0.0 ? r[i] : (1.0 - w) * r[i] + w * team_total[team(i)]);
+  }
+}
+
 std::string obs_layout(const world::MissionParams& p, int agent) {
   const int n = world::num_agents(p);
   const int f = world::num_fixed(p);
@@ -174,10 +184,8 @@ TrainResult train(const TrainConfig& config, const TrainOptions& options) {
       world::step(p, s, u.data());
       world::observe_all(p, s, next_obs);
       world::rewards(p, s, r.data());
-      for (int i = 0; i < n; ++i) {
-        rew[i] = static_cast<float>(r[i]);
-        ep_reward[i] += r[i];
-      }
+      mix_team_rewards(p, config.team_reward, r.data(), rew.data());
+      for (int i = 0; i < n; ++i) ep_reward[i] += r[i];
       m = world::metrics(p, s);
       R += m.literature_reward;
       collisions += m.uav_collisions;

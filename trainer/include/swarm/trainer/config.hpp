@@ -44,6 +44,10 @@ struct TrainConfig {
   // One minibatch per round for all agents instead of one per agent (openai/maddpg), so
   // the target actors run once per round instead of once per agent: ~15% faster rounds.
   bool shared_batch = false;
+  // Weight w of the team's total in each agent's training reward:
+  // r_i <- (1 - w) r_i + w * (sum of r_j over i's team). Teams: the UAVs (navigate) or the
+  // pursuers, and the targets. The paper trains navigate on the cluster's total (w = 1).
+  double team_reward = 0.0;
 
   // The mission, with the reward scheme and episode length of this config applied.
   world::MissionParams params;

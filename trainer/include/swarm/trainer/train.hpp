@@ -44,4 +44,8 @@ void save_models(const TrainConfig& config, const Learner& learner, const std::v
                  const std::string& dir, const std::string& git_commit);
 std::string model_path(const std::string& dir, int agent);
 
+// Training rewards from the world's per-agent rewards r: out_i = (1 - w) r_i + w * (sum of
+// r_j over agent i's team), where the teams are the UAVs or pursuers, and the targets.
+void mix_team_rewards(const world::MissionParams& p, double w, const double* r, float* out);
+
 }  // namespace swarm::trainer
