@@ -223,20 +223,20 @@ int main(int argc, char** argv) {
       return ss;
     };
     const std::string xl = "episode";
-    const std::string sm = " (moving mean over " + std::to_string(window) + " episodes; band: min-max over seeds)";
+    const std::string sm;  // the smoothing is said in results.md, titles stay short
     swarm::plot::write_line_plot_svg((fig / "navigate_reward.svg").string(),
-                                     "Navigate: training reward per episode, summed over UAVs" + sm,
+                                     "Navigate: training reward, summed over UAVs" + sm,
                                      xl, "reward (each algorithm's own scheme)",
                                      curves("navigate", "team_reward", ""));
     const auto nav_R = curves("navigate", "R", "");
     swarm::plot::write_line_plot_svg((fig / "navigate_R.svg").string(),
-                                     "Navigate: literature-scale return R per episode" + sm, xl, "R",
+                                     "Navigate: literature-scale return R" + sm, xl, "R",
                                      nav_R);
     swarm::plot::write_line_plot_svg((fig / "roundup_pursuers.svg").string(),
-                                     "Roundup: pursuer reward per episode (mean over pursuers)" + sm,
+                                     "Roundup: pursuer reward (mean over pursuers)" + sm,
                                      xl, "reward", curves("roundup", "pursuer_reward", ""));
     swarm::plot::write_line_plot_svg((fig / "roundup_target.svg").string(),
-                                     "Roundup: target reward per episode" + sm, xl, "reward",
+                                     "Roundup: target reward" + sm, xl, "reward",
                                      curves("roundup", "target_reward", ""));
     {
       std::vector<swarm::plot::Series> ss = curves("roundup", "pursuer_reward", ": pursuers");
@@ -244,17 +244,14 @@ int main(int argc, char** argv) {
       swarm::plot::write_line_plot_svg((fig / "roundup_target_vs_pursuers.svg").string(),
                                        "Roundup: target versus pursuers" + sm, xl, "reward", ss);
     }
-    {
-      std::vector<swarm::plot::Series> ss;
-      for (const auto& m : {std::string("navigate"), std::string("roundup")}) {
-        for (auto& s : curves(m, "uav_collisions", " (" + m + ")")) ss.push_back(s);
-      }
-      swarm::plot::write_line_plot_svg((fig / "collisions.svg").string(),
-                                       "UAV-UAV collisions per episode during training" + sm, xl,
-                                       "overlapping pairs summed over 25 steps", ss);
+    for (const std::string m : {"navigate", "roundup"}) {
+      swarm::plot::write_line_plot_svg((fig / ("collisions_" + m + ".svg")).string(),
+                                       m + ": UAV-UAV collisions per episode (training)", xl,
+                                       "overlapping pairs summed over 25 steps",
+                                       curves(m, "uav_collisions", ""));
     }
     swarm::plot::write_line_plot_svg((fig / "roundup_captures.svg").string(),
-                                     "Roundup: captures per episode during training" + sm, xl,
+                                     "Roundup: captures per episode (training)" + sm, xl,
                                      "captures", curves("roundup", "captures", ""));
 
     std::ostringstream md;
@@ -271,7 +268,9 @@ int main(int argc, char** argv) {
     const int eval_eps = runs.front().eval.value("episodes", 0);
     md << ". Every policy is evaluated on the same " << eval_eps
        << " episodes (deterministic actors, no noise). Tables give the mean over seeds "
-          "± the standard deviation across seeds; baselines give the mean ± 95% CI over episodes.\n\n";
+          "± the standard deviation across seeds; baselines give the mean ± 95% CI over episodes. "
+          "Curves are moving means over " << window << " training episodes (with exploration noise); "
+          "the band spans the lowest to the highest seed.\n\n";
 
     std::map<std::string, std::map<std::string, std::pair<double, double>>> fig_of;
     for (const std::string mission : {"navigate", "roundup"}) {
@@ -324,7 +323,8 @@ int main(int argc, char** argv) {
            << "![captures](results/roundup_captures.svg)\n\n";
       }
     }
-    md << "## Collisions (the paper's Fig. 11)\n\n![collisions](results/collisions.svg)\n\n";
+    md << "## Collisions (the paper's Fig. 11)\n\n![navigate collisions](results/collisions_navigate.svg)\n\n"
+       << "![roundup collisions](results/collisions_roundup.svg)\n\n";
 
     // The paper's claims and the issue's targets, checked against the figures above.
     md << "## Which claims hold here\n\n";
