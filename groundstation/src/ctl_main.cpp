@@ -6,6 +6,7 @@
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -54,8 +55,15 @@ int send_command(swarm::dds::Participant& p, swarm::link::MissionInfo command, d
   swarm::msg::Mission m;
   swarm::dds::to_msg(command, m);
   w->write(&m);
-  if (w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)) !=
-      ReturnCode_t::RETCODE_OK) {
+  // The writer may match the ground station's reader before that reader has discovered the
+  // writer (discovery is per side; slower on a loaded host), so the acknowledgment can take
+  // a while: wait for what is left of the timeout, at least one second.
+  const double left = std::max(
+      1.0, std::chrono::duration<double>(until - Clock::now()).count());
+  const auto left_ns = static_cast<std::int64_t>(left * 1e9);
+  if (w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+          static_cast<std::int32_t>(left_ns / 1000000000),
+          static_cast<std::uint32_t>(left_ns % 1000000000))) != ReturnCode_t::RETCODE_OK) {
     std::fprintf(stderr, "swarm-ctl: the ground station did not acknowledge the command\n");
     return 1;
   }

@@ -221,28 +221,28 @@ def test_replace():
     """swarm-ctl replace mid-mission: the UAVs continue, and every answer uses the places
     of the revision its step was flown with (the ground station rejects any other)."""
     models = make_models("navigate")
-    # Realtime, 50 Hz, 150 steps (3 s): the replace (swarm-ctl needs about a second for
-    # discovery) lands mid-mission.
-    mf = mission_copy("navigate", "  mode: realtime\n  rate_hz: 50\n  steps: 150\n")
+    # Realtime, 50 Hz, 500 steps (10 s): the replace lands mid-mission even on a loaded
+    # machine (swarm-ctl needs about a second for discovery, more under load).
+    mf = mission_copy("navigate", "  mode: realtime\n  rate_hz: 50\n  steps: 500\n")
     gs = groundstation(mf, ["--seed", "9", "--timeout", "20"])
     for i in range(3):
         onboard(i, models)
-    if not wait_for_line("gs.log", "step 30/150", 30):
+    if not wait_for_line("gs.log", "step 100/500", 30):
         fail("mission did not start")
     places = TMP / "places.yaml"
     places.write_text("places: [[0.5, 0.5], [-0.5, 0.5], [0.0, -0.6]]\n")
-    ctl = subprocess.run([str(BIN / "swarm-ctl")] + dds_args() + ["--timeout", "5", "replace",
+    ctl = subprocess.run([str(BIN / "swarm-ctl")] + dds_args() + ["--timeout", "15", "replace",
                          str(places)], capture_output=True, text=True, timeout=20)
     if ctl.returncode != 0:
         fail(f"swarm-ctl replace failed: {ctl.stderr}")
-    finish(gs, 30)
+    finish(gs, 40)
     s = summary()
-    check_completed(s, 150)
+    check_completed(s, 500)
     log = (TMP / "gs.log").read_text()
     if "places replaced from step" not in log:
         fail("the ground station did not apply the replace:\n" + log)
     step = int(log.split("places replaced from step ")[1].split()[0])
-    if not 30 <= step < 150:
+    if not 100 <= step < 500:
         fail(f"replace applied at step {step}, not mid-mission")
     if any(u["rejected_actions"] for u in s["uavs"]) or not all(u["alive"] for u in s["uavs"]):
         fail(f"an answer used the wrong revision, or a UAV was lost: {s['uavs']}")
