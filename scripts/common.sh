@@ -38,8 +38,9 @@ swarm_install_deps() {
 
 swarm_build() {
   swarm_log "configuring in $SWARM_BUILD"
-  cmake -S "$SWARM_ROOT" -B "$SWARM_BUILD" -DCMAKE_BUILD_TYPE=Release >"$SWARM_BUILD.configure.log" 2>&1 ||
-    { cat "$SWARM_BUILD.configure.log" >&2; swarm_log "error: cmake configure failed"; return 1; }
+  mkdir -p "$SWARM_BUILD"
+  cmake -S "$SWARM_ROOT" -B "$SWARM_BUILD" -DCMAKE_BUILD_TYPE=Release >"$SWARM_BUILD/configure.log" 2>&1 ||
+    { cat "$SWARM_BUILD/configure.log" >&2; swarm_log "error: cmake configure failed"; return 1; }
   swarm_log "building with $(nproc) cores"
   cmake --build "$SWARM_BUILD" -j"$(nproc)"
 }

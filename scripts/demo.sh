@@ -21,8 +21,9 @@ while [ $# -gt 0 ]; do
 done
 
 swarm_install_deps
-swarm_build >"$SWARM_BUILD.build.log" 2>&1 || { tail -40 "$SWARM_BUILD.build.log" >&2; swarm_log "error: build failed (log: $SWARM_BUILD.build.log)"; exit 1; }
-swarm_log "built (log: $SWARM_BUILD.build.log)"
+mkdir -p "$SWARM_BUILD"
+swarm_build >"$SWARM_BUILD/build.log" 2>&1 || { tail -40 "$SWARM_BUILD/build.log" >&2; swarm_log "error: build failed (log: $SWARM_BUILD/build.log)"; exit 1; }
+swarm_log "built (log: $SWARM_BUILD/build.log)"
 
 models="$SWARM_ROOT/models/$mission"
 [ -d "$models" ] || { swarm_log "error: no shipped models in $models"; exit 1; }

@@ -66,5 +66,6 @@ for mission in navigate roundup; do
   done
 done
 
-"$bin/swarm-report" --runs "$runs" --out "$SWARM_ROOT/docs" --episodes "$episodes"
+"$bin/swarm-report" --runs "$runs" --out "$SWARM_ROOT/docs" --episodes "$episodes" \
+  --notes "$SWARM_ROOT/docs/results-notes.md"
 swarm_log "report: docs/results.md"
