@@ -174,9 +174,12 @@ int main(int argc, char** argv) {
   CLI::App app{"swarm-report: docs/results.md and plots from the runs of scripts/reproduce.sh"};
   std::string runs_dir, out_dir;
   int episodes = 0;
+  std::string notes;
   app.add_option("--runs", runs_dir, "folder with <mission>_<algorithm>_s<seed>/ runs")->required();
   app.add_option("--out", out_dir, "folder that receives results.md and results/")->required();
   app.add_option("--episodes", episodes, "training episodes per run (for the text)");
+  app.add_option("--notes", notes, "hand-written Markdown appended to results.md")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -212,8 +215,9 @@ int main(int argc, char** argv) {
     const int window = std::max(1, ep / 60);
     const int stride = std::max(1, ep / 300);
     const std::vector<std::string> algos = {"maddpg", "improved"};
+    // Short names: the legend of a plot has room for about 18 characters.
     const std::map<std::string, std::string> label = {{"maddpg", "MADDPG"},
-                                                      {"improved", "improved MADDPG"}};
+                                                      {"improved", "improved"}};
     auto curves = [&](const std::string& mission, const std::string& col, const std::string& suffix) {
       std::vector<swarm::plot::Series> ss;
       for (const auto& a : algos) {
@@ -288,7 +292,7 @@ int main(int argc, char** argv) {
         if (g.empty()) continue;
         const auto R = across(g, "R");
         fig_of[mission][a + ".R"] = R;
-        md << "| " << label.at(a) << " (" << g.size() << " seeds) | " << fmt(R.first, 1) << " ± "
+        md << "| " << (a == "improved" ? "improved MADDPG" : "MADDPG") << " (" << g.size() << " seeds) | " << fmt(R.first, 1) << " ± "
            << fmt(R.second, 1);
         for (const auto& k : row_keys) {
           const auto v = across(g, k);
@@ -361,6 +365,10 @@ int main(int argc, char** argv) {
           "reward constants and are not comparable with R; compare R with the literature numbers "
           "and the baselines above.\n";
 
+    if (!notes.empty()) {
+      std::ifstream in(notes);
+      md << "\n" << in.rdbuf();
+    }
     const fs::path md_path = out / "results.md";
     std::ofstream(md_path) << md.str();
     std::cout << "wrote " << md_path.string() << " and " << fig.string() << "/*.svg\n";
