@@ -58,6 +58,9 @@ TrainConfig load_train_config(const std::string& path) {
   std::filesystem::path mp(mission_rel);
   if (mp.is_relative()) mp = std::filesystem::path(path).parent_path() / mp;
   c.mission_path = mp.lexically_normal().string();
+  if (!std::filesystem::is_regular_file(c.mission_path)) {
+    top.fail("mission", "no mission file at " + c.mission_path + " (the path is relative to this file)");
+  }
   world::MissionFile mission = world::load_mission_file(c.mission_path);
   c.mission_text = read_text_file(c.mission_path);
   c.params = mission.params;
