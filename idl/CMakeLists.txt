@@ -3,29 +3,35 @@
 # and compiled into one library, swarm::idl.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(SWARM_IDL_MESSAGES UavState ActionCommand Mission AgentStatus MissionStatus)
+set(SWARM_IDL_MESSAGES UavState StepStates ActionCommand Mission AgentStatus MissionStatus)
 set(SWARM_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen/swarm/msg)
 # fastddsgen's -d needs an existing directory.
 file(MAKE_DIRECTORY ${SWARM_IDL_OUT})
 
+set(SWARM_IDL_FILES "")
+set(SWARM_IDL_OUTPUTS "")
 set(SWARM_IDL_SOURCES "")
 foreach(msg IN LISTS SWARM_IDL_MESSAGES)
-  set(idl ${CMAKE_CURRENT_SOURCE_DIR}/swarm/msg/${msg}.idl)
-  set(outputs
+  list(APPEND SWARM_IDL_FILES ${CMAKE_CURRENT_SOURCE_DIR}/swarm/msg/${msg}.idl)
+  list(APPEND SWARM_IDL_OUTPUTS
     ${SWARM_IDL_OUT}/${msg}.cxx ${SWARM_IDL_OUT}/${msg}.h
     ${SWARM_IDL_OUT}/${msg}PubSubTypes.cxx ${SWARM_IDL_OUT}/${msg}PubSubTypes.h
     ${SWARM_IDL_OUT}/${msg}TypeObject.cxx ${SWARM_IDL_OUT}/${msg}TypeObject.h)
-  # -typeobject: type objects are needed for content filters and type discovery.
-  add_custom_command(
-    OUTPUT ${outputs}
-    COMMAND ${FASTDDSGEN} -replace -typeobject -d ${SWARM_IDL_OUT} ${idl}
-    DEPENDS ${idl}
-    COMMENT "fastddsgen ${msg}.idl"
-    VERBATIM)
   list(APPEND SWARM_IDL_SOURCES
     ${SWARM_IDL_OUT}/${msg}.cxx ${SWARM_IDL_OUT}/${msg}PubSubTypes.cxx
     ${SWARM_IDL_OUT}/${msg}TypeObject.cxx)
 endforeach()
+# One command for all files: StepStates.idl includes UavState.idl, and fastddsgen writes
+# the code of an included file too, so separate commands would write the same files at
+# once in a parallel build. -I lets the include be found.
+# -typeobject: type objects are needed for content filters and type discovery.
+add_custom_command(
+  OUTPUT ${SWARM_IDL_OUTPUTS}
+  COMMAND ${FASTDDSGEN} -replace -typeobject -I ${CMAKE_CURRENT_SOURCE_DIR}/swarm/msg
+          -d ${SWARM_IDL_OUT} ${SWARM_IDL_FILES}
+  DEPENDS ${SWARM_IDL_FILES}
+  COMMENT "fastddsgen ${SWARM_IDL_MESSAGES}"
+  VERBATIM)
 
 add_library(swarm_idl STATIC ${SWARM_IDL_SOURCES})
 add_library(swarm::idl ALIAS swarm_idl)

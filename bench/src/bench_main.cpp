@@ -1,6 +1,7 @@
 // swarm-bench: the runtime's speed in one run, one `key=value` per line.
-//  raw_rtt_*    Fast DDS round trip of a UavState out and an ActionCommand back between
-//               this process and an echo child (same payloads and QoS as a mission step)
+//  raw_rtt_*    Fast DDS round trip of a StepStates out and an ActionCommand back between
+//               this process and an echo child (same payloads and QoS as a step of a
+//               3-UAV mission)
 //  step3_*, step10_*  closed-loop lockstep step time (states out -> all actions in) of
 //               swarm-groundstation with 3 / 10 swarm-onboard processes
 //  inference_us actor forward pass per call (navigate actor, 64x64 hidden)
@@ -68,12 +69,12 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
 }
 
-// The echo child: answers each UavState with an ActionCommand of the same step.
+// The echo child: answers each StepStates with an ActionCommand of the same step.
 int echo(swarm::dds::Options options, int count) {
   swarm::dds::Participant p(options);
   auto* w = p.writer(TopicId::kAction, swarm::dds::kActionWriterProfile);
   auto* r = p.reader(TopicId::kState, swarm::dds::kStateReaderProfile);
-  swarm::msg::UavState s;
+  swarm::msg::StepStates s;
   swarm::msg::ActionCommand a;
   fdds::SampleInfo info;
   const auto until = Clock::now() + std::chrono::seconds(60);
@@ -82,7 +83,7 @@ int echo(swarm::dds::Options options, int count) {
     if (!r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100000000))) continue;
     while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      a.uav_id(s.uav_id());
+      a.uav_id(s.uavs().empty() ? 0 : s.uavs().front().uav_id());
       a.step(s.step());
       w->write(&a);
       ++answered;
@@ -115,11 +116,14 @@ std::vector<double> raw_rtt(const swarm::dds::Options& options, int count) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));  // discovery poll, bounded
     } while (pm.current_count == 0 && Clock::now() < until);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the reverse path match
-    swarm::msg::UavState s;
+    swarm::msg::StepStates s;
+    s.uavs().resize(3);  // the states of a 3-UAV step
+    for (std::size_t k = 0; k < s.uavs().size(); ++k) {
+      s.uavs()[k].uav_id(static_cast<std::uint16_t>(k));
+    }
     swarm::msg::ActionCommand a;
     fdds::SampleInfo info;
     for (int i = 0; i < count + 50; ++i) {
-      s.uav_id(0);
       s.step(i);
       const auto t0 = Clock::now();
       w->write(&s);

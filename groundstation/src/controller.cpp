@@ -37,7 +37,7 @@ class Loop {
       : run_(run), link_(link), config_(config), stop_(stop) {
     const int n = run_.num_agents();
     inbox_.reserve(n);
-    states_.reserve(n);
+    states_.uavs.reserve(n);
     run_.fill_states(0, states_);
     status_.uavs.reserve(n);
     run_.fill_status(link::Outcome::kWaiting, 0, status_);
@@ -222,7 +222,7 @@ class Loop {
   Clock::time_point t0_;
   double state_timeout_ = 1.0;
   Inbox inbox_;
-  std::vector<link::StateMsg> states_;
+  link::StepStatesMsg states_;
   link::MissionStatusMsg status_;
   link::MissionInfo mission_;  // as last published
   std::vector<world::Vec2> pending_fixed_;  // places of a replace not applied yet

@@ -26,6 +26,7 @@ GsNode::GsNode(const dds::Options& options)
                                          << fdds::StatusMask::subscription_matched());
   command_reader_ = participant_.reader(TopicId::kCommand, dds::kCommandReaderProfile, &listener_,
                                         fdds::StatusMask::data_available());
+  state_sample_.uavs().reserve(128);  // StepStates.idl bound: publishing never allocates
 }
 
 GsNode::~GsNode() {
@@ -76,11 +77,9 @@ void GsNode::publish_mission(const link::MissionInfo& m) {
   mission_writer_->write(&mission_sample_);
 }
 
-void GsNode::publish_states(const std::vector<link::StateMsg>& states) {
-  for (const link::StateMsg& s : states) {
-    dds::to_msg(s, state_sample_);
-    state_writer_->write(&state_sample_);
-  }
+void GsNode::publish_states(const link::StepStatesMsg& states) {
+  dds::to_msg(states, state_sample_);
+  state_writer_->write(&state_sample_);
 }
 
 void GsNode::publish_status(const link::MissionStatusMsg& s) {

@@ -59,18 +59,13 @@ link::MissionInfo MissionRun::mission_info(link::Command command, double state_t
   return m;
 }
 
-void MissionRun::fill_states(std::uint64_t stamp_ns, std::vector<link::StateMsg>& out) const {
-  out.resize(n_);
-  for (int i = 0; i < n_; ++i) {
-    link::StateMsg& s = out[i];
-    s.stamp_ns = stamp_ns;
-    s.uav_id = i;
-    s.mission_id = mission_id_;
-    s.revision = revision_;
-    s.step = state_.t;
-    s.p = state_.p[i];
-    s.v = state_.v[i];
-  }
+void MissionRun::fill_states(std::uint64_t stamp_ns, link::StepStatesMsg& out) const {
+  out.stamp_ns = stamp_ns;
+  out.mission_id = mission_id_;
+  out.revision = revision_;
+  out.step = state_.t;
+  out.uavs.resize(n_);
+  for (int i = 0; i < n_; ++i) out.uavs[i] = {i, state_.p[i], state_.v[i]};
 }
 
 Verdict MissionRun::submit(const link::ActionMsg& a) {

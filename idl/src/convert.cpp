@@ -9,7 +9,7 @@ namespace swarm::dds {
 namespace {
 
 constexpr std::size_t kMaxPlaces = 64;  // Mission.idl sequence<Point2, 64>
-constexpr std::size_t kMaxUavs = 128;   // Mission.idl / MissionStatus.idl sequence<.., 128>
+constexpr std::size_t kMaxUavs = 128;   // sequence<.., 128> of Mission, MissionStatus, StepStates
 
 template <typename E>
 E checked_enum(std::uint32_t v, std::uint32_t count, const char* what) {
@@ -28,26 +28,34 @@ msg::UavRole role_to_msg(world::Role r) {
 
 }  // namespace
 
-void to_msg(const link::StateMsg& in, msg::UavState& out) {
+void to_msg(const link::StepStatesMsg& in, msg::StepStates& out) {
+  if (in.uavs.size() > kMaxUavs) throw DdsError("step states of more than 128 UAVs");
   out.stamp_ns(in.stamp_ns);
-  out.uav_id(static_cast<std::uint16_t>(in.uav_id));
   out.mission_id(in.mission_id);
   out.revision(in.revision);
   out.step(in.step);
-  out.px(in.p.x);
-  out.py(in.p.y);
-  out.vx(in.v.x);
-  out.vy(in.v.y);
+  out.uavs().resize(in.uavs.size());  // no allocation once the sample has held a step
+  for (std::size_t i = 0; i < in.uavs.size(); ++i) {
+    const link::StateMsg& s = in.uavs[i];
+    msg::UavState& m = out.uavs()[i];
+    m.uav_id(static_cast<std::uint16_t>(s.uav_id));
+    m.px(s.p.x);
+    m.py(s.p.y);
+    m.vx(s.v.x);
+    m.vy(s.v.y);
+  }
 }
 
-void from_msg(const msg::UavState& in, link::StateMsg& out) {
+void from_msg(const msg::StepStates& in, link::StepStatesMsg& out) {
   out.stamp_ns = in.stamp_ns();
-  out.uav_id = in.uav_id();
   out.mission_id = in.mission_id();
   out.revision = in.revision();
   out.step = in.step();
-  out.p = {in.px(), in.py()};
-  out.v = {in.vx(), in.vy()};
+  out.uavs.resize(in.uavs().size());
+  for (std::size_t i = 0; i < in.uavs().size(); ++i) {
+    const msg::UavState& m = in.uavs()[i];
+    out.uavs[i] = {m.uav_id(), {m.px(), m.py()}, {m.vx(), m.vy()}};
+  }
 }
 
 void to_msg(const link::ActionMsg& in, msg::ActionCommand& out) {

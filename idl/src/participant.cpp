@@ -18,7 +18,8 @@
 #include "swarm/msg/MissionStatusPubSubTypes.h"
 #include "swarm/msg/MissionStatusTypeObject.h"
 #include "swarm/msg/MissionTypeObject.h"
-#include "swarm/msg/UavStatePubSubTypes.h"
+#include "swarm/msg/StepStatesPubSubTypes.h"
+#include "swarm/msg/StepStatesTypeObject.h"
 #include "swarm/msg/UavStateTypeObject.h"
 
 namespace swarm::dds {
@@ -57,7 +58,7 @@ namespace {
 
 const char* topic_suffix(Participant::TopicId id) {
   switch (id) {
-    case Participant::TopicId::kState: return "uav_state";
+    case Participant::TopicId::kState: return "step_states";
     case Participant::TopicId::kAction: return "action";
     case Participant::TopicId::kMission: return "mission";
     case Participant::TopicId::kAgentStatus: return "agent_status";
@@ -69,7 +70,8 @@ const char* topic_suffix(Participant::TopicId id) {
 
 fdds::TypeSupport type_of(Participant::TopicId id) {
   switch (id) {
-    case Participant::TopicId::kState: return fdds::TypeSupport(new msg::UavStatePubSubType());
+    case Participant::TopicId::kState:
+      return fdds::TypeSupport(new msg::StepStatesPubSubType());
     case Participant::TopicId::kAction:
       return fdds::TypeSupport(new msg::ActionCommandPubSubType());
     case Participant::TopicId::kMission:
@@ -100,7 +102,8 @@ Participant::Participant(const Options& options) {
   // participant exists: Fast DDS 2.9's TypeObjectFactory is not safe against discovery
   // threads using it at the same time (seen as a crash in check_and_notify_type_discovery).
   static const bool registered = [] {
-    registerUavStateTypes();
+    registerUavStateTypes();  // nested in StepStates
+    registerStepStatesTypes();
     registerActionCommandTypes();
     registerMissionTypes();
     registerAgentStatusTypes();

@@ -1,5 +1,6 @@
 #include "swarm/onboard/agent.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -68,12 +69,14 @@ std::string Agent::accept(const link::MissionInfo& m) {
   }
   const int n = world::num_agents(params);
   // A replace keeps the received states; a new mission starts from none.
-  if (!has_mission_ || mission_.mission_id != m.mission_id ||
-      static_cast<int>(step_.size()) != n) {
+  if (!has_mission_ || mission_.mission_id != m.mission_id || static_cast<int>(p_.size()) != n) {
     p_.assign(n, {});
     v_.assign(n, {});
-    step_.assign(n, -1);
-    revision_.assign(n, 0);
+    seen_.assign(n, 0);
+    step_ = -1;
+    own_step_ = -1;
+    revision_ = 0;
+    all_present_ = false;
     for (Places& pl : places_) pl.known = false;
   }
   Places& slot = places_[m.revision % kRevisions];
@@ -87,14 +90,25 @@ std::string Agent::accept(const link::MissionInfo& m) {
   return "";
 }
 
-void Agent::on_state(const link::StateMsg& s) {
+void Agent::on_states(const link::StepStatesMsg& s) {
   if (!has_mission_ || s.mission_id != mission_.mission_id) return;
-  if (s.uav_id < 0 || s.uav_id >= static_cast<int>(step_.size())) return;
-  if (s.step < step_[s.uav_id]) return;  // an older sample never replaces a newer one
-  p_[s.uav_id] = s.p;
-  v_[s.uav_id] = s.v;
-  step_[s.uav_id] = s.step;
-  revision_[s.uav_id] = s.revision;
+  if (s.step < step_) return;  // an older sample never replaces a newer one
+  const int n = static_cast<int>(p_.size());
+  std::fill(seen_.begin(), seen_.end(), 0);
+  bool all = static_cast<int>(s.uavs.size()) == n;
+  for (const link::StateMsg& u : s.uavs) {
+    if (u.uav_id < 0 || u.uav_id >= n || seen_[u.uav_id]) {
+      all = false;  // unknown or duplicate entry: the step is not usable
+      continue;
+    }
+    seen_[u.uav_id] = 1;
+    p_[u.uav_id] = u.p;
+    v_[u.uav_id] = u.v;
+  }
+  step_ = s.step;
+  revision_ = s.revision;
+  all_present_ = all;
+  if (uav_id_ < n && seen_[uav_id_]) own_step_ = s.step;
 }
 
 const Agent::Places* Agent::places_of(std::uint32_t revision) const {
@@ -102,21 +116,8 @@ const Agent::Places* Agent::places_of(std::uint32_t revision) const {
   return pl.known && pl.revision == revision ? &pl : nullptr;
 }
 
-int Agent::own_step() const {
-  if (!has_mission_ || uav_id_ >= static_cast<int>(step_.size())) return -1;
-  return step_[uav_id_];
-}
-
 bool Agent::complete(int step) const {
-  if (!has_mission_) return false;
-  for (int k : step_) {
-    if (k != step) return false;
-  }
-  const std::uint32_t rev = revision_[uav_id_];
-  for (std::uint32_t r : revision_) {
-    if (r != rev) return false;
-  }
-  return has_revision(rev);
+  return has_mission_ && step_ == step && all_present_ && has_revision(revision_);
 }
 
 link::ActionMsg Agent::act(int step) {
@@ -126,7 +127,7 @@ link::ActionMsg Agent::act(int step) {
   a.step = step;
   a.failsafe = true;  // until the actor has produced a finite answer
   bool usable = complete(step);
-  a.revision = revision_[uav_id_];  // the step's revision, also on a failsafe answer
+  a.revision = revision_;  // the step's revision, also on a failsafe answer
   const Places* places = usable ? places_of(a.revision) : nullptr;
   for (std::size_t i = 0; usable && i < p_.size(); ++i) {
     usable = world::finite(p_[i]) && world::finite(v_[i]);

@@ -36,6 +36,8 @@ OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
   status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
   state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &state_listener_,
                                       fdds::StatusMask::data_available());
+  state_sample_.uavs().reserve(128);  // bound from StepStates.idl
+  state_msg_.uavs.reserve(128);
   status_msg_.model_checksum.reserve(32);  // bounds from AgentStatus.idl
   status_msg_.role.reserve(16);
   status_msg_.detail.reserve(200);
@@ -89,8 +91,8 @@ void OnboardNode::answer_if_due() {
     pending_since_ = Clock::now();
   }
   const auto waited = std::chrono::duration<double>(Clock::now() - pending_since_).count();
-  // Answer when every UAV's state of step k is in, or with the failsafe action once the
-  // others' states are stale (older than k after state_timeout).
+  // Answer when step k's sample has every UAV's state and its revision's places are here,
+  // else with the failsafe action once state_timeout has passed.
   if (!agent_->complete(k) && waited < agent_->mission().state_timeout && flying) return;
   link::ActionMsg a = agent_->act(k);
   if (!flying && !a.failsafe) {
@@ -176,7 +178,7 @@ void OnboardNode::handle_states() {
   while (state_reader_->take_next_sample(&state_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     dds::from_msg(state_sample_, state_msg_);
-    agent_->on_state(state_msg_);
+    agent_->on_states(state_msg_);
   }
 }
 

@@ -1,9 +1,10 @@
 // loopback_fault_uav: a misbehaving UAV for the loopback tests. It reports itself ready
-// and active like swarm-onboard, then answers every state step with actions the ground
+// and active like swarm-onboard, then answers every step sample with actions the ground
 // station must reject: one from an unknown uav id, one with NaN, one out of range.
 #include <CLI/CLI.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
     int step_limit = 0, answered = -1;
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(run_for);
     swarm::msg::Mission m;
-    swarm::msg::UavState s;
+    swarm::msg::StepStates s;
     fdds::SampleInfo info;
     while (std::chrono::steady_clock::now() < until && (step_limit == 0 || answered + 1 < step_limit)) {
       state_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 20000000));
@@ -60,8 +61,11 @@ int main(int argc, char** argv) {
         status_w->write(&st_msg);
       }
       while (state_r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data || s.uav_id() != uav || s.mission_id() != mission_id) continue;
-        if (s.step() <= answered) continue;
+        if (!info.valid_data || s.mission_id() != mission_id || s.step() <= answered) continue;
+        const bool mine =
+            std::any_of(s.uavs().begin(), s.uavs().end(),
+                        [uav](const swarm::msg::UavState& u) { return u.uav_id() == uav; });
+        if (!mine) continue;
         swarm::link::ActionMsg a;
         a.mission_id = mission_id;
         a.step = s.step();

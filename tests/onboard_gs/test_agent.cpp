@@ -1,6 +1,6 @@
 // swarm::onboard::Agent without DDS: it builds exactly world::observe's vector from the
-// states it received, runs the actor on it, and answers stale or non-finite input with
-// the failsafe action, counting it.
+// step sample (every UAV's state) it received, runs the actor on it, and answers stale or
+// non-finite input with the failsafe action, counting it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "alloc_counter.hpp"
 #include "swarm/onboard/agent.hpp"
 #include "swarm/policy/actor.hpp"
 #include "swarm/world/rng.hpp"
@@ -16,7 +17,7 @@
 namespace {
 
 using swarm::link::MissionInfo;
-using swarm::link::StateMsg;
+using swarm::link::StepStatesMsg;
 namespace world = swarm::world;
 namespace policy = swarm::policy;
 
@@ -55,14 +56,14 @@ MissionInfo mission_of(const world::State& s, std::uint32_t revision = 0) {
   return m;
 }
 
-StateMsg state_msg(const world::State& s, int i, int step, std::uint32_t revision = 0) {
-  StateMsg m;
-  m.uav_id = i;
+// The sample of `step` with the states of `uavs` taken from `s`.
+StepStatesMsg step_msg(const world::State& s, int step, std::uint32_t revision = 0,
+                       const std::vector<int>& uavs = {0, 1, 2}) {
+  StepStatesMsg m;
   m.mission_id = kMission;
   m.revision = revision;
   m.step = step;
-  m.p = s.p[i];
-  m.v = s.v[i];
+  for (int i : uavs) m.uavs.push_back({i, s.p[i], s.v[i]});
   return m;
 }
 
@@ -73,13 +74,22 @@ world::State some_state(std::uint64_t seed) {
   return s;
 }
 
+// The observation agent `me` must build from `s` with `fixed` as the places.
+std::vector<float> expected_obs(world::State s, const std::vector<world::Vec2>& fixed, int me) {
+  s.fixed = fixed;
+  std::vector<float> all;
+  world::observe_all(navigate3(), s, all);
+  const int dim = world::obs_dim(navigate3(), me);
+  return {all.begin() + me * dim, all.begin() + (me + 1) * dim};
+}
+
 TEST(OnboardAgent, ObservationIsWorldObserveOfReceivedStates) {
   const world::State s = some_state(3);
   for (int me = 0; me < 3; ++me) {
     policy::Actor actor;
     swarm::onboard::Agent agent(me, model_file(me, &actor));
     ASSERT_EQ(agent.accept(mission_of(s)), "");
-    for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 0));
+    agent.on_states(step_msg(s, 0));
     ASSERT_TRUE(agent.complete(0));
     const swarm::link::ActionMsg a = agent.act(0);
 
@@ -106,9 +116,8 @@ TEST(OnboardAgent, StaleInputGivesCountedFailsafe) {
   const world::State s = some_state(4);
   swarm::onboard::Agent agent(0, model_file(0));
   ASSERT_EQ(agent.accept(mission_of(s)), "");
-  agent.on_state(state_msg(s, 0, 5));
-  agent.on_state(state_msg(s, 1, 5));
-  agent.on_state(state_msg(s, 2, 4));  // uav 2's state of step 5 never came
+  agent.on_states(step_msg(s, 4));
+  agent.on_states(step_msg(s, 5, 0, {0, 1}));  // uav 2's state of step 5 is missing
   EXPECT_EQ(agent.own_step(), 5);
   EXPECT_FALSE(agent.complete(5));
   const swarm::link::ActionMsg a = agent.act(5);
@@ -122,18 +131,16 @@ TEST(OnboardAgent, NonFiniteInputGivesCountedFailsafe) {
   const world::State s = some_state(5);
   swarm::onboard::Agent agent(1, model_file(1));
   ASSERT_EQ(agent.accept(mission_of(s)), "");
-  StateMsg bad = state_msg(s, 2, 0);
-  bad.v.x = std::numeric_limits<double>::quiet_NaN();
-  agent.on_state(state_msg(s, 0, 0));
-  agent.on_state(state_msg(s, 1, 0));
-  agent.on_state(bad);
+  StepStatesMsg bad = step_msg(s, 0);
+  bad.uavs[2].v.x = std::numeric_limits<double>::quiet_NaN();
+  agent.on_states(bad);
   const swarm::link::ActionMsg a = agent.act(0);
   EXPECT_TRUE(a.failsafe);
   EXPECT_EQ(a.ax, 0.0f);
   EXPECT_EQ(a.ay, 0.0f);
   EXPECT_EQ(agent.failsafe_count(), 1u);
   // The next step with finite input flies the actor again.
-  for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 1));
+  agent.on_states(step_msg(s, 1));
   EXPECT_FALSE(agent.act(1).failsafe);
   EXPECT_EQ(agent.failsafe_count(), 1u);
 }
@@ -142,13 +149,18 @@ TEST(OnboardAgent, IgnoresStatesOfAnotherMissionAndOlderSteps) {
   const world::State s = some_state(6);
   swarm::onboard::Agent agent(0, model_file(0));
   ASSERT_EQ(agent.accept(mission_of(s)), "");
-  StateMsg other = state_msg(s, 0, 3);
+  StepStatesMsg other = step_msg(s, 3);
   other.mission_id = kMission + 1;
-  agent.on_state(other);
+  agent.on_states(other);
   EXPECT_EQ(agent.own_step(), -1);
-  agent.on_state(state_msg(s, 0, 4));
-  agent.on_state(state_msg(s, 0, 2));  // late duplicate: never replaces the newer one
+  agent.on_states(step_msg(s, 4));
+  world::State moved = s;
+  moved.p[1] = {0.9, 0.9};
+  agent.on_states(step_msg(moved, 2));  // late duplicate: never replaces the newer one
   EXPECT_EQ(agent.own_step(), 4);
+  ASSERT_TRUE(agent.complete(4));
+  EXPECT_FALSE(agent.act(4).failsafe);
+  EXPECT_EQ(agent.last_observation(), expected_obs(s, s.fixed, 0));
 }
 
 TEST(OnboardAgent, RefusesMissionsItsModelDoesNotFit) {
@@ -168,20 +180,11 @@ TEST(OnboardAgent, RefusesMissionsItsModelDoesNotFit) {
   EXPECT_FALSE(agent.has_mission());
 }
 
-// The observation agent `me` must build from `s` with `fixed` as the places.
-std::vector<float> expected_obs(world::State s, const std::vector<world::Vec2>& fixed, int me) {
-  s.fixed = fixed;
-  std::vector<float> all;
-  world::observe_all(navigate3(), s, all);
-  const int dim = world::obs_dim(navigate3(), me);
-  return {all.begin() + me * dim, all.begin() + (me + 1) * dim};
-}
-
 TEST(OnboardAgent, ReplaceUsesThePlacesOfTheRevisionTheStepWasComputedWith) {
   const world::State s = some_state(8);
   swarm::onboard::Agent agent(0, model_file(0));
   ASSERT_EQ(agent.accept(mission_of(s, 0)), "");
-  for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 5, 0));
+  agent.on_states(step_msg(s, 5, 0));
   // The replace reaches the UAV before it answered step 5, which was flown with rev 0.
   MissionInfo replaced = mission_of(s, 1);
   replaced.command = swarm::link::Command::kReplace;
@@ -193,7 +196,7 @@ TEST(OnboardAgent, ReplaceUsesThePlacesOfTheRevisionTheStepWasComputedWith) {
   EXPECT_EQ(a.revision, 0u);
   EXPECT_EQ(agent.last_observation(), expected_obs(s, s.fixed, 0));
   // Step 6 is flown with revision 1: its places.
-  for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 6, 1));
+  agent.on_states(step_msg(s, 6, 1));
   a = agent.act(6);
   EXPECT_FALSE(a.failsafe);
   EXPECT_EQ(a.revision, 1u);
@@ -204,7 +207,7 @@ TEST(OnboardAgent, StatesOfARevisionNotReceivedYetWaitThenFailsafe) {
   const world::State s = some_state(9);
   swarm::onboard::Agent agent(2, model_file(2));
   ASSERT_EQ(agent.accept(mission_of(s, 0)), "");
-  for (int i = 0; i < 3; ++i) agent.on_state(state_msg(s, i, 3, 1));  // rev 1 not here yet
+  agent.on_states(step_msg(s, 3, 1));  // rev 1 not here yet
   EXPECT_FALSE(agent.complete(3));
   EXPECT_FALSE(agent.has_revision(1));
   MissionInfo replaced = mission_of(s, 1);
@@ -213,7 +216,7 @@ TEST(OnboardAgent, StatesOfARevisionNotReceivedYetWaitThenFailsafe) {
   // Without the revision (the onboard's state timeout expired): failsafe, counted.
   swarm::onboard::Agent late(2, model_file(2));
   ASSERT_EQ(late.accept(mission_of(s, 0)), "");
-  for (int i = 0; i < 3; ++i) late.on_state(state_msg(s, i, 3, 1));
+  late.on_states(step_msg(s, 3, 1));
   EXPECT_TRUE(late.act(3).failsafe);
   EXPECT_EQ(late.failsafe_count(), 1u);
   // With it (it arrived while waiting): the actor, on the new places.
@@ -223,17 +226,41 @@ TEST(OnboardAgent, StatesOfARevisionNotReceivedYetWaitThenFailsafe) {
   EXPECT_EQ(agent.last_observation(), expected_obs(s, replaced.fixed, 2));
 }
 
-TEST(OnboardAgent, MixedRevisionsInOneStepAreIncomplete) {
+TEST(OnboardAgent, DuplicateUnknownOrMissingEntriesMakeTheStepIncomplete) {
   const world::State s = some_state(10);
   swarm::onboard::Agent agent(0, model_file(0));
-  MissionInfo m = mission_of(s, 0);
-  ASSERT_EQ(agent.accept(m), "");
-  m.revision = 1;
-  ASSERT_EQ(agent.accept(m), "");
-  agent.on_state(state_msg(s, 0, 2, 1));
-  agent.on_state(state_msg(s, 1, 2, 1));
-  agent.on_state(state_msg(s, 2, 2, 0));
+  ASSERT_EQ(agent.accept(mission_of(s)), "");
+  agent.on_states(step_msg(s, 2, 0, {0, 1, 1}));  // uav 1 twice, uav 2 missing
+  EXPECT_EQ(agent.own_step(), 2);
   EXPECT_FALSE(agent.complete(2));
+  StepStatesMsg unknown = step_msg(s, 3);
+  unknown.uavs.push_back({7, {0.0, 0.0}, {0.0, 0.0}});  // not an agent of the mission
+  agent.on_states(unknown);
+  EXPECT_FALSE(agent.complete(3));
+  agent.on_states(step_msg(s, 4, 0, {1, 2}));  // without this UAV's own state
+  EXPECT_EQ(agent.own_step(), 3);
+  EXPECT_FALSE(agent.complete(4));
+  EXPECT_TRUE(agent.act(3).failsafe);
+  agent.on_states(step_msg(s, 5));
+  EXPECT_TRUE(agent.complete(5));
+}
+
+TEST(OnboardAgent, TakingAStepAndActingDoNotAllocate) {
+  const world::State s = some_state(11);
+  swarm::onboard::Agent agent(1, model_file(1));
+  ASSERT_EQ(agent.accept(mission_of(s)), "");
+  std::vector<StepStatesMsg> steps;
+  for (int k = 0; k < 6; ++k) steps.push_back(step_msg(s, k));
+  agent.on_states(steps[0]);  // step 0 may warm up
+  agent.act(0);
+  swarm::test::start_counting_allocations();
+  int flown = 0;
+  for (int k = 1; k < 6; ++k) {
+    agent.on_states(steps[k]);
+    flown += agent.act(k).failsafe ? 0 : 1;
+  }
+  EXPECT_EQ(swarm::test::stop_counting_allocations(), 0u);
+  EXPECT_EQ(flown, 5);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace world = swarm::world;
 using Clock = std::chrono::steady_clock;
 
 // Plays every UAV: reports it active once the mission is out, answers each published
-// state with a fixed action, and sends a status with full-length strings every step.
+// step sample with a fixed action, and sends a status with full-length strings every step.
 class FakeLink : public gs::GsLink {
  public:
   explicit FakeLink(int n) : n_(n) { state_revisions_.reserve(1024); }
@@ -25,10 +25,13 @@ class FakeLink : public gs::GsLink {
     ++missions_;
     if (m.command == link::Command::kReplace) replaced_before_step_ = step_ + 1;
   }
-  void publish_states(const std::vector<link::StateMsg>& states) override {
-    step_ = states.front().step;
-    revision_ = states.front().revision;
-    for (const link::StateMsg& s : states) state_revisions_.push_back(s.revision);
+  void publish_states(const link::StepStatesMsg& states) override {
+    step_ = states.step;
+    revision_ = states.revision;
+    state_revisions_.push_back(states.revision);
+    bool every_uav = static_cast<int>(states.uavs.size()) == n_;
+    for (int i = 0; every_uav && i < n_; ++i) every_uav = states.uavs[i].uav_id == i;
+    if (!every_uav) ++incomplete_samples_;
     pending_ = true;
     ++state_batches_;
     if (step_ == 1) swarm::test::start_counting_allocations();  // step 0 may warm up
@@ -74,7 +77,8 @@ class FakeLink : public gs::GsLink {
   int state_batches_ = 0;
   int last_status_step_ = -1;
   std::size_t allocations_ = 12345;
-  std::vector<std::uint32_t> state_revisions_;  // of every state sent, in order
+  std::vector<std::uint32_t> state_revisions_;  // of every step sample sent, in order
+  int incomplete_samples_ = 0;                  // samples without every UAV's state once
   int replaced_before_step_ = -1;
 };
 
@@ -89,7 +93,8 @@ TEST(Controller, LockstepFliesEveryStepWithoutAllocating) {
   const gs::RunResult r = gs::run_mission(run, fake, config, stop);
   EXPECT_TRUE(r.error.empty()) << r.error;
   EXPECT_EQ(run.step(), kSteps);
-  EXPECT_EQ(fake.state_batches_, kSteps);
+  EXPECT_EQ(fake.state_batches_, kSteps);  // one sample per step
+  EXPECT_EQ(fake.incomplete_samples_, 0);
   EXPECT_EQ(fake.last_status_step_, kSteps);
   EXPECT_EQ(r.step_us.size(), static_cast<std::size_t>(kSteps));
   EXPECT_EQ(run.total_missed(), 0u);
@@ -122,11 +127,9 @@ TEST(Controller, ReplaceTakesEffectAtTheNextStepBoundary) {
   gs::run_mission(run, fake, config, stop);
   EXPECT_EQ(run.revision(), 1u);
   EXPECT_EQ(fake.replaced_before_step_, 3);
-  ASSERT_EQ(fake.state_revisions_.size(), static_cast<std::size_t>(3 * kSteps));
+  ASSERT_EQ(fake.state_revisions_.size(), static_cast<std::size_t>(kSteps));
   for (int k = 0; k < kSteps; ++k) {
-    for (int i = 0; i < 3; ++i) {
-      EXPECT_EQ(fake.state_revisions_[3 * k + i], k <= 2 ? 0u : 1u) << "step " << k;
-    }
+    EXPECT_EQ(fake.state_revisions_[k], k <= 2 ? 0u : 1u) << "step " << k;
   }
   EXPECT_EQ(run.state().fixed[0].x, 0.4);
   for (const gs::UavRecord& u : run.uavs()) EXPECT_EQ(u.flags.rejected_actions, 0u);

@@ -142,13 +142,18 @@ TEST(MissionRun, ReplaceChecksTheCountAndBumpsTheRevision) {
 
 TEST(MissionRun, StatesCarryTheRevisionAndStaleRevisionActionsAreRejected) {
   gs::MissionRun run = navigate_run();
-  std::vector<swarm::link::StateMsg> states;
+  swarm::link::StepStatesMsg states;
   run.fill_states(0, states);
-  EXPECT_EQ(states[0].revision, 0u);
+  EXPECT_EQ(states.revision, 0u);
   run.replace_fixed({{0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}});
   run.fill_states(0, states);
-  ASSERT_EQ(states.size(), 3u);
-  for (const auto& s : states) EXPECT_EQ(s.revision, 1u);
+  EXPECT_EQ(states.revision, 1u);
+  ASSERT_EQ(states.uavs.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(states.uavs[i].uav_id, i);
+    EXPECT_EQ(states.uavs[i].p, run.state().p[i]);
+    EXPECT_EQ(states.uavs[i].v, run.state().v[i]);
+  }
   ActionMsg old = action(0, 0, 0.3f, 0.3f);  // computed with revision 0's places
   EXPECT_EQ(run.submit(old), gs::Verdict::kInvalid);
   ActionMsg failsafe = action(1, 0, 0.0f, 0.0f);

@@ -43,7 +43,8 @@ class GsLink {
  public:
   virtual ~GsLink() = default;
   virtual void publish_mission(const link::MissionInfo& m) = 0;
-  virtual void publish_states(const std::vector<link::StateMsg>& states) = 0;
+  // One sample per step with every UAV's state.
+  virtual void publish_states(const link::StepStatesMsg& states) = 0;
   virtual void publish_status(const link::MissionStatusMsg& s) = 0;
   // How many UAV processes are matched both ways (state readers and action writers).
   virtual int matched_uavs() const = 0;

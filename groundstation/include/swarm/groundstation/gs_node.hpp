@@ -23,7 +23,7 @@ class GsNode : public GsLink {
   ~GsNode() override;
 
   void publish_mission(const link::MissionInfo& m) override;
-  void publish_states(const std::vector<link::StateMsg>& states) override;
+  void publish_states(const link::StepStatesMsg& states) override;
   void publish_status(const link::MissionStatusMsg& s) override;
   int matched_uavs() const override;
   void poll(std::chrono::steady_clock::time_point until, Inbox& inbox) override;
@@ -83,7 +83,7 @@ class GsNode : public GsLink {
   eprosima::fastdds::dds::DataReader* agent_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* command_reader_ = nullptr;
 
-  msg::UavState state_sample_;
+  msg::StepStates state_sample_;
   msg::ActionCommand action_sample_;
   msg::AgentStatus agent_sample_;
   msg::Mission mission_sample_;

@@ -63,7 +63,9 @@ class MissionRun {
   std::uint64_t seed() const { return seed_; }
 
   link::MissionInfo mission_info(link::Command command, double state_timeout) const;
-  void fill_states(std::uint64_t stamp_ns, std::vector<link::StateMsg>& out) const;
+  // Every UAV's state of the current step, in place: no allocation once out.uavs has room
+  // for them.
+  void fill_states(std::uint64_t stamp_ns, link::StepStatesMsg& out) const;
 
   // Validates an action for the current step and records it when valid.
   Verdict submit(const link::ActionMsg& a);

@@ -1,5 +1,5 @@
 // What every swarm program shares on the DDS side: finding and loading the QoS profile
-// file, one participant with its publisher, subscriber and the five topics, and the
+// file, one participant with its publisher, subscriber and the six topics, and the
 // conversions between the generated types and the plain messages of swarm/link.
 #pragma once
 
@@ -18,7 +18,7 @@
 #include "swarm/msg/AgentStatus.h"
 #include "swarm/msg/Mission.h"
 #include "swarm/msg/MissionStatus.h"
-#include "swarm/msg/UavState.h"
+#include "swarm/msg/StepStates.h"
 
 namespace swarm::dds {
 
@@ -91,9 +91,11 @@ class Participant {
 };
 
 // Generated <-> plain conversions. from_msg() for a Mission throws DdsError on values
-// that do not fit (too many places, unknown enum).
-void to_msg(const link::StateMsg& in, msg::UavState& out);
-void from_msg(const msg::UavState& in, link::StateMsg& out);
+// that do not fit (too many places, unknown enum); to_msg() throws on more entries than
+// the IDL bound.
+void to_msg(const link::StepStatesMsg& in, msg::StepStates& out);
+// Never allocates once out.uavs has room for the entries (reserve in the configure phase).
+void from_msg(const msg::StepStates& in, link::StepStatesMsg& out);
 void to_msg(const link::ActionMsg& in, msg::ActionCommand& out);
 void from_msg(const msg::ActionCommand& in, link::ActionMsg& out);
 void to_msg(const link::MissionInfo& in, msg::Mission& out);

@@ -41,14 +41,20 @@ struct MissionInfo {
   double state_timeout = 1.0;  // s, see Mission.idl
 };
 
+// One UAV's state (UavState.idl).
 struct StateMsg {
-  std::uint64_t stamp_ns = 0;
   int uav_id = 0;
-  std::uint32_t mission_id = 0;
-  std::uint32_t revision = 0;  // mission revision of this step (see UavState.idl)
-  int step = 0;
   world::Vec2 p;  // m
   world::Vec2 v;  // m/s
+};
+
+// Every UAV's state of one step, one sample per step (StepStates.idl).
+struct StepStatesMsg {
+  std::uint64_t stamp_ns = 0;
+  std::uint32_t mission_id = 0;
+  std::uint32_t revision = 0;  // mission revision of this step (see StepStates.idl)
+  int step = 0;
+  std::vector<StateMsg> uavs;
 };
 
 struct ActionMsg {

@@ -1,7 +1,8 @@
 // The onboard agent without DDS: the loaded model, the mission it accepted, the UAV
-// states it received, and the action for each step (the actor's, or the failsafe zero
-// action when the input is stale or non-finite). The DDS adapter (onboard_node.hpp) feeds
-// it messages and publishes what it returns.
+// states it received (one sample per step with every UAV's state), and the action for
+// each step (the actor's, or the failsafe zero action when the input is stale or
+// non-finite). The DDS adapter (onboard_node.hpp) feeds it messages and publishes what it
+// returns.
 #pragma once
 
 #include <array>
@@ -36,12 +37,13 @@ class Agent {
   const link::MissionInfo& mission() const { return mission_; }
   void drop_mission() { has_mission_ = false; }
 
-  // Records one received UAV state (ignored when it belongs to another mission).
-  void on_state(const link::StateMsg& s);
-  // The newest step of this UAV's own state, -1 when none yet.
-  int own_step() const;
-  // True when every agent's state for `step` has arrived, all of the same mission
-  // revision, and this agent has that revision's places (a replace may reach it after
+  // Records a step's states (ignored when they belong to another mission or an older
+  // step than the newest taken). Never allocates.
+  void on_states(const link::StepStatesMsg& s);
+  // The newest step whose sample carried this UAV's own state, -1 when none yet.
+  int own_step() const { return has_mission_ ? own_step_ : -1; }
+  // True when the newest sample is of `step` and had every agent's state exactly once,
+  // and this agent has the places of its mission revision (a replace may reach it after
   // the first states flown with it: then it waits, see OnboardNode).
   bool complete(int step) const;
   // Whether the places of mission revision `revision` are known.
@@ -66,9 +68,14 @@ class Agent {
   bool has_mission_ = false;
   link::MissionInfo mission_;
   world::MissionParams params_;
-  std::vector<world::Vec2> p_;  // m, every agent's last received position
+  // The newest sample taken: its step (-1 = none), revision, and every agent's state.
+  int step_ = -1;
+  std::uint32_t revision_ = 0;
+  bool all_present_ = false;    // every agent's entry exactly once
+  int own_step_ = -1;           // newest step whose sample had this UAV's entry
+  std::vector<world::Vec2> p_;  // m
   std::vector<world::Vec2> v_;  // m/s
-  std::vector<int> step_;       // step of each agent's last received state (-1 = none)
+  std::vector<char> seen_;      // scratch for on_states: entry of agent i seen
   std::vector<float> obs_;
   // Places of the last few mission revisions: a replace can arrive while the states of
   // the step before it (flown with the old places) are still being answered.
@@ -80,7 +87,6 @@ class Agent {
   static constexpr std::size_t kRevisions = 4;
   const Places* places_of(std::uint32_t revision) const;
   std::array<Places, kRevisions> places_;
-  std::vector<std::uint32_t> revision_;  // revision of each agent's last received state
   std::uint32_t failsafe_count_ = 0;
   double last_inference_us_ = 0.0;
 };

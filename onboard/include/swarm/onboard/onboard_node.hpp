@@ -1,4 +1,4 @@
-// The onboard process's DDS adapter: reads the mission and the UAV states, publishes this
+// The onboard process's DDS adapter: reads the mission and the step states, publishes this
 // UAV's actions and status. The decisions are made by Agent (no DDS there).
 #pragma once
 
@@ -37,8 +37,8 @@ class OnboardNode {
    private:
     OnboardNode& node_;
   };
-  // States are taken and answered on the DDS thread that delivers them: no thread hop
-  // between the last state of a step and its action.
+  // A step's states are taken and answered on the DDS thread that delivers them: no
+  // thread hop between the step's sample and its action.
   class StateListener : public eprosima::fastdds::dds::DataReaderListener {
    public:
     explicit StateListener(OnboardNode& node) : node_(node) {}
@@ -81,17 +81,18 @@ class OnboardNode {
   bool agent_ready_ = false;  // agent_ loaded and the loop running
   link::Lifecycle state_ = link::Lifecycle::kConfiguring;
   int answered_step_ = -1;
-  // Own state of the step being gathered and when it arrived, for the staleness timeout.
+  // Own state of the step waiting to be answered and when it arrived, for the staleness
+  // timeout.
   int pending_step_ = -1;
   std::chrono::steady_clock::time_point pending_since_{};
   std::string error_;
   // Preallocated samples: the active loop does not allocate for them.
-  msg::UavState state_sample_;
+  msg::StepStates state_sample_;
   msg::Mission mission_sample_;
   msg::ActionCommand action_sample_;
   msg::AgentStatus status_sample_;
   link::AgentStatusMsg status_msg_;
-  link::StateMsg state_msg_;
+  link::StepStatesMsg state_msg_;
   link::MissionInfo mission_msg_;
 };
 
