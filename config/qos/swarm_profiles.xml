@@ -25,7 +25,8 @@
       <transport_descriptor>
         <transport_id>swarm_shm</transport_id>
         <type>SHM</type>
-        <!-- 1 MiB segment: plenty for 128 UAV states per step (about 60 B each). -->
+        <!-- 1 MiB segment: plenty for a step's states (StepStates, at most about 5 KiB
+             with 128 UAVs) and the other, smaller samples. -->
         <segment_size>1048576</segment_size>
       </transport_descriptor>
     </transport_descriptors>
@@ -67,20 +68,22 @@
       </rtps>
     </participant>
 
-    <!-- UAV states (ground station -> UAVs), one instance per UAV.
-         RELIABLE + KEEP_LAST 1: in lockstep mode a lost state would stall the step until the
+    <!-- Step states (ground station -> UAVs): ONE StepStates sample per step carrying every
+         UAV's state, so each UAV gets one delivery and one wake-up per step instead of one
+         per UAV (N, not N^2, deliveries per step).
+         RELIABLE + KEEP_LAST 1: in lockstep mode a lost step would stall it until the
          timeout, so losses are repaired; with keep-last the writer never blocks (a newer
-         sample replaces an unacknowledged one), so the realtime loop is never held up by a
+         step replaces an unacknowledged one), so the realtime loop is never held up by a
          slow reader, and on loopback/shared memory repairs are rare. A best-effort stream
          would also do on this host; reliable keeps lockstep runs bit-exact under load.
-         VOLATILE: an old state is of no use to a UAV that joins later. -->
+         VOLATILE: an old step is of no use to a UAV that joins later. -->
     <data_writer profile_name="state_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <!-- 128 UAVs: the default of 10 keyed instances is too small for a swarm. -->
+        <!-- Not keyed: one instance, holding the newest step (about 5 KiB at most). -->
         <resourceLimitsQos>
-          <max_samples>128</max_samples>
-          <max_instances>128</max_instances>
+          <max_samples>1</max_samples>
+          <max_instances>1</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -97,8 +100,8 @@
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>128</max_samples>
-          <max_instances>128</max_instances>
+          <max_samples>1</max_samples>
+          <max_instances>1</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -108,8 +111,10 @@
       </qos>
     </data_reader>
 
-    <!-- Action commands (UAV -> ground station), one instance per UAV: same reasoning as
-         the states. The ground station validates every sample before use. -->
+    <!-- Action commands (UAV -> ground station), one instance per UAV (keyed by uav_id):
+         reliable, keep-last 1, volatile for the same reasons as the step states; 128
+         instances for 128 UAVs (the default of 10 keyed instances is too small for a swarm).
+         The ground station validates every sample before use. -->
     <data_writer profile_name="action_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
