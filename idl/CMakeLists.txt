@@ -25,12 +25,13 @@ endforeach()
 # the code of an included file too, so separate commands would write the same files at
 # once in a parallel build. -I lets the include be found.
 # -typeobject: type objects are needed for content filters and type discovery.
+list(JOIN SWARM_IDL_MESSAGES " " SWARM_IDL_NAMES)
 add_custom_command(
   OUTPUT ${SWARM_IDL_OUTPUTS}
   COMMAND ${FASTDDSGEN} -replace -typeobject -I ${CMAKE_CURRENT_SOURCE_DIR}/swarm/msg
           -d ${SWARM_IDL_OUT} ${SWARM_IDL_FILES}
   DEPENDS ${SWARM_IDL_FILES}
-  COMMENT "fastddsgen ${SWARM_IDL_MESSAGES}"
+  COMMENT "fastddsgen ${SWARM_IDL_NAMES}"
   VERBATIM)
 
 add_library(swarm_idl STATIC ${SWARM_IDL_SOURCES})
