@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   app.add_option("--uav", uav_id, "UAV id (= agent index in the mission)")
       ->required()
       ->check(CLI::Range(0, 127));
-  app.add_option("--model", model, "model file (.model) for this UAV")->required();
+  app.add_option("--model", model, "model file (agent<i>.actor) for this UAV")->required();
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");

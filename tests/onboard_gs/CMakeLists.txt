@@ -1,12 +1,12 @@
 # Unit tests of the DDS-free cores of the onboard process and the ground station.
-# alloc_counter.cpp replaces the global operator new to count allocations, so it is
-# linked into this one executable only.
+# ../support/alloc_counter.cpp replaces the global operator new to count allocations.
 add_executable(onboard_gs_tests
-  alloc_counter.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp
   test_agent.cpp
   test_mission_run.cpp
   test_controller.cpp)
 target_link_libraries(onboard_gs_tests PRIVATE
   swarm::onboard_core swarm::gs_core swarm::policy swarm::world
   nlohmann_json::nlohmann_json swarm::warnings GTest::gtest_main)
+target_include_directories(onboard_gs_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 gtest_discover_tests(onboard_gs_tests TEST_PREFIX "unit_")

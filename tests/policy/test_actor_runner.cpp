@@ -1,28 +1,10 @@
 // ActorRunner: same numbers as the reference forward pass, and run() never allocates.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
+#include "alloc_counter.hpp"
 #include "swarm/policy/actor.hpp"
-
-// Counts every heap allocation in this test binary, so a test can assert that a code path
-// makes none.
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace swarm::policy {
 namespace {
@@ -83,18 +65,19 @@ TEST(ActorRunner, HandComputedNetwork) {
 
 TEST(ActorRunner, RunDoesNotAllocate) {
   const Actor a = make_actor(meta(16), {128, 128}, 5);
-  const long at_start = g_allocations.load();
+  swarm::test::start_counting_allocations();
   ActorRunner runner(a);
-  EXPECT_GT(g_allocations.load(), at_start);  // the counter works: configuring allocates
+  // The counter works: configuring allocates.
+  EXPECT_GT(swarm::test::stop_counting_allocations(), 0u);
   std::vector<float> obs = a.meta.example_input;
   float act[2];
   runner.run(obs.data(), act);  // warm-up
-  const long before = g_allocations.load();
+  swarm::test::start_counting_allocations();
   for (int i = 0; i < 1000; ++i) {
     obs[i % 16] += 0.01f;
     runner.run(obs.data(), act);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(swarm::test::stop_counting_allocations(), 0u);
 }
 
 TEST(ActorRunner, OutlivesTheActor) {
