@@ -29,7 +29,9 @@ done
 swarm_install_deps
 swarm_build >/dev/null
 bin="$SWARM_BUILD/bin"
-runs="$SWARM_ROOT/out/reproduce"
+# Relative paths from the project's root, so logs and reports name no machine's folders.
+cd "$SWARM_ROOT"
+runs="out/reproduce"
 mkdir -p "$runs"
 
 train_one() {  # mission algorithm seed
@@ -37,7 +39,7 @@ train_one() {  # mission algorithm seed
   if [ -f "$dir/eval.json" ]; then swarm_log "done already: $dir"; return 0; fi
   mkdir -p "$dir"
   swarm_log "training $1 $2 seed $3 ($episodes episodes) -> $dir"
-  "$bin/swarm-trainer" train --config "$SWARM_ROOT/config/train/$1_$2.yaml" --seed "$3" \
+  "$bin/swarm-trainer" train --config "config/train/$1_$2.yaml" --seed "$3" \
     --episodes "$episodes" --out "$dir" >"$dir/train.log" 2>&1
   "$bin/swarm-trainer" eval --models "$dir" --episodes "$eval_episodes" --seed "$eval_seed" \
     --json "$dir/eval.json.tmp" >"$dir/eval.log" 2>&1
@@ -66,6 +68,6 @@ for mission in navigate roundup; do
   done
 done
 
-"$bin/swarm-report" --runs "$runs" --out "$SWARM_ROOT/docs" --episodes "$episodes" \
-  --notes "$SWARM_ROOT/docs/results-notes.md"
+"$bin/swarm-report" --runs "$runs" --out docs --episodes "$episodes" \
+  --notes docs/results-notes.md
 swarm_log "report: docs/results.md"
