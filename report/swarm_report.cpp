@@ -292,7 +292,7 @@ int main(int argc, char** argv) {
         if (g.empty()) continue;
         const auto R = across(g, "R");
         fig_of[mission][a + ".R"] = R;
-        md << "| " << (a == "improved" ? "improved MADDPG" : "MADDPG") << " (" << g.size() << " seeds) | " << fmt(R.first, 1) << " ± "
+        md << "| " << (a == "improved" ? "improved MADDPG" : "MADDPG") << " (" << g.size() << (g.size() == 1 ? " seed) | " : " seeds) | ") << fmt(R.first, 1) << " ± "
            << fmt(R.second, 1);
         for (const auto& k : row_keys) {
           const auto v = across(g, k);
