@@ -53,10 +53,25 @@ Run read_run(const fs::path& dir, const std::smatch& m) {
   for (const auto& h : header) {
     if (h.rfind("reward_", 0) == 0) ++r.agents;
   }
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    if (cells.size() != header.size()) continue;  // a row cut by a crash
-    for (std::size_t i = 0; i < header.size(); ++i) r.cols[header[i]].push_back(std::stod(cells[i]));
+  const std::string csv = (dir / "train.csv").string();
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto cells = split(rows[k]);
+    const std::string where = csv + ":" + std::to_string(k + 2);
+    if (cells.size() != header.size()) {
+      // Only the last row can be cut short (a run stopped mid-write); anything else is damage.
+      if (k + 1 == rows.size()) break;
+      throw std::runtime_error(where + ": " + std::to_string(cells.size()) + " cells, the header has " +
+                               std::to_string(header.size()));
+    }
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      try {
+        r.cols[header[i]].push_back(std::stod(cells[i]));
+      } catch (const std::exception&) {
+        throw std::runtime_error(where + ": " + header[i] + ": not a number: '" + cells[i] + "'");
+      }
+    }
   }
   std::ifstream ev(dir / "eval.json");
   if (!ev) throw std::runtime_error((dir / "eval.json").string() + ": cannot open");

@@ -74,6 +74,7 @@ void mix_team_rewards(const world::MissionParams& p, double w, const double* r, 
   auto team = [&](int i) { return world::role_of(p, i) == world::Role::kTarget ? 1 : 0; };
   for (int i = 0; i < n; ++i) team_total[team(i)] += r[i];
   for (int i = 0; i < n; ++i) {
+    // w = 0 passes r_i through untouched, even when another agent's reward is not finite.
     out[i] = static_cast<float>(w == 0.0 ? r[i] : (1.0 - w) * r[i] + w * team_total[team(i)]);
   }
 }

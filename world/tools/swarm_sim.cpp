@@ -110,7 +110,6 @@ int run_replay(const std::string& path, bool check) {
   const Golden g = load_golden(path);
   const sw::MissionParams& p = g.params;
   sw::State s = g.init;
-  s.force.assign(s.p.size(), sw::Vec2{});
   const int n = sw::num_agents(p);
   std::vector<float> obs;
   std::vector<double> rew(n);
@@ -182,7 +181,8 @@ double bench_case(const sw::MissionParams& p, double seconds) {
   std::vector<double> rew(n);
   sw::State s = sw::reset(p, rng);
   sw::observe_all(p, s, obs);
-  double sink = 0.0;
+  // Accumulated into a volatile so the optimiser cannot drop the measured work.
+  volatile double sink = 0.0;
   long long steps = 0;
   const auto start = std::chrono::steady_clock::now();
   double elapsed = 0.0;
@@ -192,12 +192,11 @@ double bench_case(const sw::MissionParams& p, double seconds) {
       sw::step(p, s, &actions[(steps % kActionSets) * n]);
       sw::observe_all(p, s, obs);
       sw::rewards(p, s, sw::RewardScheme::kStandard, rew.data());
-      sink += rew[0] + obs[0];
+      sink = sink + rew[0] + obs[0];
       ++steps;
     }
     elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  if (sink == 12345.678) std::cerr << "";  // keeps the work observable to the optimiser
   return steps / elapsed;
 }
 
