@@ -62,12 +62,10 @@ int main(int argc, char** argv) {
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
   CLI11_PARSE(app, argc, argv);
 
-  std::atomic<bool> stop{false};
-  std::unique_ptr<sg::GsNode> node;
-  swarm::link::SignalWatcher signals([&] {
-    stop = true;
-    if (node) node->wake();
-  });
+  // One shutdown path: a signal sets the stop request (read by the mission loop) and
+  // wakes the node once it is attached; the attachment ends before the node goes.
+  swarm::link::StopRequest stop;
+  swarm::link::SignalWatcher signals([&stop] { stop.request(); });
   try {
     const swarm::world::MissionFile mf = swarm::world::load_mission_file(mission_file);
     sg::RunConfig config = sg::parse_run(mf.run, mission_file);
@@ -79,7 +77,8 @@ int main(int argc, char** argv) {
 
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-groundstation";
-    node = std::make_unique<sg::GsNode>(options);
+    sg::GsNode node(options);
+    const swarm::link::StopRequest::Attachment attached(stop, [&node] { node.wake(); });
     // Unique per run, so UAVs and tools never mix up two runs' samples.
     const auto mission_id = static_cast<std::uint32_t>(
         (static_cast<std::uint32_t>(getpid()) << 12) ^
@@ -132,7 +131,7 @@ int main(int argc, char** argv) {
         return error;
       };
     }
-    const sg::RunResult result = sg::run_mission(run, *node, config, stop, hooks);
+    const sg::RunResult result = sg::run_mission(run, node, config, stop.flag(), hooks);
     if (launcher) launcher->stop_all(std::chrono::milliseconds(3000));
     if (!result.error.empty()) std::fprintf(stderr, "swarm-groundstation: error: %s\n", result.error.c_str());
 

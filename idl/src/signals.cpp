@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <ctime>
+#include <utility>
 
 namespace swarm::link {
 
@@ -17,6 +18,24 @@ sigset_t stop_signals() {
 }
 
 }  // namespace
+
+void StopRequest::request() {
+  flag_ = true;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (wake_) wake_();
+}
+
+StopRequest::Attachment::Attachment(StopRequest& stop, std::function<void()> wake) : stop_(stop) {
+  std::lock_guard<std::mutex> lock(stop_.mutex_);
+  stop_.wake_ = std::move(wake);
+  // A signal that came before the attachment found nothing to wake.
+  if (stop_.flag_) stop_.wake_();
+}
+
+StopRequest::Attachment::~Attachment() {
+  std::lock_guard<std::mutex> lock(stop_.mutex_);
+  stop_.wake_ = nullptr;
+}
 
 SignalWatcher::SignalWatcher(std::function<void()> on_signal) : on_signal_(std::move(on_signal)) {
   const sigset_t set = stop_signals();

@@ -3,7 +3,6 @@
 
 #include <cstdio>
 #include <exception>
-#include <memory>
 
 #include "swarm/dds/participant.hpp"
 #include "swarm/link/signals.hpp"
@@ -23,16 +22,17 @@ int main(int argc, char** argv) {
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
   CLI11_PARSE(app, argc, argv);
 
-  std::unique_ptr<swarm::onboard::OnboardNode> node;
-  swarm::link::SignalWatcher signals([&node] {
-    if (node) node->stop();
-  });
+  // One shutdown path: a signal sets the stop request, which stops the node once it is
+  // attached; the attachment ends before the node is destroyed.
+  swarm::link::StopRequest stop;
+  swarm::link::SignalWatcher signals([&stop] { stop.request(); });
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-onboard-" + std::to_string(uav_id);
-    node = std::make_unique<swarm::onboard::OnboardNode>(options, uav_id);
-    if (signals.received()) return 0;  // stopped while configuring
-    return node->run(model);
+    swarm::onboard::OnboardNode node(options, uav_id);
+    const swarm::link::StopRequest::Attachment attached(stop, [&node] { node.stop(); });
+    if (stop.requested()) return 0;  // stopped while configuring
+    return node.run(model);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarm-onboard[%d]: error: %s\n", uav_id, e.what());
     return 2;

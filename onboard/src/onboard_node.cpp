@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <thread>
 
 namespace swarm::onboard {
 
@@ -32,24 +33,50 @@ std::uint64_t now_ns() {
 
 OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
     : uav_id_(uav_id), listener_(*this), state_listener_(*this), participant_(options) {
-  action_writer_ = participant_.writer(TopicId::kAction, dds::kActionWriterProfile);
-  status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
-  state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &state_listener_,
-                                      fdds::StatusMask::data_available());
   state_sample_.uavs().reserve(128);  // bound from StepStates.idl
   state_msg_.uavs.reserve(128);
   status_msg_.model_checksum.reserve(32);  // bounds from AgentStatus.idl
   status_msg_.role.reserve(16);
   status_msg_.detail.reserve(200);
+  action_writer_ = participant_.writer(TopicId::kAction, dds::kActionWriterProfile);
+  status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
+  state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &state_listener_,
+                                      fdds::StatusMask::data_available());
   mission_reader_ = participant_.reader(TopicId::kMission, dds::kMissionReaderProfile,
                                         &listener_, fdds::StatusMask::data_available());
 }
 
-// The participant's destructor deletes every entity; readers first lose their listener so
-// no callback reaches a half-destroyed node.
+// Readers first lose their listener, then the destructor waits for a callback that is
+// already running; the participant (declared last) then deletes every entity before any
+// other member is destroyed.
 OnboardNode::~OnboardNode() {
   state_reader_->set_listener(nullptr);
   mission_reader_->set_listener(nullptr);
+  closing_ = true;
+  while (callbacks_.load() > 0) std::this_thread::yield();
+}
+
+// A callback announces itself before it looks at `closing_`, and the destructor sets
+// `closing_` before it reads the count (both sequentially consistent): either the
+// destructor waits for the callback, or the callback sees `closing_` and leaves.
+class OnboardNode::CallbackScope {
+ public:
+  explicit CallbackScope(OnboardNode& node) : node_(node) { node_.callbacks_.fetch_add(1); }
+  ~CallbackScope() { node_.callbacks_.fetch_sub(1); }
+  bool open() const { return !node_.closing_.load(); }
+
+ private:
+  OnboardNode& node_;
+};
+
+void OnboardNode::Listener::on_data_available(fdds::DataReader*) {
+  const CallbackScope scope(node_);
+  if (scope.open()) node_.wake();
+}
+
+void OnboardNode::StateListener::on_data_available(fdds::DataReader*) {
+  const CallbackScope scope(node_);
+  if (scope.open()) node_.on_state_data();
 }
 
 void OnboardNode::wake() {

@@ -32,7 +32,7 @@ class OnboardNode {
   class Listener : public eprosima::fastdds::dds::DataReaderListener {
    public:
     explicit Listener(OnboardNode& node) : node_(node) {}
-    void on_data_available(eprosima::fastdds::dds::DataReader*) override { node_.wake(); }
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override;
 
    private:
     OnboardNode& node_;
@@ -42,14 +42,13 @@ class OnboardNode {
   class StateListener : public eprosima::fastdds::dds::DataReaderListener {
    public:
     explicit StateListener(OnboardNode& node) : node_(node) {}
-    void on_data_available(eprosima::fastdds::dds::DataReader*) override {
-      node_.on_state_data();
-    }
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override;
 
    private:
     OnboardNode& node_;
   };
 
+  class CallbackScope;
   void wake();
   void on_state_data();
   // With agent_mutex_ held: answers the newest own step when its states are complete,
@@ -60,19 +59,17 @@ class OnboardNode {
   bool handle_missions();
   void handle_states();
 
+  // Members in destruction order, last first: the DDS entities go before anything a
+  // callback touches (the listeners, the agent and its mutex, the samples).
   int uav_id_;
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
   std::condition_variable cv_;
   bool woken_ = false;
-
-  Listener listener_;
-  StateListener state_listener_;
-  dds::Participant participant_;
-  eprosima::fastdds::dds::DataWriter* action_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
-  eprosima::fastdds::dds::DataReader* state_reader_ = nullptr;
-  eprosima::fastdds::dds::DataReader* mission_reader_ = nullptr;
+  // Callbacks running now; after `closing_` a callback returns without touching the node.
+  // The destructor waits for none to be running (set_listener(nullptr) does not wait).
+  std::atomic<int> callbacks_{0};
+  std::atomic<bool> closing_{false};
 
   // Guards the agent and the answering state below: both the main loop and the state
   // listener's DDS thread use them.
@@ -94,6 +91,15 @@ class OnboardNode {
   link::AgentStatusMsg status_msg_;
   link::StepStatesMsg state_msg_;
   link::MissionInfo mission_msg_;
+
+  Listener listener_;
+  StateListener state_listener_;
+  // Last: destroyed first, with every reader and writer, while the rest is still whole.
+  dds::Participant participant_;
+  eprosima::fastdds::dds::DataWriter* action_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* state_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* mission_reader_ = nullptr;
 };
 
 }  // namespace swarm::onboard
