@@ -20,8 +20,8 @@ import time
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
-           "corrupt_model": 4, "bad_actions": 5, "replace": 6}
-DOMAIN = (os.getpid() % 29) * 7 + OFFSETS[NAME]  # 0..202, distinct per test for one PID
+           "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7}
+DOMAIN = (os.getpid() % 29) * 8 + OFFSETS[NAME]  # 0..231, distinct per test for one PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
 CHILDREN = []
@@ -133,19 +133,33 @@ def test_full(mission, seed):
 
 
 def test_late_onboard():
+    """A UAV that starts after the mission went out gets it from the mission topic's
+    history (transient local: the last sample tells a late joiner everything) and flies
+    every step of it with its actor, like the UAVs that were there from the start."""
     models = make_models("navigate")
     mf = SRC / "config" / "missions" / "navigate.yaml"
     gs = groundstation(mf, ["--seed", "4", "--timeout", "20"])
     onboard(0, models)
     onboard(1, models)
+    if not wait_for_line("gs.log", "(id ", 20):
+        fail("the ground station did not start the mission")
+    mission_id = (TMP / "gs.log").read_text().split("(id ")[1].split(")")[0]
+    accepted = f"mission {mission_id} accepted"
     # The mission is out once UAV 0 accepted it; UAV 2 starts only then.
-    if not wait_for_line("onboard0.log", "accepted", 20):
-        fail("UAV 0 never accepted the mission")
-    onboard(2, models)
+    if not wait_for_line("onboard0.log", accepted, 20):
+        fail(f"UAV 0 never accepted mission {mission_id}")
+    late = onboard(2, models)
     finish(gs, 40)
-    if not wait_for_line("onboard2.log", "accepted", 1):
-        fail("the late UAV did not get the mission")
-    check_completed(summary(), 25)
+    if not wait_for_line("onboard2.log", accepted, 1):
+        fail(f"the late UAV did not get mission {mission_id}:\n" +
+             (TMP / "onboard2.log").read_text())
+    s = summary()
+    check_completed(s, 25)
+    u = s["uavs"][2]
+    if not u["alive"] or u["failsafe_steps"] or u["missed_deadlines"] or u["rejected_actions"]:
+        fail(f"the late UAV did not fly every step with its actor: {u}")
+    if late.poll() is not None and late.returncode != 0:
+        fail(f"the late UAV exited with status {late.returncode}")
     offline_matches(mf, models, 4)
 
 
@@ -255,6 +269,37 @@ def test_replace():
     print(f"replaced from step {step}; failsafe steps {[u['failsafe_steps'] for u in s['uavs']]}")
 
 
+def stopped(p, log, expected, timeout):
+    """Sends SIGINT (Ctrl-C) and expects exit status `expected` within `timeout` s."""
+    p.send_signal(signal.SIGINT)
+    try:
+        rc = p.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        fail(f"{log}: still running {timeout} s after SIGINT:\n" + (TMP / log).read_text())
+    if rc != expected:
+        fail(f"{log}: exit status {rc} after SIGINT, expected {expected}:\n" +
+             (TMP / log).read_text())
+
+
+def test_interrupt():
+    """Ctrl-C mid-mission, while step states arrive on the DDS threads: each onboard stops
+    cleanly (status 0, its stop line), the ground station ends the mission as aborted (3)."""
+    models = make_models("navigate")
+    mf = mission_copy("navigate", "  mode: realtime\n  rate_hz: 100\n  steps: 2000\n")
+    gs = groundstation(mf, ["--seed", "3", "--timeout", "20"])
+    uavs = [onboard(i, models) for i in range(3)]
+    if not wait_for_line("gs.log", "step 400/2000", 30):
+        fail("mission did not start")
+    stopped(uavs[0], "onboard0.log", 0, 10)
+    if "stopped (last step" not in (TMP / "onboard0.log").read_text():
+        fail("onboard 0 did not say it stopped")
+    stopped(gs, "gs.log", 3, 15)
+    if summary()["outcome"] != "aborted":
+        fail(f"outcome {summary()['outcome']}, expected aborted")
+    for i in (1, 2):
+        stopped(uavs[i], f"onboard{i}.log", 0, 10)
+
+
 def main():
     passed = False
     try:
@@ -264,7 +309,8 @@ def main():
          "killed_onboard": test_killed_onboard,
          "corrupt_model": test_corrupt_model,
          "bad_actions": test_bad_actions,
-         "replace": test_replace}[NAME]()
+         "replace": test_replace,
+         "interrupt": test_interrupt}[NAME]()
         print(f"PASS {NAME} (domain {DOMAIN})")
         passed = True
     finally:
