@@ -15,7 +15,8 @@ world:
   contact_force: 100.0
   contact_margin: 0.001  # m
   episode_length: 25     # steps
-  reward: standard       # standard (MPE) | paper (the seed paper's Eq. 3 and collision penalty)
+  reward: standard       # standard (MPE) | paper (the seed paper's Eq. 3 and collision penalty) | alloc (its section 5.1 allocation, docs/world.md)
+  reward_margin: 0       # m; alloc only: penalise UAVs closer than 2 x uav.size + this (training safety margin)
 # `run:` is read by swarm-groundstation (every key optional; command-line options override).
 run:
   seed: 1                # episode seed: the world resets as `swarm-trainer eval --seed S`, episode 0

@@ -69,6 +69,25 @@ TEST(TrainerConfig, UnknownKeyIsAnErrorWithFileKeyAndLine) {
       << "train:\n  gamma: 1.5\n";
   }
   EXPECT_THROW(st::load_train_config(path), swarm::world::ConfigError);
+  {  // alloc with a margin is read; alloc in roundup is refused, naming the key
+    std::ofstream f(path);
+    f << "mission: " << SWARM_SOURCE_DIR << "/config/missions/navigate.yaml\n"
+      << "train:\n  reward: alloc\n  reward_margin: 0.05\n";
+  }
+  const st::TrainConfig alloc = st::load_train_config(path);
+  EXPECT_EQ(alloc.params.reward, swarm::world::RewardScheme::kAlloc);
+  EXPECT_DOUBLE_EQ(alloc.params.reward_margin, 0.05);
+  {
+    std::ofstream f(path);
+    f << "mission: " << SWARM_SOURCE_DIR << "/config/missions/roundup.yaml\n"
+      << "train:\n  reward: alloc\n";
+  }
+  try {
+    st::load_train_config(path);
+    FAIL() << "alloc accepted in roundup";
+  } catch (const swarm::world::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("reward"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -55,3 +55,58 @@ TEST(TrainerEval, RoundupCountsCapturesAndFirstCaptureStep) {
   EXPECT_LE(o.first_capture_step.mean, 25.0);
   EXPECT_EQ(o.success_rate, 0.0);  // success is a navigate notion
 }
+
+namespace {
+
+swarm::policy::Actor roundup_actor(const sw::MissionParams& p, int i, std::uint64_t seed) {
+  swarm::policy::ActorMeta meta;
+  meta.mission = "roundup";
+  meta.role = sw::to_string(sw::role_of(p, i));
+  meta.agent_index = i;
+  meta.num_agents = sw::num_agents(p);
+  meta.obs_dim = sw::obs_dim(p, i);
+  meta.algorithm = "random";
+  meta.git_commit = "unknown";
+  return swarm::policy::make_actor(meta, {16, 16}, seed);
+}
+
+// The u of every agent at step 1 of episode 0.
+std::vector<sw::Vec2> first_actions(const sw::MissionParams& p, st::JointPolicy& pol) {
+  std::vector<sw::Vec2> out;
+  st::rollout_episode(p, pol, 5, 0, [&](int step, const sw::State& s, const sw::Vec2* u) {
+    if (step == 1) out.assign(u, u + s.p.size());
+  });
+  return out;
+}
+
+}  // namespace
+
+TEST(TrainerEval, TargetFleeAndCrossPlayReplaceOnlyTheTarget) {
+  const sw::MissionParams p = sw::default_params(sw::Mission::kRoundup);
+  const int t = p.num_uavs;  // the target's index
+  st::JointPolicy oracle(st::PolicyKind::kOracle);
+  const auto scripted = first_actions(p, oracle);
+  st::JointPolicy noop(st::PolicyKind::kNoop);
+  noop.set_target_flee();
+  const auto flee = first_actions(p, noop);
+  for (int i = 0; i < t; ++i) EXPECT_EQ(flee[i].x, 0.0) << "pursuer " << i << " must stay noop";
+  EXPECT_EQ(flee[t].x, scripted[t].x);  // the target flies the oracle's fleeing rule
+  EXPECT_EQ(flee[t].y, scripted[t].y);
+  EXPECT_NE(flee[t].x, 0.0);
+
+  std::vector<swarm::policy::Actor> own, other;
+  for (int i = 0; i <= t; ++i) own.push_back(roundup_actor(p, i, 10 + i));
+  other.push_back(roundup_actor(p, t, 99));
+  st::JointPolicy mine(own), cross(own);
+  cross.set_target_models(other);
+  const auto a = first_actions(p, mine), b = first_actions(p, cross);
+  for (int i = 0; i < t; ++i) EXPECT_EQ(a[i].x, b[i].x) << "pursuer " << i;
+  EXPECT_NE(a[t].x, b[t].x);  // another run's target flies differently
+  EXPECT_EQ(st::evaluate(p, cross, 5, 3).target, "models");
+  EXPECT_EQ(st::evaluate(p, noop, 5, 3).target, "flee");
+  // The oracle's own target is the scripted fleeing one: --target flee changes nothing.
+  st::JointPolicy chase(st::PolicyKind::kOracle), chase_flee(st::PolicyKind::kOracle);
+  chase_flee.set_target_flee();
+  EXPECT_EQ(st::evaluate(p, chase, 5, 50).captures.mean, st::evaluate(p, chase_flee, 5, 50).captures.mean);
+  EXPECT_THROW(cross.set_target_models({}), std::invalid_argument);
+}

@@ -86,8 +86,13 @@ TrainConfig load_train_config(const std::string& path) {
   c.noise_min = t.get_double("noise_min", c.noise_min, 0.0, 10.0);
   c.grad_clip = t.get_double("grad_clip", c.grad_clip, 0.0, 1e6);
   c.actor_reg = t.get_double("actor_reg", c.actor_reg, 0.0, 1e3);
-  const std::string reward = t.get_choice("reward", improved ? "paper" : world::to_string(c.params.reward), {"standard", "paper"});
+  const std::string reward = t.get_choice("reward", improved ? "paper" : world::to_string(c.params.reward), {"standard", "paper", "alloc"});
   c.params.reward = world::reward_scheme_from_string(reward);
+  c.params.reward_margin = t.get_double("reward_margin", c.params.reward_margin, 0.0, 1.0);
+  if (c.params.reward == world::RewardScheme::kAlloc &&
+      c.params.mission != world::Mission::kNavigate) {
+    t.fail("reward", "alloc is a navigate reading (roundup: standard or paper)");
+  }
   c.params.episode_length = t.get_int("episode_length", c.params.episode_length, 1, 100000);
   c.episodes = t.get_int("episodes", c.episodes, 1, 100000000);
   c.seed = static_cast<std::uint64_t>(t.get_int("seed", static_cast<int>(c.seed), 0, 2147483647));

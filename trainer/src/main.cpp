@@ -72,7 +72,31 @@ struct EvalArgs {
   std::string policy = "actor";
   std::string json;
   std::string dump;
+  std::string target = "own";  // roundup: own | flee
+  std::string target_models;   // roundup: the targets' actors from another run
 };
+
+// Roundup: --target flee or --target-models DIR replace the targets' policy.
+void apply_target(const EvalArgs& a, const world::MissionParams& params, trainer::JointPolicy& pol) {
+  if (a.target == "own" && a.target_models.empty()) return;
+  if (params.mission != world::Mission::kRoundup)
+    throw std::runtime_error("eval: --target and --target-models are for roundup (this mission has no target)");
+  if (a.target == "flee") {
+    pol.set_target_flee();
+    return;
+  }
+  std::vector<policy::Actor> targets;
+  for (int i = params.num_uavs; i < world::num_agents(params); ++i) {
+    const std::string path = trainer::model_path(a.target_models, i);
+    if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such target model (--target-models)");
+    targets.push_back(policy::load_actor(path));
+    if (targets.back().meta.obs_dim != world::obs_dim(params, i))
+      throw std::runtime_error(path + ": obs_dim " + std::to_string(targets.back().meta.obs_dim) +
+                               " but the mission gives " + std::to_string(world::obs_dim(params, i)) +
+                               " for target agent " + std::to_string(i));
+  }
+  pol.set_target_models(targets);
+}
 
 int cmd_eval(const EvalArgs& a) {
   const trainer::PolicyKind kind = trainer::policy_kind_from_string(a.policy);
@@ -108,6 +132,7 @@ int cmd_eval(const EvalArgs& a) {
   }
   trainer::JointPolicy pol = kind == trainer::PolicyKind::kActor ? trainer::JointPolicy(actors)
                                                                   : trainer::JointPolicy(kind);
+  apply_target(a, params, pol);
   std::FILE* dump = nullptr;
   if (!a.dump.empty()) {
     std::filesystem::create_directories(a.dump);
@@ -116,8 +141,9 @@ int cmd_eval(const EvalArgs& a) {
     if (dump == nullptr) throw std::runtime_error(path + ": cannot open for writing");
     trainer::write_dump_header(dump);
   }
-  const trainer::EvalSummary s =
+  trainer::EvalSummary s =
       trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump);
+  s.target_models = a.target_models;
   if (dump != nullptr) std::fclose(dump);
   std::fputs(trainer::summary_table(s).c_str(), stdout);
   if (!a.json.empty()) {
@@ -151,6 +177,13 @@ int main(int argc, char** argv) {
   eval->add_option("--policy", ea.policy, "actor | random | noop | oracle")
       ->check(CLI::IsMember({"actor", "random", "noop", "oracle"}));
   eval->add_option("--json", ea.json, "write the summary as JSON to this file");
+  auto* target_opt = eval->add_option("--target", ea.target,
+                                      "roundup: who flies the target: own (the models' target) | flee (scripted)")
+                          ->check(CLI::IsMember({"own", "flee"}));
+  eval->add_option("--target-models", ea.target_models,
+                   "roundup: fly the target with DIR's target actor (cross-play with another run)")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(target_opt);
   eval->add_option("--dump", ea.dump, "write DIR/trajectories.csv (episode,step,uav,x,y,vx,vy,ax,ay)");
 
   swarm::trainer::BenchOptions bo;

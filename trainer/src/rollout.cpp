@@ -51,7 +51,45 @@ JointPolicy::JointPolicy(const std::vector<policy::Actor>& actors) : kind_(Polic
   obs_.resize(widest);
 }
 
+void JointPolicy::set_target_flee() {
+  target_ = Target::kFlee;
+  target_runners_.clear();
+}
+
+void JointPolicy::set_target_models(const std::vector<policy::Actor>& targets) {
+  if (targets.empty()) throw std::invalid_argument("JointPolicy: no target actors");
+  target_ = Target::kModels;
+  target_runners_.clear();
+  std::size_t widest = obs_.size();
+  for (const auto& a : targets) {
+    target_runners_.emplace_back(a);
+    widest = std::max(widest, static_cast<std::size_t>(a.meta.obs_dim));
+  }
+  obs_.resize(widest);
+}
+
+void JointPolicy::override_targets(const world::MissionParams& p, const world::State& s, world::Vec2* u) {
+  const int n = world::num_agents(p);
+  const int first = p.mission == world::Mission::kRoundup ? p.num_uavs : n;
+  if (target_ == Target::kFlee) {
+    scripted_.resize(static_cast<std::size_t>(n));
+    oracle_actions(p, s, scripted_.data());
+    for (int i = first; i < n; ++i) u[i] = scripted_[i];
+    return;
+  }
+  if (static_cast<int>(target_runners_.size()) != n - first)
+    throw std::invalid_argument("JointPolicy: " + std::to_string(target_runners_.size()) +
+                                " target actors for " + std::to_string(n - first) + " targets");
+  const world::AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};
+  for (int i = first; i < n; ++i) u[i] = actor_action(p, i, view, target_runners_[i - first], obs_.data());
+}
+
 void JointPolicy::act(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u) {
+  act_own(p, s, rng, u);
+  if (target_ != Target::kOwn) override_targets(p, s, u);
+}
+
+void JointPolicy::act_own(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u) {
   const int n = world::num_agents(p);
   switch (kind_) {
     case PolicyKind::kActor: {
@@ -131,8 +169,12 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
   EvalSummary sum;
   sum.mission = world::to_string(p.mission);
   sum.policy = to_string(policy.kind());
+  sum.target = policy.target() == JointPolicy::Target::kOwn    ? "own"
+               : policy.target() == JointPolicy::Target::kFlee ? "flee"
+                                                               : "models";
   sum.seed = seed;
   sum.episodes = n;
+  sum.episode_length = p.episode_length;
   std::vector<double> R, d, col, obs, lm, cap, first;
   int successes = 0;
   for (int e = 0; e < n; ++e) {
@@ -173,8 +215,13 @@ std::string summary_json(const EvalSummary& s) {
   nlohmann::json j;
   j["mission"] = s.mission;
   j["policy"] = s.policy;
+  if (s.mission == "roundup") {
+    j["target"] = s.target;
+    if (!s.target_models.empty()) j["target_models"] = s.target_models;
+  }
   j["seed"] = s.seed;
   j["episodes"] = s.episodes;
+  j["episode_length"] = s.episode_length;
   j["R"] = stat(s.R);
   j["D_per_step"] = stat(s.d_per_step);
   j["collisions"] = stat(s.collisions);
@@ -190,8 +237,9 @@ std::string summary_json(const EvalSummary& s) {
 std::string summary_table(const EvalSummary& s) {
   std::ostringstream os;
   char line[160];
-  std::snprintf(line, sizeof line, "%s, policy %s, %d episodes, seed %llu\n", s.mission.c_str(), s.policy.c_str(),
-                s.episodes, static_cast<unsigned long long>(s.seed));
+  std::snprintf(line, sizeof line, "%s, policy %s, %d episodes, seed %llu%s%s\n", s.mission.c_str(), s.policy.c_str(),
+                s.episodes, static_cast<unsigned long long>(s.seed), s.mission == "roundup" ? ", target " : "",
+                s.mission == "roundup" ? s.target.c_str() : "");
   os << line;
   auto row = [&](const char* name, const Stat& st) {
     std::snprintf(line, sizeof line, "  %-28s %12.4f +- %.4f\n", name, st.mean, st.ci95);

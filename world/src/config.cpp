@@ -192,7 +192,8 @@ MissionParams parse_world(MapReader& w, Mission mission) {
   p.contact_margin = w.get_double("contact_margin", p.contact_margin, 1e-9, 1.0);
   p.episode_length = w.get_int("episode_length", p.episode_length, 1, 1000000);
   p.reward = reward_scheme_from_string(
-      w.get_choice("reward", to_string(p.reward), {"standard", "paper"}));
+      w.get_choice("reward", to_string(p.reward), {"standard", "paper", "alloc"}));
+  p.reward_margin = w.get_double("reward_margin", p.reward_margin, 0.0, 1.0);
   w.finish();
   try {
     validate(p);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace swarm::world {
 namespace {
@@ -56,7 +57,12 @@ inline float* put(float* out, Vec2 a) {
 
 const char* to_string(Mission m) { return m == Mission::kNavigate ? "navigate" : "roundup"; }
 const char* to_string(RewardScheme r) {
-  return r == RewardScheme::kStandard ? "standard" : "paper";
+  switch (r) {
+    case RewardScheme::kStandard: return "standard";
+    case RewardScheme::kPaper: return "paper";
+    case RewardScheme::kAlloc: return "alloc";
+  }
+  return "?";
 }
 const char* to_string(Role r) {
   switch (r) {
@@ -74,7 +80,8 @@ Mission mission_from_string(const std::string& s) {
 RewardScheme reward_scheme_from_string(const std::string& s) {
   if (s == "standard") return RewardScheme::kStandard;
   if (s == "paper") return RewardScheme::kPaper;
-  throw std::invalid_argument("unknown reward scheme '" + s + "' (standard, paper)");
+  if (s == "alloc") return RewardScheme::kAlloc;
+  throw std::invalid_argument("unknown reward scheme '" + s + "' (standard, paper, alloc)");
 }
 Role role_from_string(const std::string& s) {
   if (s == "uav") return Role::kUav;
@@ -128,6 +135,10 @@ void validate(const MissionParams& p) {
   check(p.agent_spawn > 0 && p.landmark_spawn > 0 && p.obstacle_spawn > 0, "spawn", "> 0");
   check(p.episode_length >= 1 && p.episode_length <= 1000000, "episode_length",
         "in [1, 1000000]");
+  check(p.reward != RewardScheme::kAlloc || p.mission == Mission::kNavigate, "reward",
+        "standard or paper in roundup (alloc is a navigate reading)");
+  check(std::isfinite(p.reward_margin) && p.reward_margin >= 0 && p.reward_margin <= 1.0,
+        "reward_margin", "in [0, 1] m");
 }
 
 int num_agents(const MissionParams& p) {
@@ -257,6 +268,70 @@ void observe_all(const MissionParams& p, const State& s, std::vector<float>& out
 
 namespace {
 
+// The paper's collaborative allocation (section 5.1; docs/world.md, "alloc"):
+// 1. a landmark is covered when its nearest UAV (lowest index on a tie) is closer than
+//    occupy_radius; that UAV earns +10 for it (one UAV may cover several landmarks, the
+//    paper's Fig. 6(b)), unless it overlaps another UAV: a collision voids its bonuses;
+// 2. the UAVs that cover nothing are matched greedily with the uncovered landmarks, the
+//    closest free pair first ("the second nearest landmark"); a matched UAV gets -0.1 d;
+//    a UAV left without a landmark gets 0;
+// 3. -10 for every other UAV closer than 2 * uav.size + reward_margin.
+void alloc_rewards(const MissionParams& p, const State& s, double* out) {
+  const int n = p.num_uavs;
+  const int nl = static_cast<int>(s.fixed.size());
+  const double dmin = 2.0 * p.uav.size;
+  const double dwarn = dmin + p.reward_margin;
+  thread_local std::vector<int> covers;    // landmark -> covering UAV or -1
+  thread_local std::vector<char> busy;     // UAV covers a landmark or is matched
+  thread_local std::vector<char> taken;    // landmark covered or matched
+  covers.assign(static_cast<std::size_t>(nl), -1);
+  busy.assign(static_cast<std::size_t>(n), 0);
+  taken.assign(static_cast<std::size_t>(nl), 0);
+  for (int i = 0; i < n; ++i) out[i] = 0.0;
+  for (int l = 0; l < nl; ++l) {
+    int best = 0;
+    double bd = norm(s.p[0] - s.fixed[l]);
+    for (int i = 1; i < n; ++i) {
+      const double d = norm(s.p[i] - s.fixed[l]);
+      if (d < bd) bd = d, best = i;
+    }
+    if (bd < p.occupy_radius) {
+      covers[l] = best;
+      busy[best] = 1;
+      taken[l] = 1;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    bool collides = false;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double d = norm(s.p[j] - s.p[i]);
+      collides = collides || d < dmin;
+      if (d < dwarn) out[i] -= 10.0;
+    }
+    if (collides) continue;
+    for (int l = 0; l < nl; ++l) {
+      if (covers[l] == i) out[i] += 10.0;
+    }
+  }
+  for (;;) {  // greedy matching of the free UAVs with the uncovered landmarks
+    int bi = -1, bl = -1;
+    double bd = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      if (busy[i]) continue;
+      for (int l = 0; l < nl; ++l) {
+        if (taken[l]) continue;
+        const double d = norm(s.p[i] - s.fixed[l]);
+        if (d < bd) bd = d, bi = i, bl = l;
+      }
+    }
+    if (bi < 0) break;
+    busy[bi] = 1;
+    taken[bl] = 1;
+    out[bi] -= 0.1 * bd;
+  }
+}
+
 void navigate_rewards(const MissionParams& p, const State& s, RewardScheme scheme,
                       double* out) {
   const int n = p.num_uavs;
@@ -275,6 +350,10 @@ void navigate_rewards(const MissionParams& p, const State& s, RewardScheme schem
       }
       out[i] = g * 0.5 + local * 0.5;
     }
+    return;
+  }
+  if (scheme == RewardScheme::kAlloc) {
+    alloc_rewards(p, s, out);
     return;
   }
   // Paper, Eq. 3 per UAV plus -10 per collision with another UAV.

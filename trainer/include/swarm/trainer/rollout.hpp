@@ -45,10 +45,24 @@ class JointPolicy {
   PolicyKind kind() const { return kind_; }
   void act(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u);
 
+  // Roundup: who flies the targets, whatever flies the pursuers. kOwn: the policy above
+  // (the target trained alongside the pursuers); kFlee: the scripted fleeing target of the
+  // oracle; kModels: other actors (cross-play), one per target in agent order.
+  enum class Target { kOwn, kFlee, kModels };
+  void set_target_flee();
+  void set_target_models(const std::vector<policy::Actor>& targets);
+  Target target() const { return target_; }
+
  private:
+  void act_own(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u);
+  void override_targets(const world::MissionParams& p, const world::State& s, world::Vec2* u);
+
   PolicyKind kind_;
   std::vector<policy::ActorRunner> runners_;
   std::vector<float> obs_;
+  Target target_ = Target::kOwn;
+  std::vector<policy::ActorRunner> target_runners_;
+  std::vector<world::Vec2> scripted_;  // scratch: the oracle's joint action
 };
 
 // What one episode gave. Counts are summed over the episode's steps.
@@ -79,8 +93,11 @@ Stat stat_of(const std::vector<double>& xs);
 
 struct EvalSummary {
   std::string mission, policy;
+  std::string target = "own";  // roundup: own | flee | models (eval --target, --target-models)
+  std::string target_models;   // the folder of --target-models
   std::uint64_t seed = 0;
   int episodes = 0;
+  int episode_length = 0;  // steps per episode
   Stat R, d_per_step, collisions, obstacle_contacts, landmarks_occupied, captures, first_capture_step;
   double success_rate = 0.0;
   int episodes_with_capture = 0;

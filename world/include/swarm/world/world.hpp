@@ -14,7 +14,8 @@
 namespace swarm::world {
 
 enum class Mission { kNavigate, kRoundup };
-enum class RewardScheme { kStandard, kPaper };
+// kAlloc: the paper's collaborative allocation (section 5.1), navigate only; docs/world.md.
+enum class RewardScheme { kStandard, kPaper, kAlloc };
 // Navigate: every agent is a kUav. Roundup: agents 0..P-1 are kPursuer, then kTarget.
 enum class Role { kUav, kPursuer, kTarget };
 
@@ -55,6 +56,9 @@ struct MissionParams {
   double obstacle_spawn = 0.9;   // roundup obstacles spawn in U[-a, a]^2
   int episode_length = 25;       // steps, then truncation
   RewardScheme reward = RewardScheme::kStandard;
+  // m added to the sum of radii when the `alloc` reward penalises two UAVs for being too
+  // close (a safety margin in training; the metrics always count strict overlap).
+  double reward_margin = 0.0;
 };
 
 // Roundup pursuers get these parameters when a mission file does not say otherwise.
@@ -100,7 +104,9 @@ void observe(const MissionParams& p, int agent, const AgentsView& view, float* o
 void observe_all(const MissionParams& p, const State& s, std::vector<float>& out);
 
 // Rewards after a step, one per agent, under the mission's reward scheme (spec section 7
-// for kStandard; the paper's Eq. 3, 5, 7 for kPaper, see docs/world.md).
+// for kStandard; the paper's Eq. 3, 5, 7 for kPaper; section 5.1's allocation for kAlloc;
+// see docs/world.md). Not for a real-time loop: kAlloc keeps per-thread scratch that
+// grows on the first call with a given number of UAVs and landmarks.
 void rewards(const MissionParams& p, const State& s, RewardScheme scheme, double* out);
 inline void rewards(const MissionParams& p, const State& s, double* out) {
   rewards(p, s, p.reward, out);
