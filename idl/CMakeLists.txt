@@ -41,15 +41,3 @@ set_target_properties(swarm_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(swarm_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gen
                                      PRIVATE ${SWARM_IDL_OUT})
 target_link_libraries(swarm_idl PUBLIC fastrtps fastcdr)
-
-# Plain message structs for the core libraries (no Fast DDS include).
-add_library(swarm_link STATIC src/messages.cpp src/signals.cpp)
-add_library(swarm::link ALIAS swarm_link)
-target_include_directories(swarm_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_link PUBLIC swarm::world PRIVATE swarm::warnings)
-
-# Shared DDS plumbing: QoS file lookup, the participant with all topics, conversions.
-add_library(swarm_dds STATIC src/participant.cpp src/convert.cpp)
-add_library(swarm::dds ALIAS swarm_dds)
-target_include_directories(swarm_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_dds PUBLIC swarm::idl swarm::link PRIVATE swarm::warnings)

@@ -9,12 +9,11 @@ add_library(swarm_trainer
   src/train.cpp
   src/rollout.cpp
   src/bench.cpp
-  oracle.cpp
+  src/oracle.cpp
 )
 add_library(swarm::trainer ALIAS swarm_trainer)
 target_include_directories(swarm_trainer PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Threads REQUIRED)
 target_link_libraries(swarm_trainer
   PUBLIC swarm::world swarm::policy Eigen3::Eigen yaml-cpp

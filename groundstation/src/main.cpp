@@ -17,7 +17,7 @@
 #include "swarm/groundstation/mission_run.hpp"
 #include "swarm/groundstation/outputs.hpp"
 #include "swarm/groundstation/run_config.hpp"
-#include "swarm/link/signals.hpp"
+#include "swarm/process/signals.hpp"
 #include "swarm/trainer/train.hpp"
 #include "swarm/world/config.hpp"
 
@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
 
   // One shutdown path: a signal sets the stop request (read by the mission loop) and
   // wakes the node once it is attached; the attachment ends before the node goes.
-  swarm::link::StopRequest stop;
-  swarm::link::SignalWatcher signals([&stop] { stop.request(); });
+  swarm::process::StopRequest stop;
+  swarm::process::SignalWatcher signals([&stop] { stop.request(); });
   try {
     const swarm::world::MissionFile mf = swarm::world::load_mission_file(mission_file);
     sg::RunConfig config = sg::parse_run(mf.run, mission_file);
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-groundstation";
     sg::GsNode node(options);
-    const swarm::link::StopRequest::Attachment attached(stop, [&node] { node.wake(); });
+    const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.wake(); });
     // Unique per run, so UAVs and tools never mix up two runs' samples.
     const auto mission_id = static_cast<std::uint32_t>(
         (static_cast<std::uint32_t>(getpid()) << 12) ^

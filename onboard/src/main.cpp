@@ -5,8 +5,8 @@
 #include <exception>
 
 #include "swarm/dds/participant.hpp"
-#include "swarm/link/signals.hpp"
 #include "swarm/onboard/onboard_node.hpp"
+#include "swarm/process/signals.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"swarm-onboard: flies one UAV with a trained actor over DDS"};
@@ -24,13 +24,13 @@ int main(int argc, char** argv) {
 
   // One shutdown path: a signal sets the stop request, which stops the node once it is
   // attached; the attachment ends before the node is destroyed.
-  swarm::link::StopRequest stop;
-  swarm::link::SignalWatcher signals([&stop] { stop.request(); });
+  swarm::process::StopRequest stop;
+  swarm::process::SignalWatcher signals([&stop] { stop.request(); });
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-onboard-" + std::to_string(uav_id);
     swarm::onboard::OnboardNode node(options, uav_id);
-    const swarm::link::StopRequest::Attachment attached(stop, [&node] { node.stop(); });
+    const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.stop(); });
     if (stop.requested()) return 0;  // stopped while configuring
     return node.run(model);
   } catch (const std::exception& e) {

@@ -12,8 +12,8 @@ gtest_discover_tests(policy_tests TEST_PREFIX "unit_")
 # here so these tests need nothing of the trainer but that one file.
 add_executable(oracle_tests
   test_oracle.cpp
-  ${PROJECT_SOURCE_DIR}/trainer/oracle.cpp)
-target_include_directories(oracle_tests PRIVATE ${PROJECT_SOURCE_DIR}/trainer)
+  ${PROJECT_SOURCE_DIR}/trainer/src/oracle.cpp)
+target_include_directories(oracle_tests PRIVATE ${PROJECT_SOURCE_DIR}/trainer/include)
 target_link_libraries(oracle_tests PRIVATE swarm::world swarm::warnings GTest::gtest_main)
 gtest_discover_tests(oracle_tests TEST_PREFIX "unit_")
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "oracle.hpp"
+#include "swarm/trainer/oracle.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::trainer {

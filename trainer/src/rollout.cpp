@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "oracle.hpp"
+#include "swarm/trainer/oracle.hpp"
 #include "swarm/world/config.hpp"
 
 namespace swarm::trainer {

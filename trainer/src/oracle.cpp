@@ -1,6 +1,6 @@
 // The scripted reference policy. Gains are derived from the mission's physics so the
 // controller stays tuned when dt, damping or accel change.
-#include "oracle.hpp"
+#include "swarm/trainer/oracle.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "swarm/link/signals.hpp"
+#include "swarm/process/signals.hpp"
 
 #include <signal.h>
 
 #include <ctime>
 #include <utility>
 
-namespace swarm::link {
+namespace swarm::process {
 
 namespace {
 
@@ -63,4 +63,4 @@ void SignalWatcher::unblock_in_child() {
   pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
 }
 
-}  // namespace swarm::link
+}  // namespace swarm::process

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <thread>
 
-namespace swarm::link {
+namespace swarm::process {
 
 // The stop request of a program: set by the signal watcher's thread, read by the main
 // loop. What stop must wake (a node that main creates and destroys) is attached and
@@ -61,4 +61,4 @@ class SignalWatcher {
   std::thread thread_;
 };
 
-}  // namespace swarm::link
+}  // namespace swarm::process
