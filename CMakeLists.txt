@@ -42,6 +42,35 @@ message(STATUS "swarm: -march=${SWARM_ARCH}")
 # computes (golden episodes replay bit-exactly). Eigen's kernels use FMA explicitly.
 add_compile_options(-ffp-contract=off)
 
+# Checking builds (scripts/check.sh). SWARM_SANITIZE=address: AddressSanitizer + UBSan,
+# stopping at the first report; SWARM_SANITIZE=thread: ThreadSanitizer. SWARM_FUZZ=ON (clang,
+# with address): libFuzzer coverage on every file, and the targets of tests/fuzz become
+# libFuzzer programs, so one build serves the unit tests and the fuzzers. -O1 -g keeps the
+# stacks readable and the tests quick; a target's own -O3 (world, trainer) still applies.
+set(SWARM_SANITIZE "" CACHE STRING "Sanitizer build: address (ASan+UBSan) or thread (TSan)")
+option(SWARM_FUZZ "libFuzzer targets (needs clang and SWARM_SANITIZE=address)" OFF)
+option(SWARM_TOOLS "Build swarm-bench and swarm-report (no test needs them)" ON)
+set(swarm_san_flags "")
+if(SWARM_SANITIZE STREQUAL "address")
+  set(swarm_san_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+elseif(SWARM_SANITIZE STREQUAL "thread")
+  set(swarm_san_flags -fsanitize=thread)
+elseif(NOT SWARM_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "SWARM_SANITIZE must be address, thread or empty, not '${SWARM_SANITIZE}'")
+endif()
+if(SWARM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT SWARM_SANITIZE STREQUAL "address")
+    message(FATAL_ERROR "SWARM_FUZZ needs clang and SWARM_SANITIZE=address "
+                        "(-DCMAKE_CXX_COMPILER=clang++-14 -DSWARM_SANITIZE=address)")
+  endif()
+  list(APPEND swarm_san_flags -fsanitize=fuzzer-no-link)
+endif()
+if(swarm_san_flags)
+  add_compile_options(${swarm_san_flags} -O1 -g -fno-omit-frame-pointer)
+  add_link_options(${swarm_san_flags})
+  message(STATUS "swarm: checking build: ${swarm_san_flags}")
+endif()
+
 # Warnings on every target of ours, applied through this interface target.
 add_library(swarm_warnings INTERFACE)
 add_library(swarm::warnings ALIAS swarm_warnings)
@@ -61,12 +90,14 @@ add_subdirectory(world)
 add_subdirectory(plot)
 add_subdirectory(policy)
 add_subdirectory(trainer)
-add_subdirectory(report)
 add_subdirectory(idl)
 add_subdirectory(link)
 add_subdirectory(dds)
 add_subdirectory(process)
 add_subdirectory(onboard)
 add_subdirectory(groundstation)
-add_subdirectory(bench)
+if(SWARM_TOOLS)
+  add_subdirectory(bench)
+  add_subdirectory(report)
+endif()
 add_subdirectory(tests)
