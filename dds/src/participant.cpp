@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "swarm/dds/checked_type.hpp"
 #include "swarm/msg/ActionCommandPubSubTypes.h"
 #include "swarm/msg/ActionCommandTypeObject.h"
 #include "swarm/msg/AgentStatusPubSubTypes.h"
@@ -71,15 +72,15 @@ const char* topic_suffix(Participant::TopicId id) {
 fdds::TypeSupport type_of(Participant::TopicId id) {
   switch (id) {
     case Participant::TopicId::kState:
-      return fdds::TypeSupport(new msg::StepStatesPubSubType());
+      return fdds::TypeSupport(new CheckedType<msg::StepStatesPubSubType>());
     case Participant::TopicId::kAction:
-      return fdds::TypeSupport(new msg::ActionCommandPubSubType());
+      return fdds::TypeSupport(new CheckedType<msg::ActionCommandPubSubType>());
     case Participant::TopicId::kMission:
-    case Participant::TopicId::kCommand: return fdds::TypeSupport(new msg::MissionPubSubType());
+    case Participant::TopicId::kCommand: return fdds::TypeSupport(new CheckedType<msg::MissionPubSubType>());
     case Participant::TopicId::kAgentStatus:
-      return fdds::TypeSupport(new msg::AgentStatusPubSubType());
+      return fdds::TypeSupport(new CheckedType<msg::AgentStatusPubSubType>());
     case Participant::TopicId::kMissionStatus:
-      return fdds::TypeSupport(new msg::MissionStatusPubSubType());
+      return fdds::TypeSupport(new CheckedType<msg::MissionStatusPubSubType>());
   }
   return fdds::TypeSupport();
 }
