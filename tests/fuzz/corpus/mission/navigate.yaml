@@ -1,0 +1,26 @@
+# Cooperative navigation (MPE simple_spread): N UAVs cover N landmarks without colliding.
+# `world:` is read by the world library (swarm::world::parse_world); every key is optional
+# and defaults to the standard MPE value shown here.
+mission: navigate
+world:
+  uavs: 3                # UAVs (agents)
+  landmarks: 3           # landmarks to cover
+  uav: {size: 0.15, accel: 5.0, max_speed: 0}  # radius m, m/s^2 per unit action, m/s (0 = no cap)
+  landmark_size: 0.05    # m; landmarks never collide
+  occupy_radius: 0.1     # m; a landmark counts as occupied when its nearest UAV is closer
+  agent_spawn: 1.0       # UAVs spawn in U[-a, a]^2, m
+  landmark_spawn: 1.0    # landmarks spawn in U[-a, a]^2, m
+  dt: 0.1                # s
+  damping: 0.25          # velocity fraction lost per step
+  contact_force: 100.0
+  contact_margin: 0.001  # m
+  episode_length: 25     # steps
+  reward: standard       # standard (MPE) | paper (the seed paper's Eq. 3 and collision penalty)
+# `run:` is read by swarm-groundstation (every key optional; command-line options override).
+run:
+  seed: 1                # episode seed: the world resets as `swarm-trainer eval --seed S`, episode 0
+  mode: lockstep         # lockstep (wait for every action; bit-exact) | realtime (fixed rate)
+  rate_hz: 10            # realtime: steps per second (1/dt flies in simulated real time)
+  ready_timeout: 20      # s to wait for every UAV to accept the mission
+  action_timeout: 2      # s, lockstep: wait for a step's actions, then the failsafe action
+  steps: 0               # steps to fly; 0 = world.episode_length

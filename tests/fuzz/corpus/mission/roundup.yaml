@@ -1,0 +1,26 @@
+# Round-up confrontation (MPE simple_tag): 3 slower pursuers catch a faster target among
+# obstacles. Agents 0..pursuers-1 are the pursuers, then the targets.
+mission: roundup
+world:
+  pursuers: 3
+  targets: 1
+  obstacles: 2
+  pursuer: {size: 0.075, accel: 3.0, max_speed: 1.0}  # radius m, m/s^2, m/s
+  target: {size: 0.05, accel: 4.0, max_speed: 1.3}
+  obstacle_size: 0.2     # m; obstacles collide and never move
+  obstacle_spawn: 0.9    # obstacles spawn in U[-a, a]^2, m
+  agent_spawn: 1.0       # m
+  dt: 0.1                # s
+  damping: 0.25
+  contact_force: 100.0
+  contact_margin: 0.001  # m
+  episode_length: 25     # steps
+  reward: standard       # standard (MPE) | paper (the seed paper's Eq. 5 and 7)
+# `run:` is read by swarm-groundstation (every key optional; command-line options override).
+run:
+  seed: 1                # episode seed: the world resets as `swarm-trainer eval --seed S`, episode 0
+  mode: lockstep         # lockstep (wait for every action; bit-exact) | realtime (fixed rate)
+  rate_hz: 10            # realtime: steps per second (1/dt flies in simulated real time)
+  ready_timeout: 20      # s to wait for every UAV to accept the mission
+  action_timeout: 2      # s, lockstep: wait for a step's actions, then the failsafe action
+  steps: 0               # steps to fly; 0 = world.episode_length
