@@ -1,5 +1,6 @@
 #include "swarm/trainer/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -100,7 +101,10 @@ TrainConfig load_train_config(const std::string& path) {
   c.threads = t.get_int("threads", c.threads, 1, 64);
   c.shared_batch = t.get_bool("shared_batch", c.shared_batch);
   c.team_reward = t.get_double("team_reward", c.team_reward, 0.0, 1.0);
-  c.warmup = t.get_int("warmup", c.batch_size * c.params.episode_length, 1, 100000000);
+  // The default, batch x episode length, can pass INT_MAX (65536 x 100000): clamp it.
+  const long long default_warmup =
+      std::min(100000000LL, static_cast<long long>(c.batch_size) * c.params.episode_length);
+  c.warmup = t.get_int("warmup", static_cast<int>(default_warmup), 1, 100000000);
   t.finish();
   top.finish();
   if (c.warmup < c.batch_size) c.warmup = c.batch_size;

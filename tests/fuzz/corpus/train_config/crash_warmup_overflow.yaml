@@ -1,0 +1,4 @@
+mission: m.yaml
+train:
+  batch_size: 65536
+  episode_length: 100000
