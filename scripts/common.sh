@@ -10,6 +10,7 @@ SWARM_PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   googletest libgtest-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev  # scripts/check.sh: sanitizer and libFuzzer builds (runtimes)
 )
 
 swarm_log() { printf '[swarm] %s\n' "$*" >&2; }

@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# The checking builds (docs/checks.md), after scripts/test.sh in CI:
+#   asan  AddressSanitizer + UBSan build (clang, stops at the first report) of the unit,
+#         conformance and loopback tests, with the libFuzzer targets; ctest in it, which
+#         also replays every committed fuzz input;
+#   fuzz  each libFuzzer target for SWARM_FUZZ_SECONDS (default 30) from its corpus;
+#   tsan  ThreadSanitizer build (clang) of the same tests; ctest in it.
+# Prints the time of every stage. Non-zero on any failure, sanitizer report or fuzz crash.
+# Usage: scripts/check.sh [asan] [fuzz] [tsan]   (default: all three, in this order)
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+if [ "${1:-}" = "--help" ] || [ "${1:-}" = "-h" ]; then
+  sed -n '2,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  exit 0
+fi
+stages=("$@")
+[ ${#stages[@]} -gt 0 ] || stages=(asan fuzz tsan)
+for s in "${stages[@]}"; do
+  case "$s" in
+    asan|fuzz|tsan) ;;
+    *) swarm_log "error: unknown stage '$s' (asan, fuzz, tsan)"; exit 2 ;;
+  esac
+done
+
+ASAN_BUILD="${SWARM_ASAN_BUILD:-$SWARM_ROOT/build-asan}"
+TSAN_BUILD="${SWARM_TSAN_BUILD:-$SWARM_ROOT/build-tsan}"
+FUZZ_SECONDS="${SWARM_FUZZ_SECONDS:-30}"
+FUZZ_TARGETS=(model mission train_config dds)
+JOBS="$(nproc)"
+CXX_CLANG="${SWARM_CLANG:-clang++-14}"
+
+# Sanitizer options for every process the tests start (the loopback tests' children
+# inherit them). A report ends the process with a non-zero status, which fails the test.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export TSAN_OPTIONS="suppressions=$SWARM_ROOT/tests/sanitizers/tsan.supp:halt_on_error=0:exitcode=66:second_deadlock_stack=1:report_signal_unsafe=0"
+export LSAN_OPTIONS="suppressions=$SWARM_ROOT/tests/sanitizers/lsan.supp:print_suppressions=0"
+
+times=()
+stage_start=0
+begin() { stage_start=$SECONDS; swarm_log "== $1"; }
+finish() {
+  local t=$((SECONDS - stage_start))
+  times+=("$(printf '%-26s %4d s' "$1" "$t")")
+  swarm_log "== $1: $t s"
+}
+print_times() {
+  swarm_log "stage times (wall clock, $JOBS cores):"
+  local line
+  for line in "${times[@]}"; do swarm_log "  $line"; done
+}
+trap print_times EXIT
+
+configure() {  # dir, then cmake options
+  local dir="$1"
+  shift
+  mkdir -p "$dir"
+  cmake -S "$SWARM_ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DSWARM_TOOLS=OFF \
+    -DCMAKE_CXX_COMPILER="$CXX_CLANG" "$@" >"$dir/configure.log" 2>&1 ||
+    { cat "$dir/configure.log" >&2; swarm_log "error: configure of $dir failed"; return 1; }
+}
+
+run_ctest() {  # dir, then ctest options
+  local dir="$1"
+  shift
+  (cd "$dir" && ctest --output-on-failure -j"$JOBS" --timeout 300 "$@")
+}
+
+swarm_install_deps
+command -v "$CXX_CLANG" >/dev/null || { swarm_log "error: $CXX_CLANG not found (scripts/common.sh installs clang-14)"; exit 1; }
+
+for stage in "${stages[@]}"; do
+  case "$stage" in
+    asan)
+      begin "asan build"
+      configure "$ASAN_BUILD" -DSWARM_SANITIZE=address -DSWARM_FUZZ=ON
+      cmake --build "$ASAN_BUILD" -j"$JOBS"
+      finish "asan+ubsan build"
+      begin "asan tests"
+      run_ctest "$ASAN_BUILD"
+      finish "asan+ubsan tests"
+      ;;
+    fuzz)
+      [ -x "$ASAN_BUILD/bin/fuzz_model" ] || { swarm_log "error: run the asan stage first"; exit 1; }
+      for t in "${FUZZ_TARGETS[@]}"; do
+        begin "fuzz $t"
+        work="$ASAN_BUILD/fuzz/$t"
+        mkdir -p "$work/corpus" "$work/artifacts"
+        log="$work/fuzz.log"
+        # New inputs go to the build folder's corpus; the committed one is only read.
+        # A crash, leak, timeout (10 s) or out-of-memory (2 GiB) stops it with status 1 and
+        # leaves the input in $work/artifacts.
+        if ! nice -n 5 "$ASAN_BUILD/bin/fuzz_$t" -max_total_time="$FUZZ_SECONDS" -timeout=10 \
+            -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
+            -artifact_prefix="$work/artifacts/" "$work/corpus" \
+            "$SWARM_ROOT/tests/fuzz/corpus/$t" >"$log" 2>&1; then
+          tail -n 60 "$log" >&2
+          swarm_log "error: fuzz_$t found a failure; the input is in $work/artifacts/"
+          swarm_log "make it a regression test: copy it to tests/fuzz/corpus/$t/ and fix the reader"
+          exit 1
+        fi
+        runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+        cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1)
+        finish "fuzz $t (${runs:-?} runs, $cov)"
+      done
+      ;;
+    tsan)
+      begin "tsan build"
+      configure "$TSAN_BUILD" -DSWARM_SANITIZE=thread
+      cmake --build "$TSAN_BUILD" -j"$JOBS"
+      finish "tsan build"
+      begin "tsan tests"
+      run_ctest "$TSAN_BUILD"
+      finish "tsan tests"
+      ;;
+  esac
+done
+swarm_log "all checks passed"
