@@ -83,27 +83,42 @@ for stage in "${stages[@]}"; do
       ;;
     fuzz)
       [ -x "$ASAN_BUILD/bin/fuzz_model" ] || { swarm_log "error: run the asan stage first"; exit 1; }
+      begin "fuzz"
+      # $JOBS targets at a time, each for $FUZZ_SECONDS. New inputs go to the build folder's
+      # corpus; the committed one is only read. A crash, leak, timeout (10 s per input) or
+      # more than 2 GiB stops a target with a non-zero status and leaves the input in
+      # $ASAN_BUILD/fuzz/<target>/artifacts/.
+      pids=()
       for t in "${FUZZ_TARGETS[@]}"; do
-        begin "fuzz $t"
         work="$ASAN_BUILD/fuzz/$t"
         mkdir -p "$work/corpus" "$work/artifacts"
-        log="$work/fuzz.log"
-        # New inputs go to the build folder's corpus; the committed one is only read.
-        # A crash, leak, timeout (10 s) or out-of-memory (2 GiB) stops it with status 1 and
-        # leaves the input in $work/artifacts.
-        if ! nice -n 5 "$ASAN_BUILD/bin/fuzz_$t" -max_total_time="$FUZZ_SECONDS" -timeout=10 \
-            -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
-            -artifact_prefix="$work/artifacts/" "$work/corpus" \
-            "$SWARM_ROOT/tests/fuzz/corpus/$t" >"$log" 2>&1; then
-          tail -n 60 "$log" >&2
-          swarm_log "error: fuzz_$t found a failure; the input is in $work/artifacts/"
-          swarm_log "make it a regression test: copy it to tests/fuzz/corpus/$t/ and fix the reader"
-          exit 1
-        fi
-        runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
-        cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1)
-        finish "fuzz $t (${runs:-?} runs, $cov)"
+        dict=()
+        [ -f "$SWARM_ROOT/tests/fuzz/$t.dict" ] && dict=(-dict="$SWARM_ROOT/tests/fuzz/$t.dict")
+        "$ASAN_BUILD/bin/fuzz_$t" "${dict[@]}" -max_total_time="$FUZZ_SECONDS" -timeout=10 \
+          -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
+          -artifact_prefix="$work/artifacts/" "$work/corpus" \
+          "$SWARM_ROOT/tests/fuzz/corpus/$t" >"$work/fuzz.log" 2>&1 &
+        pids+=($!)
+        if [ ${#pids[@]} -ge "$JOBS" ]; then wait "${pids[0]}" || true; pids=("${pids[@]:1}"); fi
       done
+      wait || true
+      failed=0
+      for t in "${FUZZ_TARGETS[@]}"; do
+        log="$ASAN_BUILD/fuzz/$t/fuzz.log"
+        runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+        if [ -z "$runs" ] || [ -n "$(ls -A "$ASAN_BUILD/fuzz/$t/artifacts")" ]; then
+          tail -n 60 "$log" >&2
+          swarm_log "error: fuzz_$t found a failure; the input is in $ASAN_BUILD/fuzz/$t/artifacts/"
+          failed=1
+        else
+          swarm_log "fuzz_$t: $runs runs in $FUZZ_SECONDS s, $(grep -o 'cov: [0-9]*' "$log" | tail -n 1), no failure"
+        fi
+      done
+      finish "fuzz (${#FUZZ_TARGETS[@]} targets x $FUZZ_SECONDS s)"
+      if [ $failed -ne 0 ]; then
+        swarm_log "make each a regression test: copy the input into tests/fuzz/corpus/<target>/ and fix the reader"
+        exit 1
+      fi
       ;;
     tsan)
       begin "tsan build"
