@@ -1,20 +1,23 @@
-// Generated <-> plain message conversions. Bounds from the IDL are checked here, so a
-// message that would not fit is an error rather than a silent truncation.
+// Generated <-> plain message conversions. to_msg() checks the IDL's bounds, so a message
+// that would not fit is an error rather than a silent truncation. from_msg() copies what
+// arrived, enum values as they are: swarm/link/validate.hpp judges it afterwards.
 #include <string>
 
 #include "swarm/dds/participant.hpp"
+#include "swarm/link/validate.hpp"
 
 namespace swarm::dds {
 
 namespace {
 
-constexpr std::size_t kMaxPlaces = 64;  // Mission.idl sequence<Point2, 64>
-constexpr std::size_t kMaxUavs = 128;   // sequence<.., 128> of Mission, MissionStatus, StepStates
+constexpr auto kMaxPlaces = static_cast<std::size_t>(link::kMaxPlaces);
+constexpr auto kMaxUavs = static_cast<std::size_t>(link::kMaxUavs);
 
+// A received enum value, unknown ones included (link::check refuses those); values past
+// int's range map to -1, which is unknown too.
 template <typename E>
-E checked_enum(std::uint32_t v, std::uint32_t count, const char* what) {
-  if (v >= count) throw DdsError(std::string("unknown ") + what + " value " + std::to_string(v));
-  return static_cast<E>(v);
+E raw_enum(std::uint32_t v) {
+  return static_cast<E>(v > 0x7fffffffu ? -1 : static_cast<int>(v));
 }
 
 msg::UavRole role_to_msg(world::Role r) {
@@ -114,8 +117,8 @@ void from_msg(const msg::Mission& in, link::MissionInfo& out) {
   out.stamp_ns = in.stamp_ns();
   out.mission_id = in.mission_id();
   out.revision = in.revision();
-  out.command = checked_enum<link::Command>(in.command(), 3, "mission command");
-  out.kind = checked_enum<world::Mission>(in.kind(), 2, "mission kind");
+  out.command = raw_enum<link::Command>(in.command());
+  out.kind = raw_enum<world::Mission>(in.kind());
   out.num_uavs = in.num_uavs();
   out.num_targets = in.num_targets();
   out.fixed.clear();
@@ -124,7 +127,7 @@ void from_msg(const msg::Mission& in, link::MissionInfo& out) {
   for (const msg::UavAssignment& m : in.uavs()) {
     link::Assignment a;
     a.uav_id = m.uav_id();
-    a.role = checked_enum<world::Role>(m.role(), 3, "role");
+    a.role = raw_enum<world::Role>(m.role());
     a.model_checksum = m.model_checksum().to_string();
     out.uavs.push_back(a);
   }
@@ -151,7 +154,7 @@ void from_msg(const msg::AgentStatus& in, link::AgentStatusMsg& out) {
   out.stamp_ns = in.stamp_ns();
   out.uav_id = in.uav_id();
   out.mission_id = in.mission_id();
-  out.state = checked_enum<link::Lifecycle>(in.state(), 5, "lifecycle");
+  out.state = raw_enum<link::Lifecycle>(in.state());
   // assign(): the strings keep their capacity, so a reused message does not allocate.
   out.model_checksum.assign(in.model_checksum().c_str());
   out.role.assign(in.role().c_str());
@@ -189,7 +192,7 @@ void from_msg(const msg::MissionStatus& in, link::MissionStatusMsg& out) {
   out.stamp_ns = in.stamp_ns();
   out.mission_id = in.mission_id();
   out.step = in.step();
-  out.outcome = checked_enum<link::Outcome>(in.outcome(), 5, "outcome");
+  out.outcome = raw_enum<link::Outcome>(in.outcome());
   out.return_sum = in.return_sum();
   out.literature_return = in.literature_return();
   out.landmarks_occupied = in.landmarks_occupied();

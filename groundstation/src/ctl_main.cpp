@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "swarm/dds/participant.hpp"
+#include "swarm/link/validate.hpp"
 #include "swarm/world/config.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -86,6 +87,10 @@ int print_status(swarm::dds::Participant& p, double timeout) {
   if (r->take_next_sample(&m, &info) != ReturnCode_t::RETCODE_OK || !info.valid_data) return 1;
   swarm::link::MissionStatusMsg s;
   swarm::dds::from_msg(m, s);
+  if (const swarm::link::Refusal why = swarm::link::check(s)) {
+    std::fprintf(stderr, "swarm-ctl: refused the mission status: %s\n", why.what());
+    return 1;
+  }
   std::printf("mission_id=%u\nstep=%d\noutcome=%s\nR=%.6f\nreturn_sum=%.6f\n"
               "landmarks_occupied=%d\ncollisions=%d\ncaptures=%d\nrejected_unknown=%u\n",
               s.mission_id, s.step, swarm::link::to_string(s.outcome), s.literature_return,

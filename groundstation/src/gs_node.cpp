@@ -104,15 +104,23 @@ void GsNode::poll(std::chrono::steady_clock::time_point until, Inbox& inbox) {
   drain(inbox);
 }
 
+void GsNode::refuse(const char* what, const link::Refusal& why) {
+  ++refused_;
+  if (refusal_log_.admit()) {
+    std::fprintf(stderr, "swarm-groundstation: refused a %s: %s (%llu refused in all)\n", what,
+                 why.what(), static_cast<unsigned long long>(refused_));
+  }
+}
+
 void GsNode::drain(Inbox& inbox) {
   fdds::SampleInfo info;
   while (agent_reader_->take_next_sample(&agent_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     link::AgentStatusMsg& s = inbox.next_status();
-    try {
-      dds::from_msg(agent_sample_, s);
-    } catch (const dds::DdsError&) {
+    dds::from_msg(agent_sample_, s);
+    if (const link::Refusal why = link::check(s)) {
       --inbox.status_count;  // the slot is reused by the next one
+      refuse("UAV status", why);
       continue;
     }
     {
@@ -130,10 +138,9 @@ void GsNode::drain(Inbox& inbox) {
   while (command_reader_->take_next_sample(&mission_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     link::MissionInfo c;
-    try {
-      dds::from_msg(mission_sample_, c);
-    } catch (const dds::DdsError& e) {
-      std::fprintf(stderr, "swarm-groundstation: malformed operator command: %s\n", e.what());
+    dds::from_msg(mission_sample_, c);
+    if (const link::Refusal why = link::check_command(c)) {
+      refuse("operator command", why);
       continue;
     }
     inbox.commands.push_back(std::move(c));

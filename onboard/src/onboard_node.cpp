@@ -161,11 +161,9 @@ bool OnboardNode::handle_missions() {
   fdds::SampleInfo info;
   while (mission_reader_->take_next_sample(&mission_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    try {
-      dds::from_msg(mission_sample_, mission_msg_);
-    } catch (const dds::DdsError& e) {
-      std::fprintf(stderr, "swarm-onboard[%d]: ignoring a malformed mission: %s\n", uav_id_,
-                   e.what());
+    dds::from_msg(mission_sample_, mission_msg_);
+    if (const link::Refusal why = link::check(mission_msg_)) {
+      refuse("mission", why);
       continue;
     }
     const link::MissionInfo& m = mission_msg_;
@@ -200,11 +198,23 @@ bool OnboardNode::handle_missions() {
   return true;
 }
 
+void OnboardNode::refuse(const char* what, const link::Refusal& why) {
+  ++refused_;
+  if (refusal_log_.admit()) {
+    std::fprintf(stderr, "swarm-onboard[%d]: refused a %s: %s (%llu refused in all)\n", uav_id_,
+                 what, why.what(), static_cast<unsigned long long>(refused_));
+  }
+}
+
 void OnboardNode::handle_states() {
   fdds::SampleInfo info;
   while (state_reader_->take_next_sample(&state_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     dds::from_msg(state_sample_, state_msg_);
+    if (const link::Refusal why = link::check(state_msg_)) {
+      refuse("step states sample", why);
+      continue;
+    }
     agent_->on_states(state_msg_);
   }
 }
@@ -269,8 +279,10 @@ int OnboardNode::run(const std::string& model_path) {
   }
   agent_lock.lock();
   agent_ready_ = false;
-  std::fprintf(stderr, "swarm-onboard[%d]: stopped (last step %d, failsafe %u)\n", uav_id_,
-               answered_step_, agent_->failsafe_count());
+  std::fprintf(stderr,
+               "swarm-onboard[%d]: stopped (last step %d, failsafe %u, refused messages %llu)\n",
+               uav_id_, answered_step_, agent_->failsafe_count(),
+               static_cast<unsigned long long>(refused_));
   return 0;
 }
 

@@ -90,9 +90,9 @@ class Participant {
   eprosima::fastdds::dds::Topic* topics_[6] = {};
 };
 
-// Generated <-> plain conversions. from_msg() for a Mission throws DdsError on values
-// that do not fit (too many places, unknown enum); to_msg() throws on more entries than
-// the IDL bound.
+// Generated <-> plain conversions. from_msg() copies what arrived (enum values too) and
+// never throws: the receiver then judges it with link::check (swarm/link/validate.hpp).
+// to_msg() throws DdsError on more entries than the IDL bound.
 void to_msg(const link::StepStatesMsg& in, msg::StepStates& out);
 // Never allocates once out.uavs has room for the entries (reserve in the configure phase).
 void from_msg(const msg::StepStates& in, link::StepStatesMsg& out);

@@ -13,6 +13,7 @@
 
 #include "swarm/dds/participant.hpp"
 #include "swarm/groundstation/controller.hpp"
+#include "swarm/link/validate.hpp"
 
 namespace swarm::groundstation {
 
@@ -29,6 +30,9 @@ class GsNode : public GsLink {
   void poll(std::chrono::steady_clock::time_point until, Inbox& inbox) override;
   void wake() override;
   void expect_actions(int count) override;
+  // Received statuses and operator commands refused by link::check (actions are judged by
+  // MissionRun::submit and counted per UAV).
+  std::uint64_t refused() const { return refused_; }
 
  private:
   // Actions wake poll() only when the step's last expected one is in.
@@ -62,6 +66,7 @@ class GsNode : public GsLink {
 
   void lost_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h);
   void drain(Inbox& inbox);
+  void refuse(const char* what, const link::Refusal& why);
 
   std::mutex mutex_;
   std::condition_variable cv_;
@@ -82,6 +87,9 @@ class GsNode : public GsLink {
   eprosima::fastdds::dds::DataReader* action_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* agent_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* command_reader_ = nullptr;
+
+  std::uint64_t refused_ = 0;  // poll()'s thread only
+  link::LogLimit refusal_log_;
 
   msg::StepStates state_sample_;
   msg::ActionCommand action_sample_;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "swarm/dds/participant.hpp"
+#include "swarm/link/validate.hpp"
 #include "swarm/onboard/agent.hpp"
 
 namespace swarm::onboard {
@@ -57,6 +58,8 @@ class OnboardNode {
   void publish_status(link::Lifecycle state, const char* detail);
   // Returns false when the process must exit with an error.
   bool handle_missions();
+  // A received message that failed link::check: counted, logged (rate-limited).
+  void refuse(const char* what, const link::Refusal& why);
   void handle_states();
 
   // Members in destruction order, last first: the DDS entities go before anything a
@@ -83,6 +86,8 @@ class OnboardNode {
   int pending_step_ = -1;
   std::chrono::steady_clock::time_point pending_since_{};
   std::string error_;
+  std::uint64_t refused_ = 0;  // received messages refused by link::check
+  link::LogLimit refusal_log_;
   // Preallocated samples: the active loop does not allocate for them.
   msg::StepStates state_sample_;
   msg::Mission mission_sample_;
