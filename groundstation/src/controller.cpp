@@ -1,5 +1,7 @@
 #include "swarm/groundstation/controller.hpp"
 
+#include "swarm/link/validate.hpp"
+
 #include <cstdio>
 #include <thread>
 
@@ -45,6 +47,14 @@ class Loop {
   }
 
   RunResult go(const Hooks& hooks) {
+    RunResult result = fly(hooks);
+    result.dropped = inbox_.dropped;
+    result.rejected = rejected_log_.total();
+    return result;
+  }
+
+ private:
+  RunResult fly(const Hooks& hooks) {
     RunResult result;
     t0_ = Clock::now();
     // In realtime a UAV waits at most half a period for the other states of a step.
@@ -116,7 +126,6 @@ class Loop {
     return result;
   }
 
- private:
   // A replace takes effect at a step boundary: the states of the next step carry the new
   // revision, and the world step that follows uses its places (the step in flight keeps
   // the places its observations were built with).
@@ -187,9 +196,13 @@ class Loop {
     for (std::size_t i = 0; i < inbox_.status_count; ++i) run_.on_status(inbox_.statuses[i]);
     for (const link::ActionMsg& a : inbox_.actions) {
       const Verdict v = run_.submit(a);
-      if (v == Verdict::kUnknownUav || v == Verdict::kInvalid) {
-        std::fprintf(stderr, "swarm-groundstation: rejected action from uav %d for step %d (%s)\n",
-                     a.uav_id, a.step, v == Verdict::kUnknownUav ? "unknown uav" : "invalid value");
+      // Counted by submit(); a flood of them is printed a few times, not once each.
+      if ((v == Verdict::kUnknownUav || v == Verdict::kInvalid) && rejected_log_.admit()) {
+        std::fprintf(stderr,
+                     "swarm-groundstation: rejected action from uav %d for step %d (%s); %llu "
+                     "rejected in all\n",
+                     a.uav_id, a.step, v == Verdict::kUnknownUav ? "unknown uav" : "invalid value",
+                     static_cast<unsigned long long>(rejected_log_.total()));
       }
     }
     for (int uav : inbox_.lost) {
@@ -208,6 +221,7 @@ class Loop {
                      run_.step());
         abort = true;
       } else if (c.command == link::Command::kReplace) {
+        // The count is checked when the replace is applied (MissionRun::replace_fixed).
         pending_fixed_ = c.fixed;  // applied before the next step's states
         replace_pending_ = true;
       }
@@ -227,13 +241,18 @@ class Loop {
   link::MissionInfo mission_;  // as last published
   std::vector<world::Vec2> pending_fixed_;  // places of a replace not applied yet
   bool replace_pending_ = false;
+  link::LogLimit rejected_log_;  // counts every rejected action, prints a few
 };
 
 }  // namespace
 
 void Inbox::reserve(int uavs) {
+  // Per poll: a few answers per UAV (late and duplicate ones), two statuses per UAV, a
+  // few operator commands, every UAV lost at once.
   actions.reserve(4 * static_cast<std::size_t>(uavs) + 16);
-  lost.reserve(static_cast<std::size_t>(uavs));
+  lost.reserve(static_cast<std::size_t>(uavs) + 8);
+  commands.reserve(4);
+  dropped = 0;
   // Status slots with room for their strings (bounds from AgentStatus.idl).
   statuses.resize(2 * static_cast<std::size_t>(uavs) + 8);
   for (link::AgentStatusMsg& s : statuses) {

@@ -13,6 +13,9 @@ namespace swarm::groundstation {
 namespace fdds = eprosima::fastdds::dds;
 using TopicId = dds::Participant::TopicId;
 
+// UAV status writers tracked for liveliness: twice the IDL's UAVs (restarted processes).
+constexpr std::size_t kMaxWriters = 2 * static_cast<std::size_t>(link::kMaxUavs);
+
 GsNode::GsNode(const dds::Options& options)
     : listener_(*this), action_listener_(*this), participant_(options) {
   mission_writer_ = participant_.writer(TopicId::kMission, dds::kMissionWriterProfile);
@@ -27,6 +30,8 @@ GsNode::GsNode(const dds::Options& options)
   command_reader_ = participant_.reader(TopicId::kCommand, dds::kCommandReaderProfile, &listener_,
                                         fdds::StatusMask::data_available());
   state_sample_.uavs().reserve(128);  // StepStates.idl bound: publishing never allocates
+  writer_uav_.reserve(kMaxWriters);
+  lost_.reserve(kMaxWriters);
 }
 
 GsNode::~GsNode() {
@@ -53,7 +58,7 @@ void GsNode::Listener::on_subscription_matched(fdds::DataReader*,
 void GsNode::lost_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    lost_.push_back(h);
+    if (lost_.size() < kMaxWriters) lost_.push_back(h);
     woken_ = true;
   }
   cv_.notify_one();
@@ -112,46 +117,68 @@ void GsNode::refuse(const char* what, const link::Refusal& why) {
   }
 }
 
-void GsNode::drain(Inbox& inbox) {
+namespace {
+
+// Takes at most `budget` samples from `reader`, calling use(sample, info) for the valid
+// ones. Returns true when the budget ran out (samples may be left).
+template <typename Sample, typename Use>
+bool take_some(fdds::DataReader* reader, Sample& sample, std::size_t budget, Use&& use) {
+  if (budget == 0) return false;  // no room at all: leave everything to DDS
   fdds::SampleInfo info;
-  while (agent_reader_->take_next_sample(&agent_sample_, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    link::AgentStatusMsg& s = inbox.next_status();
-    dds::from_msg(agent_sample_, s);
-    if (const link::Refusal why = link::check(s)) {
+  for (; budget > 0; --budget) {
+    if (reader->take_next_sample(&sample, &info) != ReturnCode_t::RETCODE_OK) return false;
+    if (info.valid_data) use(info);
+  }
+  return true;
+}
+
+}  // namespace
+
+// A bounded amount of work per poll: each reader gives at most twice what the inbox has
+// room for (the excess of a flood is taken and dropped, counted by the inbox, so fresh
+// samples are not stuck behind it); what is left makes the next poll return at once.
+void GsNode::drain(Inbox& inbox) {
+  bool more = take_some(agent_reader_, agent_sample_, 2 * inbox.statuses.size(),
+                        [&](const fdds::SampleInfo& info) {
+    link::AgentStatusMsg* s = inbox.next_status();
+    if (!s) return;
+    dds::from_msg(agent_sample_, *s);
+    if (const link::Refusal why = link::check(*s)) {
       --inbox.status_count;  // the slot is reused by the next one
       refuse("UAV status", why);
-      continue;
+      return;
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      const auto known = std::find_if(writer_uav_.begin(), writer_uav_.end(), [&](const auto& e) {
-        return e.first == info.publication_handle;
-      });
-      if (known == writer_uav_.end()) writer_uav_.emplace_back(info.publication_handle, s.uav_id);
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto known = std::find_if(writer_uav_.begin(), writer_uav_.end(), [&](const auto& e) {
+      return e.first == info.publication_handle;
+    });
+    // Bounded like the rest: more status writers than the IDL has UAVs are not tracked.
+    if (known == writer_uav_.end() && writer_uav_.size() < kMaxWriters) {
+      writer_uav_.emplace_back(info.publication_handle, s->uav_id);
     }
-  }
-  while (action_reader_->take_next_sample(&action_sample_, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    dds::from_msg(action_sample_, inbox.actions.emplace_back());
-  }
-  while (command_reader_->take_next_sample(&mission_sample_, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    link::MissionInfo c;
-    dds::from_msg(mission_sample_, c);
-    if (const link::Refusal why = link::check_command(c)) {
+  });
+  more |= take_some(action_reader_, action_sample_, 2 * inbox.actions.capacity(),
+                    [&](const fdds::SampleInfo&) {
+    if (link::ActionMsg* a = inbox.add_action()) dds::from_msg(action_sample_, *a);
+  });
+  more |= take_some(command_reader_, mission_sample_, 2 * inbox.commands.capacity(),
+                    [&](const fdds::SampleInfo&) {
+    link::MissionInfo* c = inbox.add_command();
+    if (!c) return;
+    dds::from_msg(mission_sample_, *c);
+    if (const link::Refusal why = link::check_command(*c)) {
+      inbox.commands.pop_back();
       refuse("operator command", why);
-      continue;
     }
-    inbox.commands.push_back(std::move(c));
-  }
+  });
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& h : lost_) {
     for (const auto& e : writer_uav_) {
-      if (e.first == h) inbox.lost.push_back(e.second);
+      if (e.first == h) inbox.add_lost(e.second);
     }
   }
   lost_.clear();
+  if (more) woken_ = true;
 }
 
 }  // namespace swarm::groundstation

@@ -138,12 +138,13 @@ int main(int argc, char** argv) {
     const sg::StepTimes t = sg::step_times(result.step_us);
     std::printf("outcome=%s\nsteps=%d\nR=%.6f\nlandmarks_occupied=%d\ncaptures=%d\n"
                 "collisions=%d\nmissed_deadlines=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
-                "step_median_us=%.1f\n"
+                "dropped_messages=%llu\nstep_median_us=%.1f\n"
                 "step_p99_us=%.1f\n",
                 swarm::link::to_string(result.outcome), run.step(), run.metrics().R,
                 run.metrics().landmarks_occupied, run.metrics().captures, run.metrics().collisions,
                 run.total_missed(), run.rejected_unknown(),
-                static_cast<unsigned long long>(node.refused()), t.median_us, t.p99_us);
+                static_cast<unsigned long long>(node.refused()),
+                static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us);
     for (const sg::UavRecord& u : run.uavs()) {
       std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u\n", u.flags.uav_id,
                   u.flags.alive ? "alive" : "lost",

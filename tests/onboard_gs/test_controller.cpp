@@ -3,7 +3,9 @@
 // habit 3), statuses and actions included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <string>
 
 #include "alloc_counter.hpp"
 #include "swarm/groundstation/controller.hpp"
@@ -45,7 +47,9 @@ class FakeLink : public gs::GsLink {
   int matched_uavs() const override { return n_; }
   void poll(Clock::time_point, gs::Inbox& inbox) override {
     for (int i = 0; i < n_; ++i) {
-      link::AgentStatusMsg& s = inbox.next_status();
+      link::AgentStatusMsg* slot = inbox.next_status();
+      ASSERT_NE(slot, nullptr);
+      link::AgentStatusMsg& s = *slot;
       s.uav_id = i;
       s.mission_id = mission_id_;
       s.state = link::Lifecycle::kActive;
@@ -55,7 +59,9 @@ class FakeLink : public gs::GsLink {
     }
     if (pending_) {
       for (int i = 0; i < n_; ++i) {
-        link::ActionMsg& a = inbox.actions.emplace_back();
+        link::ActionMsg* slot = inbox.add_action();
+        ASSERT_NE(slot, nullptr);
+        link::ActionMsg& a = *slot;
         a.uav_id = i;
         a.mission_id = mission_id_;
         a.step = step_;
@@ -115,7 +121,7 @@ TEST(Controller, ReplaceTakesEffectAtTheNextStepBoundary) {
         link::MissionInfo c;
         c.command = link::Command::kReplace;
         c.fixed = {{0.4, 0.4}, {-0.4, 0.4}, {0.0, -0.4}};
-        inbox.commands.push_back(c);
+        *inbox.add_command() = c;
         sent_ = true;
       }
       FakeLink::poll(until, inbox);
@@ -149,7 +155,9 @@ TEST(Controller, RealtimeCountsMissesOfASilentUav) {
   } fake(run.num_agents());
   gs::RunConfig config;
   config.mode = gs::Mode::kRealtime;
-  config.rate_hz = 200.0;
+  // 50 ms a step: a loaded test machine can hold the loop's thread for several ms, which
+  // at 200 Hz made the answering UAVs miss deadlines too.
+  config.rate_hz = 20.0;
   std::atomic<bool> stop{false};
   const gs::RunResult r = gs::run_mission(run, fake, config, stop);
   EXPECT_TRUE(r.error.empty()) << r.error;
@@ -157,6 +165,61 @@ TEST(Controller, RealtimeCountsMissesOfASilentUav) {
   EXPECT_EQ(run.uavs()[2].flags.missed_deadlines, static_cast<std::uint32_t>(kSteps));
   EXPECT_EQ(run.uavs()[0].flags.missed_deadlines, 0u);
   EXPECT_EQ(run.total_missed(), static_cast<std::uint32_t>(kSteps));
+}
+
+// A flood: every poll brings far more actions (from an id no mission has) than the inbox
+// holds. The loop's work and memory per poll stay bounded, the excess is counted, every
+// rejection is counted, and the log says so a few times, not once per action.
+TEST(Controller, FloodIsBoundedCountedAndLoggedAtALimitedRate) {
+  constexpr int kSteps = 10;
+  constexpr int kFlood = 5000;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 14, kSteps);
+  class Flooding : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      if (capacity_ == 0) capacity_ = inbox.actions.capacity();
+      FakeLink::poll(until, inbox);  // the real UAVs' answers first
+      for (int k = 0; k < kFlood; ++k) {
+        ++offered_;
+        link::ActionMsg* a = inbox.add_action();
+        if (!a) continue;  // full: dropped and counted by the inbox
+        a->uav_id = 99;
+        a->mission_id = mission_id_;
+        a->step = step_;
+      }
+      max_size_ = std::max(max_size_, inbox.actions.size());
+      max_capacity_ = std::max(max_capacity_, inbox.actions.capacity());
+    }
+    std::size_t capacity_ = 0, max_size_ = 0, max_capacity_ = 0;
+    std::uint64_t offered_ = 0;
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  testing::internal::CaptureStderr();
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), kSteps);
+  ASSERT_GT(fake.capacity_, 0u);
+  EXPECT_LE(fake.max_size_, fake.capacity_) << "the inbox grew past its reserved room";
+  EXPECT_EQ(fake.max_capacity_, fake.capacity_) << "the inbox reallocated";
+  // The real UAVs' actions got in and were flown.
+  EXPECT_EQ(run.total_missed(), 0u);
+  for (const gs::UavRecord& u : run.uavs()) EXPECT_EQ(u.flags.rejected_actions, 0u);
+  // Every flood action is either rejected (unknown uav, counted) or dropped (no room).
+  EXPECT_GT(run.rejected_unknown(), 0u);
+  EXPECT_GT(r.dropped, 0u);
+  EXPECT_EQ(r.rejected, run.rejected_unknown());
+  EXPECT_EQ(run.rejected_unknown() + r.dropped, fake.offered_);
+  std::size_t lines = 0;
+  for (std::size_t at = log.find("rejected action"); at != std::string::npos;
+       at = log.find("rejected action", at + 1)) {
+    ++lines;
+  }
+  EXPECT_GE(lines, 1u);
+  EXPECT_LE(lines, 10u) << "one log line per rejected action";
+  EXPECT_EQ(fake.allocations_, 0u) << "the flooded execution phase allocated";
 }
 
 }  // namespace

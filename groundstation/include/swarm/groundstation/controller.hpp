@@ -15,19 +15,40 @@
 
 namespace swarm::groundstation {
 
-// Everything that arrived since the last poll. Nothing is freed between polls, so the
-// loop reuses the memory: vectors are cleared, and agent statuses (which carry strings)
-// are overwritten in place, `status_count` of them valid (next_status()).
+// Everything that arrived since the last poll, in fixed room: reserve() (configure phase)
+// sets it, and a flood cannot grow it: what does not fit is dropped and counted. Fill it
+// only through add_action(), next_status(), add_command() and add_lost(). Nothing is
+// freed between polls: vectors are cleared, and agent statuses (which carry strings) are
+// overwritten in place, `status_count` of them valid.
 struct Inbox {
   std::vector<link::ActionMsg> actions;
   std::vector<link::AgentStatusMsg> statuses;  // the first status_count are valid
   std::size_t status_count = 0;
   std::vector<int> lost;                   // UAV ids whose liveliness was lost
   std::vector<link::MissionInfo> commands; // operator commands (abort / replace); rare
-  // A slot for one more status, reusing an earlier one's string capacity.
-  link::AgentStatusMsg& next_status() {
-    if (status_count == statuses.size()) statuses.emplace_back();
-    return statuses[status_count++];
+  std::uint64_t dropped = 0;               // messages that found no room, since reserve()
+
+  // A slot for one more action; nullptr (and counted) when the inbox is full.
+  link::ActionMsg* add_action() {
+    if (actions.size() == actions.capacity()) return drop<link::ActionMsg>();
+    return &actions.emplace_back();
+  }
+  // A slot for one more status, reusing an earlier one's string capacity; nullptr (and
+  // counted) when full.
+  link::AgentStatusMsg* next_status() {
+    if (status_count == statuses.size()) return drop<link::AgentStatusMsg>();
+    return &statuses[status_count++];
+  }
+  link::MissionInfo* add_command() {
+    if (commands.size() == commands.capacity()) return drop<link::MissionInfo>();
+    return &commands.emplace_back();
+  }
+  void add_lost(int uav) {
+    if (lost.size() == lost.capacity()) {
+      ++dropped;
+      return;
+    }
+    lost.push_back(uav);
   }
   // Room for the statuses and actions of `uavs` UAVs (configure phase).
   void reserve(int uavs);
@@ -36,6 +57,13 @@ struct Inbox {
     status_count = 0;
     lost.clear();
     commands.clear();
+  }
+
+ private:
+  template <typename T>
+  T* drop() {
+    ++dropped;
+    return nullptr;
   }
 };
 
@@ -48,8 +76,8 @@ class GsLink {
   virtual void publish_status(const link::MissionStatusMsg& s) = 0;
   // How many UAV processes are matched both ways (state readers and action writers).
   virtual int matched_uavs() const = 0;
-  // Waits until something arrives, `until` passes or wake() is called, then appends
-  // everything received to `inbox`.
+  // Waits until something arrives, `until` passes or wake() is called, then adds what
+  // was received to `inbox`, as much as fits (a bounded amount of work per call).
   virtual void poll(std::chrono::steady_clock::time_point until, Inbox& inbox) = 0;
   virtual void wake() = 0;
   // The next step's states are about to go out and `count` actions are awaited: a link may
@@ -62,6 +90,8 @@ struct RunResult {
   link::Outcome outcome = link::Outcome::kFailed;
   std::string error;  // set when the mission could not be flown (e.g. UAVs not ready)
   std::vector<double> step_us;  // per step: states out -> all actions in, us
+  std::uint64_t dropped = 0;    // received messages that found no room in the inbox
+  std::uint64_t rejected = 0;   // actions rejected (unknown uav or invalid), all UAVs
 };
 
 // Optional hooks: `progress` is called after each step; `health` while waiting for the
