@@ -1,7 +1,8 @@
 // Fuzz target: every DDS message a swarm process receives, the way it receives it: the
 // bytes of a serialized payload (CDR with its 4-byte encapsulation header) go through the
 // registered type support (swarm::dds::CheckedType over the generated PubSubType), then
-// through the conversion to the plain struct (swarm::dds::from_msg). The first input byte
+// through the conversion to the plain struct (swarm::dds::from_msg) and the receiver's
+// checks of it (swarm::link::check, which refuses what it must). The first input byte
 // picks the topic's type: 0 StepStates, 1 ActionCommand, 2 Mission (and operator
 // commands), 3 AgentStatus, 4 MissionStatus. Accepted failures: deserialize returns false,
 // from_msg throws DdsError. Anything else that escapes is what a peer could do to a process.
@@ -11,6 +12,7 @@
 #include "fuzz_support.hpp"
 #include "swarm/dds/checked_type.hpp"
 #include "swarm/dds/participant.hpp"
+#include "swarm/link/validate.hpp"
 #include "swarm/msg/ActionCommandPubSubTypes.h"
 #include "swarm/msg/AgentStatusPubSubTypes.h"
 #include "swarm/msg/MissionPubSubTypes.h"
@@ -18,6 +20,17 @@
 #include "swarm/msg/StepStatesPubSubTypes.h"
 
 namespace {
+
+// What the receiving process does next with the plain struct.
+template <typename Plain>
+void judge(const Plain& plain) {
+  (void)swarm::link::check(plain);
+}
+void judge(const swarm::link::ActionMsg&) {}  // judged by MissionRun::submit (tested there)
+void judge(const swarm::link::MissionInfo& m) {
+  (void)swarm::link::check(m);  // the onboard's reading
+  (void)swarm::link::check_command(m);  // the ground station's reading of an operator command
+}
 
 template <typename Generated, typename Sample, typename Plain>
 void receive(const std::uint8_t* data, std::size_t size) {
@@ -30,6 +43,7 @@ void receive(const std::uint8_t* data, std::size_t size) {
     if (!type.deserialize(&payload, &sample)) return;
     Plain plain;
     swarm::dds::from_msg(sample, plain);
+    judge(plain);
   } catch (const swarm::dds::DdsError&) {
   } catch (const std::exception& e) {
     swarm::fuzz::unexpected("dds", e.what());
