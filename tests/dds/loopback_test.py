@@ -20,8 +20,9 @@ import time
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
-           "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7}
-DOMAIN = (os.getpid() % 29) * 8 + OFFSETS[NAME]  # 0..231, distinct per test for one PID
+           "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
+           "bad_mission": 8}
+DOMAIN = (os.getpid() % 25) * 9 + OFFSETS[NAME]  # 0..224, distinct per test for one PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
 CHILDREN = []
@@ -300,6 +301,29 @@ def test_interrupt():
         stopped(uavs[i], f"onboard{i}.log", 0, 10)
 
 
+def test_bad_mission():
+    """A mission that is well formed on the wire but not valid (infinite state_timeout;
+    assignments that do not match num_uavs) is refused with the reason and counted; the
+    onboard process stays up, never flies it, and stops cleanly."""
+    models = make_models("navigate")
+    for n, (bad, reason) in enumerate([("timeout", "state_timeout inf"), ("counts", "uavs: 3")]):
+        log = f"onboard0_{bad}.log"
+        uav = onboard(0, models, log)
+        if not wait_for_line(log, "ready", 20):
+            fail(f"{log}: the onboard did not become ready")
+        gs = spawn([str(BIN / "loopback_fault_gs"), "--bad", bad] + dds_args(), f"fault_gs_{bad}.log")
+        if not wait_for_line(log, "refused a mission", 20):
+            fail(f"{log}: the {bad} mission was not refused:\n" + (TMP / log).read_text())
+        text = (TMP / log).read_text()
+        if reason not in text or "accepted" in text:
+            fail(f"{log}: expected the reason '{reason}' and no acceptance:\n" + text)
+        stopped(uav, log, 0, 10)
+        if "refused messages 1)" not in (TMP / log).read_text():
+            fail(f"{log}: the refusal was not counted:\n" + (TMP / log).read_text())
+        gs.terminate()
+        gs.wait(timeout=10)
+
+
 def main():
     passed = False
     try:
@@ -310,7 +334,8 @@ def main():
          "corrupt_model": test_corrupt_model,
          "bad_actions": test_bad_actions,
          "replace": test_replace,
-         "interrupt": test_interrupt}[NAME]()
+         "interrupt": test_interrupt,
+         "bad_mission": test_bad_mission}[NAME]()
         print(f"PASS {NAME} (domain {DOMAIN})")
         passed = True
     finally:
