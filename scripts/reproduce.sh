@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
-# Reproduces docs/results.md: trains `maddpg` and `improved` on both missions for several
-# seeds, evaluates every run and the random, no-op and oracle baselines on the same
-# episodes, and writes the report with its plots. Long: run it in the background.
+# Reproduces docs/results.md: trains every variant (navigate: maddpg, improved with the
+# paper's reward, improved with the `alloc` reading; roundup: maddpg, improved) for several
+# seeds, evaluates every run (with and without the collision shield; roundup also against
+# the scripted fleeing target and every run's trained target), the random, no-op and
+# oracle baselines on the same episodes, and writes the report with its plots. Long: run it
+# in the background (about 50 minutes on an idle 2-core machine for the full grid).
 #
 #   scripts/reproduce.sh [--episodes N] [--seeds "1 2 3"] [--eval-episodes N] [--jobs J]
 #
-# Runs go to out/reproduce/ (kept; a finished run is not trained again), the report to
-# docs/results.md and docs/results/.
+# With the full settings (the defaults) runs go to out/reproduce/, are copied (results,
+# logs, actors) to docs/results/runs/, and the report goes to docs/results.md and
+# docs/results/. Any shorter trial goes to out/reproduce-trial/ with its report there, so it
+# never overwrites the tracked results. A finished run (same training config, episode count
+# and evaluation) is not trained again.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -21,46 +27,80 @@ while [ $# -gt 0 ]; do
     --seeds) seeds=$2; shift 2 ;;
     --eval-episodes) eval_episodes=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
   esac
 done
+variants="navigate_maddpg navigate_improved navigate_alloc roundup_maddpg roundup_improved"
 
 swarm_install_deps
 swarm_build >/dev/null
 bin="$SWARM_BUILD/bin"
 # Relative paths from the project's root, so logs and reports name no machine's folders.
 cd "$SWARM_ROOT"
-runs="out/reproduce"
+if [ "$episodes" = 60000 ] && [ "$seeds" = "1 2 3" ] && [ "$eval_episodes" = 1000 ]; then
+  runs="out/reproduce"
+  report_dir="docs"
+else
+  runs="out/reproduce-trial"
+  report_dir="$runs"
+  swarm_log "a trial (not the full settings): runs and report in $runs/, docs/results.md untouched"
+fi
 mkdir -p "$runs"
+# The shield's evaluation, once swarm-trainer has it (eval --shield on|off).
+shield=0
+if "$bin/swarm-trainer" eval --help 2>&1 | grep -q -- '--shield'; then shield=1; fi
 
-train_one() {  # mission algorithm seed
-  local dir="$runs/$1_$2_s$3"
-  if [ -f "$dir/eval.json" ]; then swarm_log "done already: $dir"; return 0; fi
-  mkdir -p "$dir"
-  swarm_log "training $1 $2 seed $3 ($episodes episodes) -> $dir"
-  "$bin/swarm-trainer" train --config "config/train/$1_$2.yaml" --seed "$3" \
-    --episodes "$episodes" --out "$dir" >"$dir/train.log" 2>&1
+evaluate() {  # dir json-name [extra eval options...]
+  local dir=$1 name=$2
+  shift 2
   "$bin/swarm-trainer" eval --models "$dir" --episodes "$eval_episodes" --seed "$eval_seed" \
-    --json "$dir/eval.json.tmp" >"$dir/eval.log" 2>&1
-  mv "$dir/eval.json.tmp" "$dir/eval.json"
-  swarm_log "finished $1 $2 seed $3"
+    --json "$dir/$name.json.tmp" "$@" >>"$dir/eval.log" 2>&1
+  mv "$dir/$name.json.tmp" "$dir/$name.json"
 }
-export -f train_one swarm_log
-export runs bin episodes eval_episodes eval_seed SWARM_ROOT
+
+train_one() {  # variant seed
+  local mission=${1%%_*}
+  local dir="$runs/$1_s$2"
+  # What the run was made with: a finished run counts only for the same key.
+  local key
+  key="config $(sha256sum "config/train/$1.yaml" | cut -c1-16) episodes $episodes eval $eval_episodes seed $eval_seed"
+  if [ -f "$dir/eval.json" ] && [ "$(cat "$dir/run.key" 2>/dev/null)" = "$key" ]; then
+    swarm_log "done already: $dir"
+  else
+    rm -f "$dir"/eval*.json "$dir/run.key" "$dir/eval.log"
+    mkdir -p "$dir"
+    swarm_log "training $1 seed $2 ($episodes episodes) -> $dir"
+    "$bin/swarm-trainer" train --config "config/train/$1.yaml" --seed "$2" \
+      --episodes "$episodes" --out "$dir" >"$dir/train.log" 2>&1
+    if [ "$shield" = 1 ]; then evaluate "$dir" eval --shield off; else evaluate "$dir" eval; fi
+    printf '%s\n' "$key" >"$dir/run.key"
+    swarm_log "finished $1 seed $2"
+  fi
+  if [ "$shield" = 1 ] && [ ! -f "$dir/eval_shield.json" ]; then evaluate "$dir" eval_shield --shield on; fi
+  if [ "$mission" = roundup ] && [ ! -f "$dir/eval_flee.json" ]; then evaluate "$dir" eval_flee --target flee; fi
+}
+export -f train_one evaluate swarm_log
+export runs bin episodes eval_episodes eval_seed shield SWARM_ROOT
 
 jobs_list=()
-for mission in navigate roundup; do
-  for algorithm in maddpg improved; do
-    for seed in $seeds; do jobs_list+=("$mission $algorithm $seed"); done
+for variant in $variants; do
+  for seed in $seeds; do jobs_list+=("$variant $seed"); done
+done
+printf '%s\n' "${jobs_list[@]}" | xargs -P "$jobs" -L 1 bash -c 'train_one "$0" "$1"'
+
+# Cross-play: every roundup run's pursuers against every roundup run's trained target.
+for p in "$runs"/roundup_*_s*/; do
+  for t in "$runs"/roundup_*_s*/; do
+    name="eval_vs_$(basename "$t")"
+    [ -f "$p/$name.json" ] || evaluate "${p%/}" "$name" --target-models "${t%/}"
   done
 done
-printf '%s\n' "${jobs_list[@]}" | xargs -P "$jobs" -L 1 bash -c 'train_one "$0" "$1" "$2"'
 
 # Baselines on the same evaluation episodes (they need any run's models only for the
 # mission description).
+first_seed=${seeds%% *}
 for mission in navigate roundup; do
-  first_seed=${seeds%% *}
   for policy in random noop oracle; do
     "$bin/swarm-trainer" eval --models "$runs/${mission}_improved_s$first_seed" \
       --episodes "$eval_episodes" --seed "$eval_seed" --policy "$policy" \
@@ -68,6 +108,18 @@ for mission in navigate roundup; do
   done
 done
 
-"$bin/swarm-report" --runs "$runs" --out docs --episodes "$episodes" \
-  --notes docs/results-notes.md
-swarm_log "report: docs/results.md"
+if [ "$report_dir" = docs ]; then  # keep what the report is made of beside it
+  for dir in "$runs"/*_s*/; do
+    dest="docs/results/runs/$(basename "$dir")"
+    mkdir -p "$dest"
+    cp "$dir"/eval*.json "$dir"/train.log "$dir"/agent*.actor "$dest/"
+    gzip -9 -c "$dir/train.csv" >"$dest/train.csv.gz"
+  done
+  cp "$runs"/baseline_*.json docs/results/runs/
+fi
+
+experiments=(--experiment-configs config/train/experiments)
+[ -d docs/results/experiments ] && experiments+=(--experiments docs/results/experiments)
+"$bin/swarm-report" --runs "$runs" --out "$report_dir" --variants "$variants" --seeds "$seeds" \
+  "${experiments[@]}" --notes docs/results-notes.md
+swarm_log "report: $report_dir/results.md"

@@ -1,0 +1,239 @@
+// The report's comparison sections: common roundup targets, safety with and without the
+// shield, the claims, the experiments, and the notes with their {{figure}} references.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "report.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace swarm::report {
+
+// Roundup pursuers against the same targets: the scripted fleeing target (eval_flee.json)
+// and every trained target of the grid (eval_vs_<run>.json, cross-play), 95% CI over seeds.
+void Report::common_targets() {
+  md_ << "## Roundup against the same targets\n\n"
+      << "Captures per episode of each algorithm's pursuers against targets they did not train with: "
+      << "the oracle's scripted fleeing target (`eval --target flee`) and the trained targets of every roundup "
+      << "run in the grid (`eval --target-models`, cross-play; each run's figure is its mean over those targets). "
+      << "Mean ± 95% CI over the seeds.\n\n"
+      << "| pursuers | captures, own target | captures, scripted flee | captures, trained targets (cross-play) | "
+         "R, scripted flee |\n|---|---|---|---|---|\n";
+  std::vector<std::string> targets;  // every roundup run whose target the grid plays against
+  for (const auto& r : runs_) {
+    if (r.mission == "roundup") targets.push_back(r.name());
+  }
+  for (const auto& v : variants_of("roundup")) {
+    const auto g = group("roundup", v);
+    std::vector<double> cross;
+    bool complete = !g.empty();
+    for (const Run* r : g) {
+      std::vector<double> per_target;
+      for (const auto& t : targets) {
+        const auto it = r->evals.find("eval_vs_" + t);
+        if (it == r->evals.end()) {
+          complete = false;
+          continue;
+        }
+        per_target.push_back(eval_value(it->second, "captures").value_or(NAN));
+      }
+      double m = 0;
+      for (double x : per_target) m += x;
+      if (!per_target.empty()) cross.push_back(m / per_target.size());
+    }
+    const Across own = across(g, "eval", "captures");
+    const Across flee = across(g, "eval_flee", "captures");
+    const Across cr = complete ? across_values(cross) : Across{};
+    const Across Rf = across(g, "eval_flee", "R");
+    record("roundup." + v + ".captures_flee", flee.n ? flee.mean : NAN, 2);
+    record("roundup." + v + ".captures_flee_ci95", flee.n ? flee.ci95 : NAN, 2);
+    record("roundup." + v + ".captures_cross", cr.n ? cr.mean : NAN, 2);
+    record("roundup." + v + ".captures_cross_ci95", cr.n ? cr.ci95 : NAN, 2);
+    md_ << "| " << label(v) << " | " << cell(own, 2, true) << " | " << cell(flee, 2, true) << " | " << cell(cr, 2, true)
+        << " | " << cell(Rf, 1, true) << " |\n";
+  }
+  md_ << "\n";
+}
+
+// Every variant with the shield off (eval.json) and on (eval_shield.json, when measured).
+void Report::safety_table() {
+  md_ << "## Safety: each variant with and without the collision shield\n\n"
+      << "Per episode, mean ± sd over seeds. Spawn overlaps are UAV pairs that start overlapping (no controller "
+      << "can avoid them); avoidable collisions are collisions minus spawn overlaps. \"missing\": the evaluation "
+      << "was not run or its JSON has no such figure.\n\n"
+      << "| mission | policy | shield | R | collisions | spawn overlaps | avoidable collisions | obstacle contacts | "
+         "captures | success rate | shield interventions |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const std::vector<std::pair<std::string, int>> cols = {
+      {"R", 1}, {"collisions", 2}, {"spawn_overlaps", 2}, {"avoidable_collisions", 2}, {"obstacle_contacts", 2},
+      {"captures", 2}, {"success_rate", 2}, {"shield_interventions", 2}};
+  for (const std::string mission : {"navigate", "roundup"}) {
+    for (const auto& v : variants_of(mission)) {
+      const auto g = group(mission, v);
+      for (const std::string ev : {"eval", "eval_shield"}) {
+        const bool on = ev == "eval_shield";
+        const bool any = std::any_of(g.begin(), g.end(), [&](const Run* r) { return r->evals.count(ev) > 0; });
+        if (on && !any) {
+          md_ << "| " << mission << " | " << label(v) << " | on | not measured | | | | | | | |\n";
+          continue;
+        }
+        md_ << "| " << mission << " | " << label(v) << " | " << (on ? "on" : "off");
+        for (const auto& [k, prec] : cols) {
+          const Across a = across(g, ev, k);
+          record(mission + "." + v + (on ? ".shield." : ".") + k, a.n ? a.mean : NAN, prec);
+          md_ << " | " << cell(a, prec);
+        }
+        md_ << " |\n";
+      }
+    }
+  }
+  md_ << "\n## Collisions over training (the paper's Fig. 11)\n\n"
+      << "![navigate collisions](results/collisions_navigate.svg)\n\n"
+      << "![roundup collisions](results/collisions_roundup.svg)\n\n";
+}
+
+void Report::claims() {
+  md_ << "## Which claims hold here\n\n";
+  auto verdict = [](bool ok) { return ok ? "**holds**" : "**does not hold**"; };
+  auto get = [&](const std::string& k) {
+    const auto it = figures_.find(k);
+    return it == figures_.end() || it->second == "missing" ? NAN : std::stod(it->second);
+  };
+  const double cm = get("navigate.maddpg.collisions");
+  for (const auto& v : variants_of("navigate")) {
+    if (v == "maddpg") continue;
+    const double r = get("navigate." + v + ".R"), c = get("navigate." + v + ".collisions");
+    if (!std::isfinite(r) || !std::isfinite(c) || !std::isfinite(cm)) continue;
+    md_ << "- Navigate, " << label(v) << " reaches R >= -125 (EPyMARL's MADDPG about -133, MAPPO about -120, "
+        << "random about -230): " << verdict(r >= -125) << " (R = " << fmt(r, 1) << ").\n"
+        << "- Navigate, " << label(v) << " has at most half of MADDPG's UAV-UAV collisions: " << verdict(c <= 0.5 * cm)
+        << " (" << fmt(c) << " versus " << fmt(cm) << " per episode).\n";
+  }
+  const double ci = get("roundup.improved.captures"), cmad = get("roundup.maddpg.captures");
+  if (std::isfinite(ci) && std::isfinite(cmad)) {
+    md_ << "- Roundup, improved MADDPG captures its own (co-trained) target more often than MADDPG: "
+        << verdict(ci > cmad) << " (" << fmt(ci) << " versus " << fmt(cmad) << " per episode).\n";
+  }
+  for (const std::string t : {"flee", "cross"}) {
+    const double a = get("roundup.improved.captures_" + t), b = get("roundup.maddpg.captures_" + t);
+    if (!std::isfinite(a) || !std::isfinite(b)) continue;
+    md_ << "- Roundup, improved MADDPG captures more often against the same "
+        << (t == "flee" ? "scripted fleeing target" : "trained targets (cross-play)") << ": " << verdict(a > b) << " ("
+        << fmt(a) << " ± " << figures_["roundup.improved.captures_" + t + "_ci95"] << " versus " << fmt(b) << " ± "
+        << figures_["roundup.maddpg.captures_" + t + "_ci95"] << ", 95% CI over seeds).\n";
+  }
+  const double ki = get("roundup.improved.collisions"), km = get("roundup.maddpg.collisions");
+  if (std::isfinite(ki) && std::isfinite(km)) {
+    md_ << "- Roundup, improved MADDPG has fewer internal (pursuer-pursuer) collisions: " << verdict(ki < km) << " ("
+        << fmt(ki) << " versus " << fmt(km) << " per episode).\n";
+  }
+  const double ei = get("navigate.improved.episodes_to_90"), em = get("navigate.maddpg.episodes_to_90");
+  if (std::isfinite(ei) && std::isfinite(em)) {
+    md_ << "- \"The learning efficiency is obviously improved\" (navigate, episodes until the smoothed R covers 90% "
+        << "of its rise): " << verdict(ei < em) << " (improved " << fmt(ei, 0) << ", MADDPG " << fmt(em, 0)
+        << " episodes).\n";
+  }
+  md_ << "\nThe paper's absolute reward values (e.g. \"close to 30\" in its Fig. 5) depend on its reward constants "
+         "and are not comparable with R; compare R with the literature numbers and the baselines above.\n\n";
+}
+
+// One row per experiment config (<configs>/<name>.yaml), with its result folder
+// <experiments>/<name>/{config.yaml,eval.json,train.log} when it has been run; the change
+// is the config's first comment line.
+void Report::experiments() {
+  if (opt_.experiment_configs.empty()) return;
+  std::vector<fs::path> configs;
+  for (const auto& e : fs::directory_iterator(opt_.experiment_configs)) {
+    if (e.path().extension() == ".yaml") configs.push_back(e.path());
+  }
+  std::sort(configs.begin(), configs.end());
+  md_ << "## What we tried for the navigate targets\n\n"
+      << "Each row is one config of `config/train/experiments/`, run by `scripts/experiments.sh NAME` (seed 1, "
+      << "evaluated on the same episodes as the tables above); the results are in `docs/results/experiments/NAME/`.\n\n"
+      << "| experiment | what it changes (the config's first line) | episodes | R | collisions / episode | "
+         "success rate |\n|---|---|---|---|---|---|\n";
+  const std::regex done("done: ([0-9]+) episodes");
+  for (const auto& c : configs) {
+    const std::string name = c.stem().string();
+    std::ifstream cfg(c);
+    std::string first;
+    std::getline(cfg, first);
+    first = std::regex_replace(first, std::regex("^#\\s*(Experiment[^:]*:\\s*)?"), "");
+    const fs::path d = opt_.experiments / name;
+    if (opt_.experiments.empty() || !fs::exists(d / "eval.json")) {
+      md_ << "| " << name << " | " << first << " | not run | | | |\n";
+      continue;
+    }
+    const json e = read_json(d / "eval.json");
+    std::string episodes = "missing";
+    {
+      std::ifstream log(d / "train.log");
+      std::stringstream ss;
+      ss << log.rdbuf();
+      const std::string text = ss.str();
+      std::smatch m;
+      if (std::regex_search(text, m, done)) {
+        episodes = m[1];
+      } else {  // stopped before the end: the last progress line says how far it got
+        static const std::regex progress("episode ([0-9]+)/([0-9]+)");
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), progress); it != std::sregex_iterator(); ++it)
+          episodes = "stopped after about " + (*it)[1].str() + " of " + (*it)[2].str();
+      }
+    }
+    for (const std::string k : {"R", "collisions", "success_rate"})
+      record("experiments." + name + "." + k, eval_value(e, k).value_or(NAN), k == "R" ? 1 : 2);
+    md_ << "| " << name << " | " << first << " | " << episodes << " | " << figures_["experiments." + name + ".R"]
+        << " | " << figures_["experiments." + name + ".collisions"] << " | "
+        << figures_["experiments." + name + ".success_rate"] << " |\n";
+  }
+  md_ << "\n";
+}
+
+// The notes: Markdown whose figures are {{name}} references to the figures above.
+void Report::notes() {
+  if (opt_.notes.empty()) return;
+  std::ifstream in(opt_.notes);
+  if (!in) throw std::runtime_error(opt_.notes.string() + ": cannot open");
+  const std::regex ref("\\{\\{([A-Za-z0-9_.]+)\\}\\}");
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    std::string out;
+    auto it = std::sregex_iterator(line.begin(), line.end(), ref);
+    std::size_t last = 0;
+    for (; it != std::sregex_iterator(); ++it) {
+      const auto f = figures_.find((*it)[1]);
+      if (f == figures_.end())
+        throw std::runtime_error(opt_.notes.string() + ":" + std::to_string(n) + ": unknown figure {{" +
+                                 (*it)[1].str() + "}}");
+      out += line.substr(last, it->position() - last) + f->second;
+      last = it->position() + it->length();
+    }
+    md_ << out << line.substr(last) << "\n";
+  }
+}
+
+void Report::write() {
+  header();
+  mission_table("navigate");
+  mission_table("roundup");
+  common_targets();
+  safety_table();
+  claims();
+  experiments();
+  notes();
+  md_ << "\n## Figures the notes may quote\n\n<details><summary>" << figures_.size()
+      << " names</summary>\n\n";
+  for (const auto& [k, v] : figures_) md_ << "`" << k << "` = " << v << "  \n";
+  md_ << "\n</details>\n";
+  const fs::path path = opt_.out / "results.md";
+  std::ofstream out(path);
+  if (!(out << md_.str())) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+}  // namespace swarm::report
