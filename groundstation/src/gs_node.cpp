@@ -119,7 +119,7 @@ void GsNode::refuse(const char* what, const link::Refusal& why) {
 
 namespace {
 
-// Takes at most `budget` samples from `reader`, calling use(sample, info) for the valid
+// Takes at most `budget` samples from `reader` into `sample`, calling use(info) for the valid
 // ones. Returns true when the budget ran out (samples may be left).
 template <typename Sample, typename Use>
 bool take_some(fdds::DataReader* reader, Sample& sample, std::size_t budget, Use&& use) {
