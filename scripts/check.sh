@@ -4,14 +4,15 @@
 #         conformance and loopback tests, with the libFuzzer targets; ctest in it, which
 #         also replays every committed fuzz input;
 #   fuzz  each libFuzzer target for SWARM_FUZZ_SECONDS (default 30) from its corpus;
-#   tsan  ThreadSanitizer build (clang) of the same tests; ctest in it.
+#   tsan  ThreadSanitizer build (clang) of the code with threads: the loopback tests and the
+#         onboard and ground-station unit tests; ctest in it.
 # Prints the time of every stage. Non-zero on any failure, sanitizer report or fuzz crash.
 # Usage: scripts/check.sh [asan] [fuzz] [tsan]   (default: all three, in this order)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 if [ "${1:-}" = "--help" ] || [ "${1:-}" = "-h" ]; then
-  sed -n '2,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
   exit 0
 fi
 stages=("$@")

@@ -1,9 +1,15 @@
-# Tests by kind: unit tests of the pure libraries, loopback DDS tests of the processes.
+# Tests by kind: unit tests of the pure libraries, loopback DDS tests of the processes,
+# fuzz targets over their corpora.
 include(GoogleTest)
-add_subdirectory(world)
-add_subdirectory(policy)
-add_subdirectory(trainer)
-add_subdirectory(link)
+# The ThreadSanitizer build (scripts/check.sh) runs the tests of the code that has threads
+# of its own: the processes (loopback) and the onboard and ground-station cores. The pure
+# libraries' tests run under ASan+UBSan; leaving them out keeps CI inside its time.
+if(NOT SWARM_SANITIZE STREQUAL "thread")
+  add_subdirectory(world)
+  add_subdirectory(policy)
+  add_subdirectory(trainer)
+  add_subdirectory(link)
+  add_subdirectory(fuzz)
+endif()
 add_subdirectory(dds)
 add_subdirectory(onboard_gs)
-add_subdirectory(fuzz)
