@@ -10,3 +10,11 @@ foreach(golden ${golden_files})
   get_filename_component(name ${golden} NAME_WE)
   add_test(NAME conformance_replay_${name} COMMAND swarm-sim replay --check ${golden})
 endforeach()
+
+# The replay check is exact: one ulp of change in a position, a reward or (float32) an
+# observation of a golden file must fail it.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME conformance_replay_detects_one_ulp
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/replay_detects_one_ulp.py
+    $<TARGET_FILE:swarm-sim> ${PROJECT_SOURCE_DIR}/tests/data/conformance/spread_05.json
+    ${CMAKE_CURRENT_BINARY_DIR}/replay_ulp)

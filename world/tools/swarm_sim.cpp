@@ -21,8 +21,10 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kStateTolerance = 1e-9;  // positions, velocities, rewards (double)
-constexpr double kObsTolerance = 1e-6;    // observations (MPE casts them to float32)
+// The check is exact. Positions, velocities and rewards (double) must equal the golden
+// file's float64 values bit for bit. Observations are float32 (MPE casts them, the golden
+// file stores the float64 values before the cast): each must equal the float32 rounding of
+// the golden value exactly, so it is within half a float32 ulp (|x| * 2^-24) of it.
 
 int count_from(const std::string& env, const std::string& key, int def) {
   std::smatch m;
@@ -89,21 +91,19 @@ json vecs(const std::vector<sw::Vec2>& xs) {
   return out;
 }
 
-// Tracks the worst disagreement with the golden file, relative to each field's tolerance.
+// The largest disagreement with the golden file seen in one kind of field, and where.
 struct Worst {
   double err = 0.0;
-  double tol = 1.0;
   std::string where = "none";
-  void see(double got, double want, double tolerance, const std::string& what) {
+  void see(double got, double want, const std::string& what) {
+    if (got == want) return;
     double e = std::abs(got - want);
-    if (!std::isfinite(e)) e = INFINITY;
-    if (e / tolerance > err / tol) {
+    if (!(e > 0.0) || !std::isfinite(e)) e = INFINITY;  // a NaN or an infinity
+    if (e > err) {
       err = e;
-      tol = tolerance;
       where = what;
     }
   }
-  bool ok() const { return err <= tol; }
 };
 
 int run_replay(const std::string& path, bool check) {
@@ -113,7 +113,9 @@ int run_replay(const std::string& path, bool check) {
   const int n = sw::num_agents(p);
   std::vector<float> obs;
   std::vector<double> rew(n);
-  Worst worst;
+  Worst state;      // p, v, rew: bit-exact
+  Worst obs_cast;   // obs against float32(golden): bit-exact
+  Worst obs_raw;    // obs against the float64 golden value: reported, bounded by the cast
   const json* steps = check ? &g.doc.at("steps") : nullptr;
   if (check && steps->size() != g.actions.size()) {
     std::cerr << path << ": steps and actions differ in length\n";
@@ -145,12 +147,12 @@ int run_replay(const std::string& path, bool check) {
       const std::string ag = "agent " + std::to_string(i) + " ";
       for (int c = 0; c < 2; ++c) {
         const std::string axis = c == 0 ? "x" : "y";
-        worst.see(c == 0 ? s.p[i].x : s.p[i].y, want.at("p").at(i).at(c).get<double>(),
-                  kStateTolerance, at + ag + "p." + axis);
-        worst.see(c == 0 ? s.v[i].x : s.v[i].y, want.at("v").at(i).at(c).get<double>(),
-                  kStateTolerance, at + ag + "v." + axis);
+        state.see(c == 0 ? s.p[i].x : s.p[i].y, want.at("p").at(i).at(c).get<double>(),
+                  at + ag + "p." + axis);
+        state.see(c == 0 ? s.v[i].x : s.v[i].y, want.at("v").at(i).at(c).get<double>(),
+                  at + ag + "v." + axis);
       }
-      worst.see(rew[i], want.at("rew").at(i).get<double>(), kStateTolerance, at + ag + "rew");
+      state.see(rew[i], want.at("rew").at(i).get<double>(), at + ag + "rew");
       const auto& wobs = want.at("obs").at(i);
       if (static_cast<int>(wobs.size()) != sw::obs_dim(p, i)) {
         std::cerr << path << ": " << at << ag << "obs has " << wobs.size()
@@ -158,15 +160,22 @@ int run_replay(const std::string& path, bool check) {
         return 1;
       }
       for (std::size_t j = 0; j < wobs.size(); ++j) {
-        worst.see(obs_rows[i][j].get<double>(), wobs[j].get<double>(), kObsTolerance,
-                  at + ag + "obs[" + std::to_string(j) + "]");
+        const double got = obs_rows[i][j].get<double>();
+        const double golden = wobs[j].get<double>();
+        const std::string field = at + ag + "obs[" + std::to_string(j) + "]";
+        obs_cast.see(got, static_cast<double>(static_cast<float>(golden)), field);
+        obs_raw.see(got, golden, field);
       }
     }
   }
   if (!check) return 0;
-  std::fprintf(stderr, "%s: %s, worst error %.3g at %s (tolerance %.0e)\n", path.c_str(),
-               worst.ok() ? "PASS" : "FAIL", worst.err, worst.where.c_str(), worst.tol);
-  return worst.ok() ? 0 : 1;
+  const bool ok = state.err == 0.0 && obs_cast.err == 0.0;
+  std::fprintf(stderr,
+               "%s: %s; p, v, rew: worst error %.3g at %s (must be 0); obs vs float32(golden): "
+               "worst error %.3g at %s (must be 0); obs vs float64 golden: worst %.3g at %s\n",
+               path.c_str(), ok ? "PASS" : "FAIL", state.err, state.where.c_str(), obs_cast.err,
+               obs_cast.where.c_str(), obs_raw.err, obs_raw.where.c_str());
+  return ok ? 0 : 1;
 }
 
 // Env steps per second on one core: reset every episode_length steps, observations and
@@ -259,8 +268,8 @@ int main(int argc, char** argv) {
   bool check = false;
   replay->add_option("FILE", file, "golden episode file")->required();
   replay->add_flag("--check", check,
-                   "compare with the file's steps; non-zero exit with the worst field if "
-                   "p, v, rew differ by > 1e-9 or obs by > 1e-6");
+                   "compare with the file's steps, exactly: non-zero exit naming the worst field "
+                   "unless p, v, rew equal the file's and every obs equals float32 of the file's");
 
   auto* bench = app.add_subcommand("bench", "Env steps per second, one core");
   double seconds = 1.0;
