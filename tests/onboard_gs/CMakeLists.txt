@@ -1,5 +1,6 @@
 # Unit tests of the DDS-free cores of the onboard process and the ground station.
-# ../support/alloc_counter.cpp replaces the global operator new to count allocations.
+# ../support/alloc_counter.cpp counts every allocation (C allocation functions, operator new,
+# Eigen); tests/support/test_alloc_counter.cpp (in policy_tests) proves it.
 add_executable(onboard_gs_tests
   ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp
   test_agent.cpp

@@ -1,9 +1,11 @@
 # Unit tests of the pure libraries owned here: the actor and its model file.
-# ../support/alloc_counter.cpp replaces the global operator new to count allocations.
+# ../support/alloc_counter.cpp counts every allocation (the C allocation functions, every
+# operator new, Eigen); ../support/test_alloc_counter.cpp proves it sees each path.
 add_executable(policy_tests
   test_model_file.cpp
   test_actor_runner.cpp
-  ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/test_alloc_counter.cpp)
 target_include_directories(policy_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(policy_tests PRIVATE swarm::policy swarm::warnings GTest::gtest_main)
 gtest_discover_tests(policy_tests TEST_PREFIX "unit_")
