@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
   swarm::process::SignalWatcher signals([&stop] { stop.request(); });
   try {
     const swarm::world::MissionFile mf = swarm::world::load_mission_file(mission_file);
-    sg::RunConfig config = sg::parse_run(mf.run, mission_file);
+    sg::RunConfig config =
+        sg::parse_run(mf.run, mission_file, swarm::world::num_agents(mf.params));
     if (seed >= 0) config.seed = static_cast<std::uint64_t>(seed);
     if (!mode.empty()) config.mode = mode == "lockstep" ? sg::Mode::kLockstep : sg::Mode::kRealtime;
     if (rate > 0.0) config.rate_hz = rate;

@@ -1,10 +1,12 @@
 #include "swarm/groundstation/run_config.hpp"
 
+#include "swarm/world/limits.hpp"
+
 namespace swarm::groundstation {
 
 const char* to_string(Mode m) { return m == Mode::kLockstep ? "lockstep" : "realtime"; }
 
-RunConfig parse_run(const YAML::Node& run, const std::string& file) {
+RunConfig parse_run(const YAML::Node& run, const std::string& file, int agents) {
   RunConfig c;
   if (!run || run.IsNull()) return c;
   world::MapReader r(run, file, "run");
@@ -16,7 +18,13 @@ RunConfig parse_run(const YAML::Node& run, const std::string& file) {
   c.rate_hz = r.get_double("rate_hz", c.rate_hz, 0.1, 10000.0);
   c.ready_timeout = r.get_double("ready_timeout", c.ready_timeout, 0.1, 3600.0);
   c.action_timeout = r.get_double("action_timeout", c.action_timeout, 0.001, 600.0);
-  c.steps = r.get_int("steps", 0, 0, 1000000);
+  c.steps = r.get_int("steps", 0, 0, world::kMaxEpisodeLength);
+  if (agents > 0 && world::episode_record_bytes(c.steps, agents) > world::kMaxEpisodeBytes) {
+    r.fail("steps", std::to_string(c.steps) + " steps of " + std::to_string(agents) +
+                        " agents need about " +
+                        std::to_string(world::episode_record_bytes(c.steps, agents) >> 20) +
+                        " MiB for the mission's record, more than the 1 GiB limit (limits.hpp)");
+  }
   if (r.has("models")) {
     const YAML::Node models = r.raw("models");
     if (!models.IsSequence()) r.fail("models", "expected a list of file names");

@@ -103,3 +103,56 @@ TEST(TrainerTeamReward, MixesWithinTeamsOnly) {
   swarm::trainer::mix_team_rewards(p, 0.5, r, out);
   EXPECT_FLOAT_EQ(out[0], 0.5f * 1.0f + 0.5f * 7.0f);
 }
+
+namespace {
+// The error loading a training config with `train_lines` under `train:` gives ("" if none).
+std::string train_error(const std::string& name, const std::string& train_lines,
+                        const std::string& mission = "navigate.yaml") {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("swarm-trainer-strict-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / (name + ".yaml")).string();
+  {
+    std::ofstream f(path);
+    f << "mission: " << SWARM_SOURCE_DIR << "/config/missions/" << mission << "\ntrain:\n"
+      << train_lines;
+  }
+  std::string what;
+  try {
+    st::load_train_config(path);
+  } catch (const swarm::world::ConfigError& e) {
+    what = e.what();
+  }
+  std::filesystem::remove_all(dir);
+  return what;
+}
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST(TrainerConfig, DuplicateNullAndComplexKeysAreErrors) {
+  const std::string dup = train_error("dup", "  episodes: 1000\n  episodes: 3\n");
+  EXPECT_TRUE(has(dup, "dup.yaml:4: train.episodes: duplicate key (first on line 3)")) << dup;
+  const std::string null = train_error("null", "  actor_hidden: ~\n");
+  EXPECT_TRUE(has(null, "null.yaml:3: train.actor_hidden: has no value")) << null;
+  const std::string cx = train_error("cx", "  ? {a: 1}\n  : 2\n");
+  EXPECT_TRUE(has(cx, "cx.yaml:3: train: a key must be a plain name")) << cx;
+  const std::string big = train_error("big", "  algorithm: " + std::string(100000, 'm') + "\n");
+  EXPECT_TRUE(has(big, "(100000 bytes)")) << big.substr(0, 200);
+  EXPECT_LT(big.size(), 300u);
+}
+
+TEST(TrainerConfig, WhatCannotFitInMemoryIsRefusedNamingTheKey) {
+  // In range, but 10^8 transitions of 117 floats are about 43 GiB: refused up front.
+  const std::string buf = train_error("buf", "  buffer_size: 100000000\n");
+  EXPECT_TRUE(has(buf, "buf.yaml:3: train.buffer_size: training needs about")) << buf;
+  EXPECT_TRUE(has(buf, "more than the 4 GiB limit")) << buf;
+  // A huge batch for 3 agents: the learner, not the buffer.
+  const std::string batch = train_error("batch", "  buffer_size: 1000\n  batch_size: 65536\n"
+                                                 "  critic_hidden: [4096, 4096]\n");
+  EXPECT_TRUE(has(batch, "train.batch_size: training needs about")) << batch;
+  // The committed sizes fit, with room: about 0.5 GiB.
+  const st::TrainConfig c = st::load_train_config(config_path("roundup_improved.yaml"));
+  const st::MemoryEstimate m = st::estimate_memory(c);
+  EXPECT_GT(m.replay, 400u << 20);
+  EXPECT_LT(m.total(), st::kMaxTrainingBytes / 4);
+}

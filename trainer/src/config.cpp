@@ -46,7 +46,51 @@ std::vector<int> get_sizes(world::MapReader& r, const std::string& key, const st
   return out;
 }
 
+// Parameters of an MLP in -> hidden... -> out.
+std::uint64_t mlp_params(int in, const std::vector<int>& hidden, int out) {
+  std::uint64_t n = 0;
+  int prev = in;
+  for (int h : hidden) {
+    n += static_cast<std::uint64_t>(prev + 1) * static_cast<std::uint64_t>(h);
+    prev = h;
+  }
+  return n + static_cast<std::uint64_t>(prev + 1) * static_cast<std::uint64_t>(out);
+}
+
+std::uint64_t sum(const std::vector<int>& xs) {
+  std::uint64_t s = 0;
+  for (int x : xs) s += static_cast<std::uint64_t>(x);
+  return s;
+}
+
+std::string mib(std::uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
 }  // namespace
+
+MemoryEstimate estimate_memory(const TrainConfig& c) {
+  const world::MissionParams& p = c.params;
+  const int n = world::num_agents(p);
+  const int a = world::kActDim;
+  std::uint64_t obs_total = 0;
+  for (int i = 0; i < n; ++i) obs_total += static_cast<std::uint64_t>(world::obs_dim(p, i));
+  const std::uint64_t un = static_cast<std::uint64_t>(n);
+  const std::uint64_t batch = static_cast<std::uint64_t>(c.batch_size);
+  MemoryEstimate m;
+  m.replay = static_cast<std::uint64_t>(c.buffer_size) * (2 * obs_total + un * (a + 1)) * 4;
+  for (int i = 0; i < n; ++i) {
+    const std::uint64_t od = static_cast<std::uint64_t>(world::obs_dim(p, i));
+    const std::uint64_t critic_in = centralised(c.algorithm) ? obs_total + un * a : od + a;
+    // Floats per sample: minibatch, critic inputs (and targets'), y, dq, dz, da, and the
+    // activations and deltas of actor, target actor, critic and target critic.
+    const std::uint64_t per_sample = (2 * obs_total + 3 * un) + 2 * critic_in + 2 + 2 * a +
+                                     4 * (sum(c.actor_hidden) + a) + 4 * (sum(c.critic_hidden) + 1);
+    // Parameters, targets, gradients and two Adam moments: 5 copies.
+    const std::uint64_t params = mlp_params(static_cast<int>(od), c.actor_hidden, a) +
+                                 mlp_params(static_cast<int>(critic_in), c.critic_hidden, 1);
+    m.learner += (batch * per_sample + 5 * params) * 4;
+  }
+  return m;
+}
 
 TrainConfig load_train_config(const std::string& path) {
   TrainConfig c;
@@ -107,6 +151,15 @@ TrainConfig load_train_config(const std::string& path) {
   c.warmup = t.get_int("warmup", static_cast<int>(default_warmup), 1, 100000000);
   t.finish();
   top.finish();
+  const MemoryEstimate mem = estimate_memory(c);
+  if (mem.total() > kMaxTrainingBytes) {
+    const std::string need = "training needs about " + mib(mem.total()) + " (replay buffer " +
+                             mib(mem.replay) + ", learner " + mib(mem.learner) + ") for " +
+                             std::to_string(world::num_agents(c.params)) +
+                             " agents, more than the 4 GiB limit";
+    if (mem.replay > kMaxTrainingBytes / 2) t.fail("buffer_size", need + "; lower buffer_size");
+    t.fail("batch_size", need + "; lower batch_size, the network sizes or the agent count");
+  }
   if (c.warmup < c.batch_size) c.warmup = c.batch_size;
   return c;
 }

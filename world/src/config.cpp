@@ -2,14 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include "swarm/world/limits.hpp"
 
 namespace swarm::world {
 namespace {
 
 std::string line_of(const YAML::Mark& mark) {
   return mark.line >= 0 ? std::to_string(mark.line + 1) : "?";
+}
+
+// A value or key from the file as an error message quotes it: at most kMaxQuotedChars.
+std::string quoted(const std::string& s) {
+  if (s.size() <= kMaxQuotedChars) return s;
+  return s.substr(0, kMaxQuotedChars) + "... (" + std::to_string(s.size()) + " bytes)";
 }
 
 std::string join(const std::vector<std::string>& items) {
@@ -27,6 +36,25 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string where
                       (where_.empty() ? std::string("top level") : where_) +
                       ": expected a map of key: value");
   }
+  if (!node_ || !node_.IsMap()) return;
+  // yaml-cpp keeps every entry of a map but looks a key up by its first one, so a repeated
+  // key would silently lose its later value: refuse it, and keys that are not plain names.
+  std::vector<std::pair<std::string, int>> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string at = file_ + ":" + line_of(it->first.Mark()) + ": ";
+    const std::string in = where_.empty() ? std::string("top level") : where_;
+    if (!it->first.IsScalar()) {
+      throw ConfigError(at + in + ": a key must be a plain name, not a list or map");
+    }
+    const std::string key = it->first.Scalar();
+    for (const auto& [name, line] : seen) {
+      if (name == key) {
+        throw ConfigError(at + quoted(full_key(key)) + ": duplicate key (first on line " +
+                          std::to_string(line) + "); give each key once");
+      }
+    }
+    seen.emplace_back(key, it->first.Mark().line + 1);
+  }
 }
 
 std::string MapReader::full_key(const std::string& key) const {
@@ -37,7 +65,7 @@ void MapReader::fail(const std::string& key, const std::string& what) const {
   YAML::Mark mark = node_ ? node_.Mark() : YAML::Mark::null_mark();
   if (node_ && node_.IsMap()) {
     for (auto it = node_.begin(); it != node_.end(); ++it) {
-      if (it->first.as<std::string>() == key) {
+      if (it->first.Scalar() == key) {
         mark = it->second.Mark();
         break;
       }
@@ -50,14 +78,24 @@ bool MapReader::has(const std::string& key) const {
   if (!node_ || !node_.IsMap()) return false;
   const YAML::Node& map = node_;
   const YAML::Node n = map[key];
-  return n.IsDefined() && !n.IsNull();
+  return n.IsDefined();
 }
 
 YAML::Node MapReader::get_node(const std::string& key) {
   read_.push_back(key);
   if (!has(key)) return YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node& map = node_;
-  return map[key];
+  const YAML::Node n = map[key];
+  // `key: ~` or `key:` with nothing after it is a mistake, not a request for the default.
+  if (n.IsNull()) fail(key, "has no value (null); give a value, or remove the key for the default");
+  return n;
+}
+
+YAML::Node MapReader::get_section(const std::string& key) {
+  read_.push_back(key);
+  if (!has(key)) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& map = node_;
+  return map[key];  // an empty section (null) reads as an empty map
 }
 
 double MapReader::get_double(const std::string& key, double def, double lo, double hi) {
@@ -67,7 +105,7 @@ double MapReader::get_double(const std::string& key, double def, double lo, doub
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(key, "expected a number");
   if (!std::isfinite(v) || v < lo || v > hi) {
     std::ostringstream os;
-    os << "value " << n.Scalar() << " is out of range [" << lo << ", " << hi << "]";
+    os << "value " << quoted(n.Scalar()) << " is out of range [" << lo << ", " << hi << "]";
     fail(key, os.str());
   }
   return v;
@@ -81,7 +119,7 @@ int MapReader::get_int(const std::string& key, int def, int lo, int hi) {
     fail(key, "expected an integer");
   }
   if (v < lo || v > hi) {
-    fail(key, "value " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " +
+    fail(key, "value " + quoted(n.Scalar()) + " is out of range [" + std::to_string(lo) + ", " +
                   std::to_string(hi) + "]");
   }
   return static_cast<int>(v);
@@ -106,7 +144,7 @@ std::string MapReader::get_choice(const std::string& key, const std::string& def
                                   const std::vector<std::string>& allowed) {
   const std::string v = get_string(key, def);
   if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-    fail(key, "'" + v + "' is not one of: " + join(allowed));
+    fail(key, "'" + quoted(v) + "' is not one of: " + join(allowed));
   }
   return v;
 }
@@ -127,27 +165,36 @@ std::vector<double> MapReader::get_doubles(const std::string& key) {
 }
 
 MapReader MapReader::child(const std::string& key) {
-  return MapReader(get_node(key), file_, full_key(key));
+  return MapReader(get_section(key), file_, full_key(key));
 }
 
-YAML::Node MapReader::raw(const std::string& key) { return get_node(key); }
+YAML::Node MapReader::raw(const std::string& key) { return get_section(key); }
 
 void MapReader::finish() const {
   if (!node_ || !node_.IsMap()) return;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    const std::string key = it->first.Scalar();
     if (std::find(read_.begin(), read_.end(), key) == read_.end()) {
-      throw ConfigError(file_ + ":" + line_of(it->first.Mark()) + ": " + full_key(key) +
+      throw ConfigError(file_ + ":" + line_of(it->first.Mark()) + ": " + quoted(full_key(key)) +
                         ": unknown key");
     }
   }
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open file");
+  // Read at most one byte past the limit, so a huge file is refused without reading it all.
+  std::string text(kMaxConfigFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw ConfigError(path + ": read error");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxConfigFileBytes) {
+    throw ConfigError(path + ": more than 1 MiB; a config file may have at most 1 MiB (a model "
+                      "file stores it whole)");
+  }
   try {
-    return YAML::Load(in);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + line_of(e.mark) + ": YAML syntax error: " + e.msg);
   }
@@ -166,18 +213,23 @@ void read_kind(MapReader& r, AgentKind& k) {
 
 MissionParams parse_world(MapReader& w, Mission mission) {
   MissionParams p = default_params(mission);
+  // Counts: swarm/world/limits.hpp (what the DDS messages carry).
   p.num_uavs = w.get_int(mission == Mission::kNavigate ? "uavs" : "pursuers", p.num_uavs, 1,
-                         1000);
+                         mission == Mission::kNavigate ? kMaxAgents : kMaxAgents - 1);
   if (mission == Mission::kNavigate) {
-    p.num_landmarks = w.get_int("landmarks", p.num_uavs, 1, 1000);
+    p.num_landmarks = w.get_int("landmarks", p.num_uavs, 1, kMaxPlaces);
+    if (p.num_landmarks > kMaxPlaces) {
+      w.fail("landmarks", "defaults to uavs (" + std::to_string(p.num_uavs) +
+                              "), more than 64 landmarks; give landmarks in [1, 64]");
+    }
     p.landmark_size = w.get_double("landmark_size", p.landmark_size, 1e-6, 10.0);
     p.landmark_spawn = w.get_double("landmark_spawn", p.landmark_spawn, 1e-6, 100.0);
     p.occupy_radius = w.get_double("occupy_radius", p.occupy_radius, 1e-6, 10.0);
     MapReader uav = w.child("uav");
     read_kind(uav, p.uav);
   } else {
-    p.num_targets = w.get_int("targets", p.num_targets, 1, 100);
-    p.num_obstacles = w.get_int("obstacles", p.num_obstacles, 0, 1000);
+    p.num_targets = w.get_int("targets", p.num_targets, 1, kMaxAgents - p.num_uavs);
+    p.num_obstacles = w.get_int("obstacles", p.num_obstacles, 0, kMaxPlaces);
     p.obstacle_size = w.get_double("obstacle_size", p.obstacle_size, 1e-6, 10.0);
     p.obstacle_spawn = w.get_double("obstacle_spawn", p.obstacle_spawn, 1e-6, 100.0);
     MapReader pursuer = w.child("pursuer");
@@ -190,7 +242,15 @@ MissionParams parse_world(MapReader& w, Mission mission) {
   p.damping = w.get_double("damping", p.damping, 0.0, 0.999);
   p.contact_force = w.get_double("contact_force", p.contact_force, 0.0, 1e6);
   p.contact_margin = w.get_double("contact_margin", p.contact_margin, 1e-9, 1.0);
-  p.episode_length = w.get_int("episode_length", p.episode_length, 1, 1000000);
+  p.episode_length = w.get_int("episode_length", p.episode_length, 1, kMaxEpisodeLength);
+  const std::uint64_t record = episode_record_bytes(p.episode_length, num_agents(p));
+  if (record > kMaxEpisodeBytes) {
+    w.fail("episode_length",
+           std::to_string(p.episode_length) + " steps of " + std::to_string(num_agents(p)) +
+               " agents need about " + std::to_string(record >> 20) +
+               " MiB for the episode's record, more than the 1 GiB limit (limits.hpp); "
+               "shorten the episode or fly fewer agents");
+  }
   p.reward = reward_scheme_from_string(
       w.get_choice("reward", to_string(p.reward), {"standard", "paper", "alloc"}));
   p.reward_margin = w.get_double("reward_margin", p.reward_margin, 0.0, 1.0);
@@ -217,6 +277,47 @@ MissionFile load_mission_file(const std::string& path) {
   out.run = top.raw("run");
   top.finish();
   return out;
+}
+
+namespace {
+
+std::string num(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::string kind_yaml(const AgentKind& k) {
+  return "{size: " + num(k.size) + ", accel: " + num(k.accel) +
+         ", max_speed: " + num(k.max_speed) + "}";
+}
+
+}  // namespace
+
+std::string mission_yaml(const MissionParams& p, const std::string& comment) {
+  std::ostringstream os;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) os << "# " << line << "\n";
+  const bool nav = p.mission == Mission::kNavigate;
+  os << "mission: " << to_string(p.mission) << "\nworld:\n";
+  if (nav) {
+    os << "  uavs: " << p.num_uavs << "\n  landmarks: " << p.num_landmarks
+       << "\n  landmark_size: " << num(p.landmark_size)
+       << "\n  landmark_spawn: " << num(p.landmark_spawn)
+       << "\n  occupy_radius: " << num(p.occupy_radius) << "\n  uav: " << kind_yaml(p.uav)
+       << "\n";
+  } else {
+    os << "  pursuers: " << p.num_uavs << "\n  targets: " << p.num_targets
+       << "\n  obstacles: " << p.num_obstacles << "\n  obstacle_size: " << num(p.obstacle_size)
+       << "\n  obstacle_spawn: " << num(p.obstacle_spawn)
+       << "\n  pursuer: " << kind_yaml(p.uav) << "\n  target: " << kind_yaml(p.target) << "\n";
+  }
+  os << "  agent_spawn: " << num(p.agent_spawn) << "\n  dt: " << num(p.dt)
+     << "\n  damping: " << num(p.damping) << "\n  contact_force: " << num(p.contact_force)
+     << "\n  contact_margin: " << num(p.contact_margin)
+     << "\n  episode_length: " << p.episode_length << "\n  reward: " << to_string(p.reward)
+     << "\n  reward_margin: " << num(p.reward_margin) << "\n";
+  return os.str();
 }
 
 }  // namespace swarm::world

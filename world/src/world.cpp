@@ -3,6 +3,8 @@
 // episodes agree to ~1e-15.
 #include "swarm/world/world.hpp"
 
+#include "swarm/world/limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -117,12 +119,16 @@ void validate(const MissionParams& p) {
     return std::isfinite(k.size) && k.size > 0 && std::isfinite(k.accel) && k.accel >= 0 &&
            std::isfinite(k.max_speed) && k.max_speed >= 0;
   };
-  check(p.num_uavs >= 1 && p.num_uavs <= 1000, "uavs", "in [1, 1000]");
+  // Limits: swarm/world/limits.hpp (the DDS messages carry at most these).
+  static_assert(kMaxAgents == 128 && kMaxPlaces == 64, "update the messages below");
   if (p.mission == Mission::kNavigate) {
-    check(p.num_landmarks >= 1 && p.num_landmarks <= 1000, "landmarks", "in [1, 1000]");
+    check(p.num_uavs >= 1 && p.num_uavs <= kMaxAgents, "uavs", "in [1, 128]");
+    check(p.num_landmarks >= 1 && p.num_landmarks <= kMaxPlaces, "landmarks", "in [1, 64]");
   } else {
-    check(p.num_targets >= 1 && p.num_targets <= 100, "targets", "in [1, 100]");
-    check(p.num_obstacles >= 0 && p.num_obstacles <= 1000, "obstacles", "in [0, 1000]");
+    check(p.num_uavs >= 1 && p.num_uavs < kMaxAgents, "pursuers", "in [1, 127]");
+    check(p.num_targets >= 1 && p.num_uavs + p.num_targets <= kMaxAgents, "targets",
+          ">= 1, with pursuers + targets at most 128");
+    check(p.num_obstacles >= 0 && p.num_obstacles <= kMaxPlaces, "obstacles", "in [0, 64]");
   }
   check(kind_ok(p.uav), "uav", "size > 0, accel >= 0, max_speed >= 0");
   check(kind_ok(p.target), "target", "size > 0, accel >= 0, max_speed >= 0");
@@ -133,12 +139,14 @@ void validate(const MissionParams& p) {
   check(p.contact_force >= 0, "contact_force", ">= 0");
   check(p.contact_margin > 0, "contact_margin", "> 0");
   check(p.agent_spawn > 0 && p.landmark_spawn > 0 && p.obstacle_spawn > 0, "spawn", "> 0");
-  check(p.episode_length >= 1 && p.episode_length <= 1000000, "episode_length",
+  check(p.episode_length >= 1 && p.episode_length <= kMaxEpisodeLength, "episode_length",
         "in [1, 1000000]");
   check(p.reward != RewardScheme::kAlloc || p.mission == Mission::kNavigate, "reward",
         "standard or paper in roundup (alloc is a navigate reading)");
   check(std::isfinite(p.reward_margin) && p.reward_margin >= 0 && p.reward_margin <= 1.0,
         "reward_margin", "in [0, 1] m");
+  check(episode_record_bytes(p.episode_length, num_agents(p)) <= kMaxEpisodeBytes,
+        "episode_length", "such that (episode_length + 1) x agents x 64 bytes fits in 1 GiB");
 }
 
 int num_agents(const MissionParams& p) {

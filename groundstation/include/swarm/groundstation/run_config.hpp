@@ -25,7 +25,9 @@ struct RunConfig {
   std::vector<std::string> models;
 };
 
-// Reads `run:` (may be a null node: all defaults).
-RunConfig parse_run(const YAML::Node& run, const std::string& file);
+// Reads `run:` (may be a null node: all defaults). With `agents` > 0, `steps` whose record
+// would pass the 1 GiB episode limit (swarm/world/limits.hpp) for that many agents is
+// refused naming the key.
+RunConfig parse_run(const YAML::Node& run, const std::string& file, int agents = 0);
 
 }  // namespace swarm::groundstation

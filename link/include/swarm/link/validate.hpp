@@ -14,12 +14,15 @@
 #include <cstdint>
 
 #include "swarm/link/messages.hpp"
+#include "swarm/world/limits.hpp"
 
 namespace swarm::link {
 
-inline constexpr int kMaxUavs = 128;    // sequence<.., 128> of Mission, StepStates, MissionStatus
-inline constexpr int kMaxPlaces = 64;   // Mission.places: sequence<Point2, 64>
-inline constexpr int kMaxSteps = 1000000;        // world::validate's episode_length bound
+// The world's limits (swarm/world/limits.hpp), which the IDL bounds equal
+// (tests/world/test_limits.cpp reads the IDL files).
+inline constexpr int kMaxUavs = world::kMaxAgents;  // sequence<.., 128> of Mission, StepStates, MissionStatus
+inline constexpr int kMaxPlaces = world::kMaxPlaces;  // Mission.places: sequence<Point2, 64>
+inline constexpr int kMaxSteps = world::kMaxEpisodeLength;  // world::validate's episode_length bound
 inline constexpr double kMaxPosition = 1.0e6;    // m; far beyond any arena, keeps floats finite
 inline constexpr double kMaxSpeed = 1.0e4;       // m/s
 inline constexpr double kMaxStateTimeout = 600.0;  // s; run.action_timeout's upper bound

@@ -57,6 +57,20 @@ struct TrainConfig {
   std::string mission_text;  // the mission file as read
 };
 
+// Memory that training with a config needs, estimated before anything is allocated: the
+// replay buffer (buffer_size transitions of every agent's obs, next obs, action and reward,
+// float32) and the learner (per agent: its minibatch, critic inputs, network work buffers
+// for batch_size samples, and parameters with their targets, gradients and Adam moments).
+struct MemoryEstimate {
+  std::uint64_t replay = 0;   // bytes
+  std::uint64_t learner = 0;  // bytes
+  std::uint64_t total() const { return replay + learner; }
+};
+MemoryEstimate estimate_memory(const TrainConfig& c);
+// load_train_config refuses a config whose estimate is above this, naming buffer_size (when
+// the replay buffer alone is over it) or batch_size, instead of ending in std::bad_alloc.
+constexpr std::uint64_t kMaxTrainingBytes = std::uint64_t{4} << 30;  // 4 GiB
+
 // Loads and validates a config file. Throws world::ConfigError.
 TrainConfig load_train_config(const std::string& path);
 

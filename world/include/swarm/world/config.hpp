@@ -19,11 +19,14 @@ class ConfigError : public std::runtime_error {
 };
 
 // Reads one YAML map. Every getter records its key; finish() rejects the keys nobody read.
+// The constructor refuses a key given twice and a key that is not a plain name; a getter
+// refuses a null value (`key: ~`); messages quote at most 64 characters of a value.
 class MapReader {
  public:
   // `where` is the dotted path of this map inside the file ("" for the top level).
   MapReader(const YAML::Node& node, std::string file, std::string where = "");
 
+  // True when the key is present (even with a null value, which every getter refuses).
   bool has(const std::string& key) const;
   double get_double(const std::string& key, double def, double lo, double hi);
   int get_int(const std::string& key, int def, int lo, int hi);
@@ -33,9 +36,9 @@ class MapReader {
   std::string get_choice(const std::string& key, const std::string& def,
                          const std::vector<std::string>& allowed);
   std::vector<double> get_doubles(const std::string& key);
-  // A child map (empty reader when absent); the key counts as read.
+  // A child map (empty reader when absent or null); the key counts as read.
   MapReader child(const std::string& key);
-  // The raw node (null when absent); the key counts as read.
+  // The raw node (undefined when absent, null when empty); the key counts as read.
   YAML::Node raw(const std::string& key);
   // Throws ConfigError for the first key that no getter asked for.
   void finish() const;
@@ -46,7 +49,8 @@ class MapReader {
 
  private:
   std::string full_key(const std::string& key) const;
-  YAML::Node get_node(const std::string& key);
+  YAML::Node get_node(const std::string& key);     // refuses a null value
+  YAML::Node get_section(const std::string& key);  // a null value is an empty section
 
   YAML::Node node_;
   std::string file_;
@@ -54,7 +58,8 @@ class MapReader {
   std::vector<std::string> read_;
 };
 
-// Loads a YAML file; a syntax error becomes a ConfigError with file and line.
+// Loads a YAML file; a syntax error becomes a ConfigError with file and line, and a file of
+// more than kMaxConfigFileBytes (1 MiB) is refused.
 YAML::Node load_yaml_file(const std::string& path);
 
 // The `world:` section of a mission file (defaults from default_params(mission)).
@@ -68,5 +73,11 @@ struct MissionFile {
   YAML::Node run;  // null when absent
 };
 MissionFile load_mission_file(const std::string& path);
+
+// A mission file's text for `p`: `mission:` and a `world:` map with every key, numbers with
+// 17 significant digits, so that parse_world reads back exactly `p`. `comment` (one line or
+// several) goes first, each line after "# ". The trainer stores it in model files: the
+// world a model was trained in, its config's overrides applied.
+std::string mission_yaml(const MissionParams& p, const std::string& comment);
 
 }  // namespace swarm::world
