@@ -15,7 +15,10 @@ namespace swarm::policy {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'W', 'A', 'R', 'M', 'A', 'C', 'T'};
-constexpr std::uint32_t kFormatVersion = 1;
+// Version 2 added the example count (several examples) and stores the effective world in
+// the mission config; version 1 files (one example) are still read.
+constexpr std::uint32_t kFormatVersion = 2;
+constexpr std::uint32_t kOldestVersion = 1;
 // magic (8) + version (4) + total size (8); the checksum trailer is 8 more.
 constexpr std::size_t kHeaderBytes = 20;
 constexpr std::size_t kTrailerBytes = 8;
@@ -98,6 +101,7 @@ class Reader {
     for (std::size_t i = 0; i < n; ++i) out[i] = f32(field);
   }
   std::size_t pos() const { return pos_; }
+  std::size_t left() const { return end_ - pos_; }
 
  private:
   void need(std::size_t n, const char* field) const {
@@ -174,6 +178,7 @@ std::vector<std::uint8_t> encode_actor(const Actor& actor) {
     w.u32(static_cast<std::uint32_t>(l.out_dim()));
     w.u32(static_cast<std::uint32_t>(l.act));
   }
+  w.u32(static_cast<std::uint32_t>(m.num_examples()));
   for (float x : m.example_input) w.f32(x);
   for (float x : m.example_output) w.f32(x);
   for (const Layer& l : actor.layers) {
@@ -202,9 +207,10 @@ Actor decode_actor(const std::vector<std::uint8_t>& bytes, const std::string& wh
   }
   Reader header(bytes.data(), sizeof kMagic, kHeaderBytes, what);
   const std::uint32_t version = header.u32("format version");
-  if (version != kFormatVersion) {
+  if (version < kOldestVersion || version > kFormatVersion) {
     fail(what, "unsupported format version " + std::to_string(version) +
-                   " (this build reads version " + std::to_string(kFormatVersion) + ")");
+                   " (this build reads versions " + std::to_string(kOldestVersion) + " to " +
+                   std::to_string(kFormatVersion) + ")");
   }
   const std::uint64_t total = header.u64("total size");
   if (total > n) {
@@ -242,34 +248,60 @@ Actor decode_actor(const std::vector<std::uint8_t>& bytes, const std::string& wh
   if (num_layers < 1 || num_layers > static_cast<std::uint32_t>(kMaxLayers)) {
     fail(what, "layer count " + std::to_string(num_layers) + " not in [1, 64]");
   }
-  actor.layers.resize(num_layers);
+  // The layer table first, into a small fixed array: nothing is sized from it until the
+  // bytes it declares are known to be in the file.
+  struct Shape {
+    int in = 0, out = 0;
+    std::uint32_t act = 0;
+  };
+  Shape shapes[kMaxLayers];
   for (std::uint32_t i = 0; i < num_layers; ++i) {
     const std::string name = "layer " + std::to_string(i);
-    const int in = checked_dim(r.u32("layer table"), what, name + " input size");
-    const int out = checked_dim(r.u32("layer table"), what, name + " output size");
-    const std::uint32_t act = r.u32("layer table");
-    if (act > static_cast<std::uint32_t>(Activation::kTanh)) {
-      fail(what, name + " has unknown activation code " + std::to_string(act));
+    Shape& sh = shapes[i];
+    sh.in = checked_dim(r.u32("layer table"), what, name + " input size");
+    sh.out = checked_dim(r.u32("layer table"), what, name + " output size");
+    sh.act = r.u32("layer table");
+    if (sh.act > static_cast<std::uint32_t>(Activation::kTanh)) {
+      fail(what, name + " has unknown activation code " + std::to_string(sh.act));
     }
-    // Dims are checked to chain before the weights are allocated.
-    const int prev = i == 0 ? m.obs_dim : actor.layers[i - 1].out_dim();
-    if (in != prev) {
-      fail(what, "layer dims do not chain: " + name + " takes " + std::to_string(in) +
+    const int prev = i == 0 ? m.obs_dim : shapes[i - 1].out;
+    if (sh.in != prev) {
+      fail(what, "layer dims do not chain: " + name + " takes " + std::to_string(sh.in) +
                      " inputs, previous size is " + std::to_string(prev) +
                      (i == 0 ? " (obs_dim)" : ""));
     }
-    actor.layers[i].w.resize(out, in);
-    actor.layers[i].b.resize(out);
-    actor.layers[i].act = static_cast<Activation>(act);
   }
-  if (actor.layers.back().out_dim() != m.act_dim) {
+  if (shapes[num_layers - 1].out != m.act_dim) {
     fail(what, "layer dims do not chain: last layer gives " +
-                   std::to_string(actor.layers.back().out_dim()) + " outputs, act_dim is " +
+                   std::to_string(shapes[num_layers - 1].out) + " outputs, act_dim is " +
                    std::to_string(m.act_dim));
   }
-  m.example_input.resize(static_cast<std::size_t>(m.obs_dim));
+  const std::uint32_t examples = version >= 2 ? r.u32("example count") : 1;
+  if (examples < 1 || examples > static_cast<std::uint32_t>(kMaxExamples)) {
+    fail(what, "example count " + std::to_string(examples) + " not in [1, 64]");
+  }
+  // Every float the rest of the file must hold, against the bytes that are left. At most
+  // 64 x 4096 x 4097 + 64 x 8192 floats, so the sum cannot overflow 64 bits.
+  std::uint64_t floats = std::uint64_t{examples} * static_cast<std::uint64_t>(m.obs_dim + m.act_dim);
+  for (std::uint32_t i = 0; i < num_layers; ++i) {
+    floats += static_cast<std::uint64_t>(shapes[i].out) * static_cast<std::uint64_t>(shapes[i].in + 1);
+  }
+  if (floats * 4 != r.left()) {
+    fail(what, std::string(floats * 4 > r.left() ? "truncated: " : "") + "the layer table and " +
+                   "example count declare " + std::to_string(floats * 4) +
+                   " bytes of examples and weights, the file has " + std::to_string(r.left()) +
+                   " left" + (floats * 4 > r.left() ? "" : " (unexpected bytes after the weights)"));
+  }
+  actor.layers.resize(num_layers);
+  for (std::uint32_t i = 0; i < num_layers; ++i) {
+    actor.layers[i].w.resize(shapes[i].out, shapes[i].in);
+    actor.layers[i].b.resize(shapes[i].out);
+    actor.layers[i].act = static_cast<Activation>(shapes[i].act);
+  }
+  m.format_version = version;
+  m.example_input.resize(std::size_t{examples} * static_cast<std::size_t>(m.obs_dim));
   r.floats(m.example_input.data(), m.example_input.size(), "example input");
-  m.example_output.resize(static_cast<std::size_t>(m.act_dim));
+  m.example_output.resize(std::size_t{examples} * static_cast<std::size_t>(m.act_dim));
   r.floats(m.example_output.data(), m.example_output.size(), "example output");
   for (std::uint32_t i = 0; i < num_layers; ++i) {
     Layer& l = actor.layers[i];

@@ -16,7 +16,8 @@ namespace {
 
 constexpr const char* kUsage = R"(usage:
   swarm-model info FILE [--config]   print a model's metadata and verify it
-                                     (--config also prints the embedded config texts)
+                                     (--config also prints the embedded config texts
+                                     and every example)
   swarm-model verify FILE...         verify model files; prints one line per file
   swarm-model random --out FILE --mission navigate|roundup --role uav|pursuer|target
                      --agent I --agents N --obs D [--hidden 64,64] [--seed S]
@@ -49,7 +50,7 @@ int info(const std::string& path, bool show_config) {
   const Actor a = decode_actor(bytes, path);  // verifies everything, or throws
   const ActorMeta& m = a.meta;
   std::printf("file            %s (%zu bytes)\n", path.c_str(), bytes.size());
-  std::printf("status          valid (magic, version, checksum, dims, example verified)\n");
+  std::printf("status          valid (magic, version, checksum, dims, examples verified)\n");
   std::printf("checksum        %s (FNV-1a 64)\n", actor_checksum(bytes).c_str());
   std::printf("mission         %s\n", m.mission.c_str());
   std::printf("role            %s\n", m.role.c_str());
@@ -65,8 +66,17 @@ int info(const std::string& path, bool show_config) {
     params += static_cast<std::size_t>(l.w.size() + l.b.size());
   }
   std::printf(" (%zu parameters)\n", params);
-  print_floats("example input", m.example_input);
-  print_floats("example output", m.example_output);
+  std::printf("format version  %u\n", m.format_version);
+  std::printf("examples        %zu verified (outputs within 1e-5)\n", m.num_examples());
+  // The first example; `--config` shows every one.
+  const std::size_t k_show = show_config ? m.num_examples() : 1;
+  const std::size_t od = static_cast<std::size_t>(m.obs_dim), ad = static_cast<std::size_t>(m.act_dim);
+  for (std::size_t k = 0; k < k_show; ++k) {
+    print_floats("example input", std::vector<float>(m.example_input.begin() + k * od,
+                                                     m.example_input.begin() + (k + 1) * od));
+    print_floats("example output", std::vector<float>(m.example_output.begin() + k * ad,
+                                                      m.example_output.begin() + (k + 1) * ad));
+  }
   std::printf("train config    %zu bytes\n", m.train_config.size());
   std::printf("mission config  %zu bytes\n", m.mission_config.size());
   if (show_config) {

@@ -3,11 +3,13 @@
 # operator new, Eigen); ../support/test_alloc_counter.cpp proves it sees each path.
 add_executable(policy_tests
   test_model_file.cpp
+  test_model_examples.cpp
   test_actor_runner.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/test_alloc_counter.cpp)
 target_include_directories(policy_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(policy_tests PRIVATE swarm::policy swarm::warnings GTest::gtest_main)
+target_compile_definitions(policy_tests PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(policy_tests TEST_PREFIX "unit_")
 
 # The scripted oracle. oracle.cpp belongs to the trainer library too; it is compiled in

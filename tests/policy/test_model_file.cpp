@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 
+#include "alloc_counter.hpp"
 #include "swarm/policy/actor.hpp"
 
 namespace swarm::policy {
@@ -183,19 +184,84 @@ TEST(ModelFile, WrongMagic) {
 
 TEST(ModelFile, WrongVersion) {
   std::vector<std::uint8_t> bytes = encode_actor(make_actor(small_meta(), {3}, 1));
-  put_u32(bytes, kVersionAt, 2);
+  put_u32(bytes, kVersionAt, 3);
   reseal(bytes);
-  expect_error(bytes, "unsupported format version 2");
+  expect_error(bytes, "unsupported format version 3");
+  put_u32(bytes, kVersionAt, 0);
+  reseal(bytes);
+  expect_error(bytes, "unsupported format version 0");
+}
+
+// Decodes `bytes` (expecting an error containing `fragment`) while counting allocations;
+// returns the largest single allocation the decoder made.
+std::size_t largest_allocation_decoding(const std::vector<std::uint8_t>& bytes,
+                                        const std::string& fragment) {
+  swarm::test::start_counting_allocations();
+  std::string msg;
+  try {
+    decode_actor(bytes, "test.model");
+  } catch (const ModelError& e) {
+    msg = e.what();
+  }
+  const std::size_t count = swarm::test::stop_counting_allocations();
+  const std::size_t largest = swarm::test::largest_allocation_bytes();
+  EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
+  EXPECT_GT(count, 0u);  // the error message itself allocates: the counter is on
+  return largest;
 }
 
 TEST(ModelFile, HugeStringLengthRejectedWithoutAllocating) {
+  ASSERT_TRUE(swarm::test::allocation_counter_ready());
   std::vector<std::uint8_t> bytes = encode_actor(make_actor(small_meta(), {3}, 1));
   put_u32(bytes, kMissionLenAt, 0xFFFFFFF0u);
   reseal(bytes);
-  expect_error(bytes, "1 MiB");
-  put_u32(bytes, kMissionLenAt, 1000);  // under the cap but past the end
+  // The file is a few hundred bytes; no allocation may be anywhere near the declared 4 GiB.
+  EXPECT_LT(largest_allocation_decoding(bytes, "1 MiB"), 4096u);
+  put_u32(bytes, kMissionLenAt, 1000000);  // under the cap but past the end
   reseal(bytes);
-  expect_error(bytes, "truncated: mission");
+  EXPECT_LT(largest_allocation_decoding(bytes, "truncated: mission"), 4096u);
+}
+
+// A 3.8 KB file with a valid checksum whose layer table declares 64 layers of 4096 x 4096
+// (4 GiB of weights): refused before anything is sized from the table.
+TEST(ModelFile, HugeLayerTableRejectedWithoutAllocating) {
+  std::vector<std::uint8_t> b = {'S', 'W', 'A', 'R', 'M', 'A', 'C', 'T'};
+  auto u32 = [&](std::uint32_t x) {
+    for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(x >> (8 * i)));
+  };
+  auto str = [&](const std::string& s) {
+    u32(static_cast<std::uint32_t>(s.size()));
+    b.insert(b.end(), s.begin(), s.end());
+  };
+  u32(2);
+  for (int i = 0; i < 8; ++i) b.push_back(0);  // total size, set below
+  str("navigate");
+  str("uav");
+  u32(0);     // agent index
+  u32(3);     // agents
+  u32(4096);  // obs_dim
+  u32(4096);  // act_dim
+  for (const char* s : {"v2", "maddpg", "abc", "", ""}) str(s);
+  u32(64);
+  for (int i = 0; i < 64; ++i) {
+    u32(4096);
+    u32(4096);
+    u32(1);
+  }
+  u32(1);  // one example
+  for (int i = 0; i < 8; ++i) b.push_back(0);  // checksum
+  const std::uint64_t total = b.size();
+  for (int i = 0; i < 8; ++i) b[12 + i] = static_cast<std::uint8_t>(total >> (8 * i));
+  reseal(b);
+  EXPECT_LT(b.size(), 4000u);
+  EXPECT_LT(largest_allocation_decoding(b, "truncated: the layer table and example count declare"),
+            65536u);
+  // Declared weights that fall short of the bytes left are refused the same way.
+  std::vector<std::uint8_t> good = encode_actor(make_actor(small_meta(), {3}, 1));
+  good.insert(good.end() - 8, {0, 0, 0, 0});
+  for (int i = 0; i < 8; ++i) good[12 + i] = static_cast<std::uint8_t>(good.size() >> (8 * i));
+  reseal(good);
+  expect_error(good, "unexpected bytes after the weights");
 }
 
 TEST(ModelFile, HugeLayerDimRejected) {
@@ -250,9 +316,11 @@ TEST(ModelFile, ExampleOutputMustBeReproduced) {
   // Example output is the act_dim floats right before the weights.
   std::size_t weights = 0;
   for (const Layer& l : a.layers) weights += static_cast<std::size_t>(l.w.size() + l.b.size());
+  // The last example's first output.
   const std::size_t out_at = encode_actor(a).size() - 8 - 4 * weights - 4 * 2;
+  const float last = a.meta.example_output[a.meta.example_output.size() - 2];
   std::vector<std::uint8_t> bytes = encode_actor(a);
-  float changed = a.meta.example_output[0] + 1e-3f;
+  float changed = last + 1e-3f;
   std::uint32_t bits;
   std::memcpy(&bits, &changed, 4);
   put_u32(bytes, out_at, bits);
@@ -261,7 +329,7 @@ TEST(ModelFile, ExampleOutputMustBeReproduced) {
 
   // Within tolerance is accepted.
   bytes = encode_actor(a);
-  changed = a.meta.example_output[0] + 2e-6f;
+  changed = last + 2e-6f;
   std::memcpy(&bits, &changed, 4);
   put_u32(bytes, out_at, bits);
   reseal(bytes);

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -58,5 +59,37 @@ TEST(TrainerCli, TrainThenEvalWritesModelsCsvJsonAndDump) {
   // Bad input fails cleanly: unknown policy, missing model directory.
   EXPECT_NE(run("eval --models " + out + " --episodes 1 --policy greedy"), 0);
   EXPECT_NE(run("eval --models " + (dir / "none").string() + " --episodes 1"), 0);
+  std::filesystem::remove_all(dir);
+}
+
+// The model stores the world it was trained in: the training config's episode_length and
+// reward override the mission file, and eval flies the overridden world (it used to rebuild
+// the mission file's 25-step world).
+TEST(TrainerCli, EvalFliesTheWorldTheModelWasTrainedIn) {
+  const auto dir = std::filesystem::temp_directory_path() / ("swarm-trainer-world-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string cfg = (dir / "override.yaml").string();
+  {
+    std::ofstream f(cfg);
+    f << "mission: " << SWARM_SOURCE_DIR << "/config/missions/navigate.yaml\n"
+      << "train:\n  algorithm: maddpg\n  actor_hidden: [8]\n  critic_hidden: [8]\n"
+      << "  batch_size: 16\n  warmup: 16\n  update_every: 7\n  episodes: 4\n  checkpoint_every: 4\n"
+      << "  episode_length: 7\n  reward: paper\n";
+  }
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(run("train --config " + cfg + " --out " + out + " --seed 1"), 0);
+  const std::string dump = (dir / "dump").string();
+  ASSERT_EQ(run("eval --models " + out + " --episodes 2 --seed 2 --dump " + dump), 0);
+  std::ifstream df(dump + "/trajectories.csv");
+  std::string line;
+  std::getline(df, line);
+  int rows = 0, last_step = -1;
+  while (std::getline(df, line)) {
+    ++rows;
+    last_step = std::max(last_step, std::stoi(line.substr(line.find(',') + 1)));
+  }
+  EXPECT_EQ(rows, 2 * 8 * 3);  // episodes x (reset + 7 steps) x UAVs
+  EXPECT_EQ(last_step, 7);
   std::filesystem::remove_all(dir);
 }

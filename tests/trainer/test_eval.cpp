@@ -3,7 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swarm/policy/actor.hpp"
 #include "swarm/trainer/rollout.hpp"
+#include "swarm/world/config.hpp"
 
 namespace st = swarm::trainer;
 namespace sw = swarm::world;
@@ -109,4 +111,25 @@ TEST(TrainerEval, TargetFleeAndCrossPlayReplaceOnlyTheTarget) {
   chase_flee.set_target_flee();
   EXPECT_EQ(st::evaluate(p, chase, 5, 50).captures.mean, st::evaluate(p, chase_flee, 5, 50).captures.mean);
   EXPECT_THROW(cross.set_target_models({}), std::invalid_argument);
+}
+
+// A version-1 model file (tests/data/models) stores the mission file as read and the
+// training config that overrode it (episode_length: 7, reward: paper): the overrides apply.
+TEST(TrainerEval, VersionOneModelGetsItsTrainingOverrides) {
+  const swarm::policy::Actor a =
+      swarm::policy::load_actor(SWARM_SOURCE_DIR "/tests/data/models/v1_navigate_overridden.actor");
+  ASSERT_EQ(a.meta.format_version, 1u);
+  const sw::MissionParams p = st::params_from_meta(a.meta, "v1.actor");
+  EXPECT_EQ(p.episode_length, 7);
+  EXPECT_EQ(p.reward, sw::RewardScheme::kPaper);
+  EXPECT_EQ(p.num_uavs, 3);
+  // A version-2 file's mission text is the effective world itself: read as written.
+  swarm::policy::ActorMeta v2 = a.meta;
+  v2.format_version = 2;
+  sw::MissionParams q = sw::default_params(sw::Mission::kNavigate);
+  q.episode_length = 9;
+  v2.mission_config = sw::mission_yaml(q, "test");
+  const sw::MissionParams r = st::params_from_meta(v2, "v2.actor");
+  EXPECT_EQ(r.episode_length, 9);  // the train_config's 7 is not applied again
+  EXPECT_EQ(r.reward, sw::RewardScheme::kStandard);
 }

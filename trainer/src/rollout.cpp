@@ -259,6 +259,36 @@ std::string summary_table(const EvalSummary& s) {
   return os.str();
 }
 
+namespace {
+
+// Version 1 model files store the mission file as read; the trainer then overrode the reward
+// scheme (and margin) and the episode length from the training config (stored too). Applies those
+// overrides as load_train_config did, so an old model is evaluated in the world it was
+// trained in.
+void apply_v1_overrides(const policy::ActorMeta& meta, const std::string& what,
+                        world::MissionParams& p) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(meta.train_config);
+  } catch (const YAML::Exception& e) {
+    throw world::ConfigError(what + ": train_config: " + e.what());
+  }
+  if (!root.IsMap()) return;
+  const YAML::Node train = root["train"];
+  if (!train || !train.IsMap()) return;
+  world::MapReader t(train, what + " (train_config)", "train");
+  const std::string algorithm =
+      t.get_choice("algorithm", "maddpg", {"maddpg", "improved", "ddpg"});
+  p.reward = world::reward_scheme_from_string(t.get_choice(
+      "reward", algorithm == "improved" ? "paper" : world::to_string(p.reward),
+      {"standard", "paper", "alloc"}));
+  p.reward_margin = t.get_double("reward_margin", p.reward_margin, 0.0, 1.0);
+  p.episode_length = t.get_int("episode_length", p.episode_length, 1, 100000);
+  world::validate(p);
+}
+
+}  // namespace
+
 world::MissionParams params_from_meta(const policy::ActorMeta& meta, const std::string& what) {
   YAML::Node root;
   try {
@@ -274,6 +304,7 @@ world::MissionParams params_from_meta(const policy::ActorMeta& meta, const std::
   world::MissionParams p = world::parse_world(w, mission);
   top.raw("run");
   top.finish();
+  if (meta.format_version < 2) apply_v1_overrides(meta, what, p);
   return p;
 }
 

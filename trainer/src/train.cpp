@@ -111,10 +111,15 @@ policy::Actor make_model(const TrainConfig& config, const Learner& learner, int 
   m.obs_layout = obs_layout(config.params, agent);
   m.algorithm = to_string(config.algorithm);
   m.train_config = config.config_text;
-  m.mission_config = config.mission_text;
+  // The world as trained: the mission file with this config's overrides applied.
+  m.mission_config = world::mission_yaml(
+      config.params, "The world this model was trained in (written by swarm-trainer from the\n"
+                     "mission file with the training config's overrides applied).");
   m.git_commit = git_commit;
   a.layers = learner.actor(agent).to_layers();
-  policy::set_example(a, example_obs);
+  // Examples that exercise the network: the real observation and inputs made from it.
+  policy::choose_examples(a, example_obs, policy::kDefaultExamples,
+                          config.seed * 1000003ULL + static_cast<std::uint64_t>(agent));
   return a;
 }
 

@@ -36,10 +36,22 @@ struct ActorMeta {
   std::string obs_layout;      // e.g. "v2,p2,rel_landmarks6,rel_others4,comm4"
   std::string algorithm;       // "maddpg" | "improved" | "ddpg" | ...
   std::string train_config;    // the training config, YAML text as used
-  std::string mission_config;  // the mission world parameters, YAML text as used
+  // The world it was trained in. Format version 2: a mission file text generated from the
+  // effective parameters (the training config's overrides applied). Version 1: the mission
+  // file as read, before the training config's overrides (see trainer params_from_meta).
+  std::string mission_config;
   std::string git_commit;
-  std::vector<float> example_input;   // obs_dim floats
-  std::vector<float> example_output;  // act_dim floats, = forward(example_input)
+  // K examples (K in [1, kMaxExamples]; version 1 files hold one): example k's input is
+  // floats [k*obs_dim, (k+1)*obs_dim) of example_input, its output floats
+  // [k*act_dim, (k+1)*act_dim) of example_output = forward(that input).
+  std::vector<float> example_input;   // K x obs_dim floats
+  std::vector<float> example_output;  // K x act_dim floats
+  // The format version of the file this was read from (a writer always writes the latest).
+  std::uint32_t format_version = 2;
+
+  std::size_t num_examples() const {
+    return obs_dim > 0 ? example_input.size() / static_cast<std::size_t>(obs_dim) : 0;
+  }
 };
 
 struct Actor {
@@ -58,6 +70,9 @@ class ModelError : public std::runtime_error {
 constexpr std::size_t kMaxStringBytes = 1u << 20;  // 1 MiB per text field
 constexpr int kMaxLayerDim = 4096;                 // per layer input or output size
 constexpr int kMaxLayers = 64;
+constexpr int kMaxExamples = 64;
+// How many examples choose_examples keeps.
+constexpr int kDefaultExamples = 32;
 
 // Preallocated forward pass: configure once (may allocate), then run() never allocates.
 // The runner keeps its own copy of the weights, so the Actor may go away afterwards.
@@ -79,18 +94,29 @@ class ActorRunner {
 // Allocating forward pass for tools and tests (the trainer has its own batched one).
 std::vector<float> forward(const Actor& actor, const std::vector<float>& obs);
 
-// Sets example_input to `input` and example_output to forward(input). The trainer calls it
-// with a real observation just before save_actor.
+// Sets a single example: example_input = `input` (obs_dim floats), example_output =
+// forward(input).
 void set_example(Actor& actor, const std::vector<float>& input);
 
+// Chooses up to `count` examples that exercise the network, from `candidates` (a multiple
+// of obs_dim floats; the trainer passes real observations) and from synthetic inputs made
+// from them (scaled copies, and seeded uniform inputs on the candidates' range, so inputs
+// that real observations leave at 0 are exercised too). Greedy: each next example is the
+// candidate whose outputs are furthest from saturation (|y| < 0.9 preferred) and that turns
+// on the most hidden units no earlier example turned on. Sets example_input and
+// example_output. docs/model-format.md says what the check can and cannot catch.
+void choose_examples(Actor& actor, const std::vector<float>& candidates, int count,
+                     std::uint64_t seed);
+
 // A freshly initialised actor: obs_dim -> hidden... -> act_dim, ReLU hidden layers, tanh
-// output, weights U[-1/sqrt(in), 1/sqrt(in)] from `seed`, and an example already set.
+// output, weights U[-1/sqrt(in), 1/sqrt(in)] from `seed`, and examples already chosen.
 // For tests and tools that need a valid model file before any training.
 Actor make_actor(ActorMeta meta, const std::vector<int>& hidden, std::uint64_t seed);
 
 // Throws ModelError ("what: problem") if the actor is not one a model file may hold: dims
 // that do not chain obs_dim -> ... -> act_dim, non-finite weights, unknown mission or role,
-// agent index out of range, example output not reproduced within 1e-5.
+// agent index out of range, example count not in [1, 64], any example output not
+// reproduced within 1e-5.
 void validate_actor(const Actor& actor, const std::string& what);
 
 // Throws ModelError naming the file and what is wrong (magic, version, truncation,

@@ -111,7 +111,9 @@ void write_dump_header(std::FILE* f);
 std::string summary_json(const EvalSummary& s);
 std::string summary_table(const EvalSummary& s);
 
-// The mission parameters stored in a model file (its mission_config text).
+// The world a model was trained in: its mission_config text (format version 2: the
+// effective world; version 1: the mission file as read, to which the training config's
+// reward and episode_length overrides are applied here, as the trainer applied them).
 world::MissionParams params_from_meta(const policy::ActorMeta& meta, const std::string& what);
 
 }  // namespace swarm::trainer
