@@ -165,6 +165,7 @@ void Report::experiments() {
     first = std::regex_replace(first, std::regex("^#\\s*(Experiment[^:]*:\\s*)?"), "");
     const fs::path d = opt_.experiments / name;
     if (opt_.experiments.empty() || !fs::exists(d / "eval.json")) {
+      for (const std::string k : {"R", "collisions", "success_rate"}) record("experiments." + name + "." + k, NAN, 1);
       md_ << "| " << name << " | " << first << " | not run | | | |\n";
       continue;
     }
