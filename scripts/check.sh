@@ -33,7 +33,10 @@ CXX_CLANG="${SWARM_CLANG:-clang++-14}"
 
 # Sanitizer options for every process the tests start (the loopback tests' children
 # inherit them). A report ends the process with a non-zero status, which fails the test.
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1"
+# new_delete_type_mismatch=0: Debian's libfastrtps.so.2.9 deletes its StatisticsReaderImpl
+# (64 bytes) through a base of 56 bytes when any participant is destroyed, so every DDS
+# process would stop there at exit (ASan cannot suppress this report by library).
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1:new_delete_type_mismatch=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="suppressions=$SWARM_ROOT/tests/sanitizers/tsan.supp:halt_on_error=0:exitcode=66:second_deadlock_stack=1:report_signal_unsafe=0"
 export LSAN_OPTIONS="suppressions=$SWARM_ROOT/tests/sanitizers/lsan.supp:print_suppressions=0"
