@@ -87,6 +87,7 @@ endif()
 enable_testing()
 
 add_subdirectory(world)
+add_subdirectory(shield)
 add_subdirectory(plot)
 add_subdirectory(policy)
 add_subdirectory(trainer)

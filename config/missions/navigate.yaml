@@ -17,6 +17,18 @@ world:
   episode_length: 25     # steps
   reward: standard       # standard (MPE) | paper (the seed paper's Eq. 3 and collision penalty) | alloc (its section 5.1 allocation, docs/world.md)
   reward_margin: 0       # m; alloc only: penalise UAVs closer than 2 x uav.size + this (training safety margin)
+# `success:` when a flown mission counts as succeeded: the goal (navigate: every landmark
+# occupied at the last step; roundup: a capture) AND at most these many collisions, summed
+# over the steps (a collision is a lost aircraft: the default is 0).
+success:
+  max_collisions: 0          # UAV-UAV overlapping pairs
+  max_obstacle_contacts: 0   # (pursuer, obstacle) overlapping pairs
+# `shield:` the collision shield between each UAV's actor and its motors (docs/shield.md);
+# swarm-trainer eval --shield on|off overrides `enabled`.
+shield:
+  enabled: false            # (the onboard side lands next; until then eval only)
+  margin: 0.05               # m kept beyond the sum of the two radii
+  horizon: 6                 # steps predicted
 # `run:` is read by swarm-groundstation (every key optional; command-line options override).
 run:
   seed: 1                # episode seed: the world resets as `swarm-trainer eval --seed S`, episode 0

@@ -133,3 +133,44 @@ TEST(TrainerEval, VersionOneModelGetsItsTrainingOverrides) {
   EXPECT_EQ(r.episode_length, 9);  // the train_config's 7 is not applied again
   EXPECT_EQ(r.reward, sw::RewardScheme::kStandard);
 }
+
+TEST(TrainerEval, ShieldOffIsTheActionsAloneAndOnCutsAvoidableCollisions) {
+  const sw::MissionParams p = sw::default_params(sw::Mission::kNavigate);
+  st::JointPolicy oracle(st::PolicyKind::kOracle);
+  const st::EvalSummary plain = st::evaluate(p, oracle, 5, 300);
+  swarm::shield::Params off;
+  off.enabled = false;
+  off.margin = 0.3;  // ignored when off
+  const st::EvalSummary o = st::evaluate(p, oracle, 5, 300, nullptr, off);
+  EXPECT_EQ(o.R.mean, plain.R.mean);
+  EXPECT_EQ(o.collisions.mean, plain.collisions.mean);
+  EXPECT_EQ(o.shield_interventions.mean, 0.0);
+  swarm::shield::Params on;
+  on.enabled = true;
+  const st::EvalSummary s = st::evaluate(p, oracle, 5, 300, nullptr, on);
+  // Spawn overlaps depend on the resets only; the shield removes most of the rest.
+  EXPECT_EQ(s.spawn_overlaps.mean, plain.spawn_overlaps.mean);
+  EXPECT_GT(plain.avoidable_collisions.mean, 0.5);
+  EXPECT_LT(s.avoidable_collisions.mean, 0.25 * plain.avoidable_collisions.mean);
+  EXPECT_GT(s.shield_interventions.mean, 0.0);
+  EXPECT_NEAR(plain.avoidable_collisions.mean, plain.collisions.mean - plain.spawn_overlaps.mean, 1e-12);
+  const nlohmann::json j = nlohmann::json::parse(st::summary_json(s));
+  EXPECT_EQ(j.at("shield").at("enabled"), true);
+  EXPECT_DOUBLE_EQ(j.at("shield_interventions").at("mean").get<double>(), s.shield_interventions.mean);
+  EXPECT_DOUBLE_EQ(j.at("spawn_overlaps").at("mean").get<double>(), s.spawn_overlaps.mean);
+  EXPECT_DOUBLE_EQ(j.at("avoidable_collisions").at("mean").get<double>(), s.avoidable_collisions.mean);
+}
+
+TEST(TrainerEval, SuccessRuleCountsCollisions) {
+  const sw::MissionParams p = sw::default_params(sw::Mission::kNavigate);
+  st::EpisodeStats e;
+  e.success = true;
+  e.collisions = 1;
+  sw::SuccessRule strict;  // at most 0 collisions
+  EXPECT_FALSE(st::safe_success(p, e, strict));
+  sw::SuccessRule lenient;
+  lenient.max_collisions = 1;
+  EXPECT_TRUE(st::safe_success(p, e, lenient));
+  e.success = false;
+  EXPECT_FALSE(st::safe_success(p, e, lenient));
+}

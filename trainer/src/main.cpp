@@ -74,6 +74,7 @@ struct EvalArgs {
   std::string dump;
   std::string target = "own";  // roundup: own | flee
   std::string target_models;   // roundup: the targets' actors from another run
+  std::string shield;  // "", on, off
 };
 
 // Roundup: --target flee or --target-models DIR replace the targets' policy.
@@ -103,8 +104,10 @@ int cmd_eval(const EvalArgs& a) {
   std::vector<policy::Actor> actors;
   world::MissionParams params;
   bool have_params = false;
+  world::MissionFile mission;
   if (!a.mission.empty()) {
-    params = world::load_mission_file(a.mission).params;
+    mission = world::load_mission_file(a.mission);
+    params = mission.params;
     have_params = true;
   }
   if (!a.models.empty()) {
@@ -113,7 +116,8 @@ int cmd_eval(const EvalArgs& a) {
       actors.push_back(policy::load_actor(trainer::model_path(a.models, i)));
     if (actors.empty()) throw std::runtime_error(a.models + ": no agent0.actor in this directory");
     if (!have_params) {
-      params = trainer::params_from_meta(actors[0].meta, trainer::model_path(a.models, 0));
+      mission = trainer::mission_from_meta(actors[0].meta, trainer::model_path(a.models, 0));
+      params = mission.params;
       have_params = true;
     }
   }
@@ -130,6 +134,9 @@ int cmd_eval(const EvalArgs& a) {
                                  std::to_string(world::obs_dim(params, i)));
     }
   }
+  // The mission's `shield:` section (off when absent); --shield on|off overrides `enabled`.
+  shield::Params shield_params = shield::parse_params(mission.shield, mission.path);
+  if (!a.shield.empty()) shield_params.enabled = a.shield == "on";
   trainer::JointPolicy pol = kind == trainer::PolicyKind::kActor ? trainer::JointPolicy(actors)
                                                                   : trainer::JointPolicy(kind);
   apply_target(a, params, pol);
@@ -142,7 +149,8 @@ int cmd_eval(const EvalArgs& a) {
     trainer::write_dump_header(dump);
   }
   trainer::EvalSummary s =
-      trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump);
+      trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump, shield_params,
+                        mission.success);
   s.target_models = a.target_models;
   if (dump != nullptr) std::fclose(dump);
   std::fputs(trainer::summary_table(s).c_str(), stdout);
@@ -185,6 +193,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory)
       ->excludes(target_opt);
   eval->add_option("--dump", ea.dump, "write DIR/trajectories.csv (episode,step,uav,x,y,vx,vy,ax,ay)");
+  eval->add_option("--shield", ea.shield, "on | off: the collision shield (overrides the mission's shield.enabled)")
+      ->check(CLI::IsMember({"on", "off"}));
 
   swarm::trainer::BenchOptions bo;
   CLI::App* bench = app.add_subcommand("bench", "speed: env steps/s, learning-round time, projected run time");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -116,7 +117,7 @@ void JointPolicy::act_own(const world::MissionParams& p, const world::State& s, 
 }
 
 EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
-                             std::uint64_t episode, const StepSink& sink) {
+                             std::uint64_t episode, const StepSink& sink, shield::TeamShield* shield) {
   const int n = world::num_agents(p);
   world::Rng rng(episode_seed(seed, episode));
   world::State s = world::reset(p, rng);
@@ -125,10 +126,15 @@ EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy,
   EpisodeStats out;
   out.returns.assign(static_cast<std::size_t>(n), 0.0);
   if (sink) sink(0, s, nullptr);
+  const world::StepMetrics spawn = world::metrics(p, s);
+  out.spawn_overlaps = spawn.uav_collisions;
+  out.spawn_obstacle_overlaps = spawn.obstacle_contacts;
+  if (shield != nullptr) shield->reset();
   double d_sum = 0.0;
   world::StepMetrics m;
   for (int t = 1; t <= p.episode_length; ++t) {
     policy.act(p, s, rng, u.data());
+    if (shield != nullptr) out.shield_interventions += shield->apply(s, u.data());
     world::step(p, s, u.data());
     if (sink) sink(t, s, u.data());
     world::rewards(p, s, r.data());
@@ -164,8 +170,14 @@ Stat stat_of(const std::vector<double>& xs) {
 
 void write_dump_header(std::FILE* f) { std::fputs("episode,step,uav,x,y,vx,vy,ax,ay\n", f); }
 
+bool safe_success(const world::MissionParams& p, const EpisodeStats& st, const world::SuccessRule& rule) {
+  const bool goal = p.mission == world::Mission::kNavigate ? st.success : st.captures > 0;
+  return goal && st.collisions <= rule.max_collisions && st.obstacle_contacts <= rule.max_obstacle_contacts;
+}
+
 EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed, int n,
-                     std::FILE* dump_csv) {
+                     std::FILE* dump_csv, const shield::Params& shield_params,
+                     const world::SuccessRule& success) {
   EvalSummary sum;
   sum.mission = world::to_string(p.mission);
   sum.policy = to_string(policy.kind());
@@ -175,8 +187,13 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
   sum.seed = seed;
   sum.episodes = n;
   sum.episode_length = p.episode_length;
-  std::vector<double> R, d, col, obs, lm, cap, first;
+  sum.shield = shield_params;
+  sum.success = success;
+  std::unique_ptr<shield::TeamShield> shield;
+  if (shield_params.enabled) shield = std::make_unique<shield::TeamShield>(p, shield_params);
+  std::vector<double> R, d, col, obs, lm, cap, first, spawn, spawn_obs, avoid, avoid_obs, interventions;
   int successes = 0;
+  int safe_successes = 0;
   for (int e = 0; e < n; ++e) {
     StepSink sink;
     if (dump_csv != nullptr) {
@@ -188,7 +205,7 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
         }
       };
     }
-    const EpisodeStats st = rollout_episode(p, policy, seed, static_cast<std::uint64_t>(e), sink);
+    const EpisodeStats st = rollout_episode(p, policy, seed, static_cast<std::uint64_t>(e), sink, shield.get());
     R.push_back(st.R);
     d.push_back(st.d_per_step);
     col.push_back(st.collisions);
@@ -197,7 +214,19 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
     cap.push_back(st.captures);
     if (st.first_capture_step >= 0) first.push_back(st.first_capture_step);
     successes += st.success ? 1 : 0;
+    safe_successes += safe_success(p, st, success) ? 1 : 0;
+    spawn.push_back(st.spawn_overlaps);
+    spawn_obs.push_back(st.spawn_obstacle_overlaps);
+    avoid.push_back(st.collisions - st.spawn_overlaps);
+    avoid_obs.push_back(st.obstacle_contacts - st.spawn_obstacle_overlaps);
+    interventions.push_back(st.shield_interventions);
   }
+  sum.spawn_overlaps = stat_of(spawn);
+  sum.spawn_obstacle_overlaps = stat_of(spawn_obs);
+  sum.avoidable_collisions = stat_of(avoid);
+  sum.avoidable_obstacle_contacts = stat_of(avoid_obs);
+  sum.shield_interventions = stat_of(interventions);
+  sum.safe_success_rate = n > 0 ? static_cast<double>(safe_successes) / n : 0.0;
   sum.R = stat_of(R);
   sum.d_per_step = stat_of(d);
   sum.collisions = stat_of(col);
@@ -225,9 +254,18 @@ std::string summary_json(const EvalSummary& s) {
   j["R"] = stat(s.R);
   j["D_per_step"] = stat(s.d_per_step);
   j["collisions"] = stat(s.collisions);
+  j["spawn_overlaps"] = stat(s.spawn_overlaps);
+  j["avoidable_collisions"] = stat(s.avoidable_collisions);
   j["obstacle_contacts"] = stat(s.obstacle_contacts);
+  j["spawn_obstacle_overlaps"] = stat(s.spawn_obstacle_overlaps);
+  j["avoidable_obstacle_contacts"] = stat(s.avoidable_obstacle_contacts);
+  j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon}};
+  j["shield_interventions"] = stat(s.shield_interventions);
   j["landmarks_occupied"] = stat(s.landmarks_occupied);
   j["success_rate"] = s.success_rate;
+  j["safe_success_rate"] = s.safe_success_rate;
+  j["success_rule"] = {{"max_collisions", s.success.max_collisions},
+                       {"max_obstacle_contacts", s.success.max_obstacle_contacts}};
   j["captures"] = stat(s.captures);
   j["first_capture_step"] = stat(s.first_capture_step);
   j["first_capture_step"]["episodes_with_capture"] = s.episodes_with_capture;
@@ -237,9 +275,10 @@ std::string summary_json(const EvalSummary& s) {
 std::string summary_table(const EvalSummary& s) {
   std::ostringstream os;
   char line[160];
-  std::snprintf(line, sizeof line, "%s, policy %s, %d episodes, seed %llu%s%s\n", s.mission.c_str(), s.policy.c_str(),
-                s.episodes, static_cast<unsigned long long>(s.seed), s.mission == "roundup" ? ", target " : "",
-                s.mission == "roundup" ? s.target.c_str() : "");
+  std::snprintf(line, sizeof line, "%s, policy %s, %d episodes, seed %llu%s%s, shield %s\n", s.mission.c_str(),
+                s.policy.c_str(), s.episodes, static_cast<unsigned long long>(s.seed),
+                s.mission == "roundup" ? ", target " : "", s.mission == "roundup" ? s.target.c_str() : "",
+                s.shield.enabled ? "on" : "off");
   os << line;
   auto row = [&](const char* name, const Stat& st) {
     std::snprintf(line, sizeof line, "  %-28s %12.4f +- %.4f\n", name, st.mean, st.ci95);
@@ -248,9 +287,18 @@ std::string summary_table(const EvalSummary& s) {
   row("R (literature scale)", s.R);
   row("D per step (m)", s.d_per_step);
   row("UAV-UAV collisions / ep", s.collisions);
+  row("  of which spawn overlaps", s.spawn_overlaps);
+  row("  avoidable", s.avoidable_collisions);
   row("obstacle contacts / ep", s.obstacle_contacts);
+  row("  of which spawn overlaps", s.spawn_obstacle_overlaps);
+  row("  avoidable", s.avoidable_obstacle_contacts);
+  row("shield interventions / ep", s.shield_interventions);
   row("landmarks occupied (last)", s.landmarks_occupied);
-  std::snprintf(line, sizeof line, "  %-28s %12.4f\n", "success rate", s.success_rate);
+  std::snprintf(line, sizeof line, "  %-28s %12.4f\n", "success rate (goal)", s.success_rate);
+  os << line;
+  std::snprintf(line, sizeof line, "  %-28s %12.4f  (at most %d collisions, %d obstacle contacts)\n",
+                "success rate (goal + safe)", s.safe_success_rate, s.success.max_collisions,
+                s.success.max_obstacle_contacts);
   os << line;
   row("captures / ep", s.captures);
   std::snprintf(line, sizeof line, "  %-28s %12.4f +- %.4f  (%d episodes with a capture)\n", "first capture step",
@@ -289,23 +337,20 @@ void apply_v1_overrides(const policy::ActorMeta& meta, const std::string& what,
 
 }  // namespace
 
-world::MissionParams params_from_meta(const policy::ActorMeta& meta, const std::string& what) {
+world::MissionFile mission_from_meta(const policy::ActorMeta& meta, const std::string& what) {
   YAML::Node root;
   try {
     root = YAML::Load(meta.mission_config);
   } catch (const YAML::Exception& e) {
     throw world::ConfigError(what + ": mission_config: " + e.what());
   }
-  world::MapReader top(root, what + " (mission_config)");
-  if (!top.has("mission")) top.fail("mission", "missing");
-  const world::Mission mission =
-      world::mission_from_string(top.get_choice("mission", "navigate", {"navigate", "roundup"}));
-  world::MapReader w = top.child("world");
-  world::MissionParams p = world::parse_world(w, mission);
-  top.raw("run");
-  top.finish();
-  if (meta.format_version < 2) apply_v1_overrides(meta, what, p);
-  return p;
+  world::MissionFile f = world::parse_mission(root, what + " (mission_config)");
+  if (meta.format_version < 2) apply_v1_overrides(meta, what, f.params);
+  return f;
+}
+
+world::MissionParams params_from_meta(const policy::ActorMeta& meta, const std::string& what) {
+  return mission_from_meta(meta, what).params;
 }
 
 }  // namespace swarm::trainer

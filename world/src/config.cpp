@@ -263,9 +263,22 @@ MissionParams parse_world(MapReader& w, Mission mission) {
   return p;
 }
 
+SuccessRule parse_success(MapReader& r) {
+  SuccessRule s;
+  s.max_collisions = r.get_int("max_collisions", s.max_collisions, 0, 1000000000);
+  s.max_obstacle_contacts =
+      r.get_int("max_obstacle_contacts", s.max_obstacle_contacts, 0, 1000000000);
+  r.finish();
+  return s;
+}
+
 MissionFile load_mission_file(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
   if (!root || root.IsNull()) throw ConfigError(path + ": the file is empty");
+  return parse_mission(root, path);
+}
+
+MissionFile parse_mission(const YAML::Node& root, const std::string& path) {
   MapReader top(root, path);
   if (!top.has("mission")) top.fail("mission", "missing (navigate or roundup)");
   const Mission mission =
@@ -274,6 +287,9 @@ MissionFile load_mission_file(const std::string& path) {
   MissionFile out;
   out.path = path;
   out.params = parse_world(world, mission);
+  MapReader success = top.child("success");
+  out.success = parse_success(success);
+  out.shield = top.raw("shield");
   out.run = top.raw("run");
   top.finish();
   return out;

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "swarm/policy/actor.hpp"
+#include "swarm/shield/shield.hpp"
+#include "swarm/world/config.hpp"
 #include "swarm/world/rng.hpp"
 #include "swarm/world/world.hpp"
 
@@ -76,14 +78,22 @@ struct EpisodeStats {
   bool success = false;          // navigate: every landmark occupied at the last step
   int first_capture_step = -1;   // roundup: first step (1-based) with a capture, -1 = none
   std::vector<double> returns;   // per agent, sum of rewards under params.reward
+  // Overlapping pairs in the reset state: they overlap at step 1 whatever anyone does
+  // (positions advance with the old, zero velocity), the floor no controller can beat.
+  int spawn_overlaps = 0;            // UAV-UAV (roundup: pursuer) pairs
+  int spawn_obstacle_overlaps = 0;   // (pursuer, obstacle) pairs
+  int shield_interventions = 0;      // actions the shield changed, summed over agents and steps
 };
 
 // Called with step 0 and the reset state (u = nullptr), then after each step t = 1..T with
 // the state after the step and the u that was applied.
 using StepSink = std::function<void(int step, const world::State& s, const world::Vec2* u)>;
 
+// With a shield, every step's actions pass through shield->apply() (after the policy,
+// before world::step); the shield is reset at the start of the episode.
 EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
-                             std::uint64_t episode, const StepSink& sink = {});
+                             std::uint64_t episode, const StepSink& sink = {},
+                             shield::TeamShield* shield = nullptr);
 
 struct Stat {
   double mean = 0.0;
@@ -99,14 +109,25 @@ struct EvalSummary {
   int episodes = 0;
   int episode_length = 0;  // steps per episode
   Stat R, d_per_step, collisions, obstacle_contacts, landmarks_occupied, captures, first_capture_step;
-  double success_rate = 0.0;
+  // Avoidable = per episode, collisions (contacts) minus the pairs that overlapped at spawn.
+  Stat spawn_overlaps, spawn_obstacle_overlaps, avoidable_collisions, avoidable_obstacle_contacts;
+  Stat shield_interventions;
+  double success_rate = 0.0;       // the goal met (collisions not considered)
+  double safe_success_rate = 0.0;  // the goal met within the success rule's collision limits
   int episodes_with_capture = 0;
+  shield::Params shield;
+  world::SuccessRule success;
 };
+
+// Whether an episode met the mission's goal within the success rule.
+bool safe_success(const world::MissionParams& p, const EpisodeStats& st, const world::SuccessRule& rule);
 
 // Plays episodes 0..n-1. dump_csv (may be null) receives the trajectory rows
 // `episode,step,uav,x,y,vx,vy,ax,ay` (%.17g; ax, ay = the u applied in that step, 0 at step 0).
+// The shield is off by default: then the results are those of the actions alone.
 EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed, int n,
-                     std::FILE* dump_csv = nullptr);
+                     std::FILE* dump_csv = nullptr, const shield::Params& shield = {},
+                     const world::SuccessRule& success = {});
 void write_dump_header(std::FILE* f);
 std::string summary_json(const EvalSummary& s);
 std::string summary_table(const EvalSummary& s);
@@ -115,5 +136,7 @@ std::string summary_table(const EvalSummary& s);
 // effective world; version 1: the mission file as read, to which the training config's
 // reward and episode_length overrides are applied here, as the trainer applied them).
 world::MissionParams params_from_meta(const policy::ActorMeta& meta, const std::string& what);
+// The whole mission (params, success rule, shield section) stored in a model file.
+world::MissionFile mission_from_meta(const policy::ActorMeta& meta, const std::string& what);
 
 }  // namespace swarm::trainer

@@ -65,14 +65,29 @@ YAML::Node load_yaml_file(const std::string& path);
 // The `world:` section of a mission file (defaults from default_params(mission)).
 MissionParams parse_world(MapReader& world, Mission mission);
 
-// A mission file: top-level `mission` (navigate|roundup), `world` (the physics and counts)
-// and `run` (read by the program that runs the mission, e.g. the ground station).
+// The `success:` section: when a flown mission counts as succeeded. The goal (navigate:
+// every landmark occupied at the last step; roundup: a capture) must be met AND the
+// collisions stay within these limits, counted over the whole episode.
+struct SuccessRule {
+  int max_collisions = 0;         // UAV-UAV overlapping pairs summed over steps
+  int max_obstacle_contacts = 0;  // roundup: (pursuer, obstacle) overlapping pairs, summed
+};
+SuccessRule parse_success(MapReader& success);
+
+// A mission file: top-level `mission` (navigate|roundup), `world` (the physics and counts),
+// `success` (the rule above), `shield` (read by swarm::shield::parse_params) and `run`
+// (read by the program that runs the mission, e.g. the ground station).
 struct MissionFile {
   std::string path;
   MissionParams params;
-  YAML::Node run;  // null when absent
+  SuccessRule success;
+  YAML::Node shield;  // null when absent
+  YAML::Node run;     // null when absent
 };
 MissionFile load_mission_file(const std::string& path);
+// The same from a parsed document (e.g. the mission_config text stored in a model file);
+// `what` names it in error messages.
+MissionFile parse_mission(const YAML::Node& root, const std::string& what);
 
 // A mission file's text for `p`: `mission:` and a `world:` map with every key, numbers with
 // 17 significant digits, so that parse_world reads back exactly `p`. `comment` (one line or

@@ -1,0 +1,10 @@
+# The collision shield: a safety filter between the actor and the world (no DDS). Used by
+# swarm-trainer eval and by swarm-onboard, so both fly the same filtered actions.
+add_library(swarm_shield
+  src/shield.cpp
+  src/params.cpp
+)
+add_library(swarm::shield ALIAS swarm_shield)
+target_include_directories(swarm_shield PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarm_shield PUBLIC swarm::world PRIVATE swarm::warnings)
+target_compile_options(swarm_shield PRIVATE -O3)

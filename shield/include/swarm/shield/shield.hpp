@@ -1,0 +1,114 @@
+// The collision shield: takes the actor's action and one UAV's view of the world (its own
+// position and velocity, the others' positions, the mission's fixed places) and returns
+// the nearest action that keeps every other UAV (and, in roundup, every obstacle) at least
+// the sum of the radii plus a margin away over a short horizon. The prediction uses the
+// world's own dynamics (dt, damping, accel, speed cap) for this UAV, its action held
+// constant, and the others coasting (no force) with velocities estimated from the previous
+// view, because a UAV's observation does not carry the other UAVs' velocities.
+// A roundup pursuer is not shielded against the target it must catch; the target itself
+// is not shielded (it is not one of ours). Deterministic; configure allocates, filter()
+// never allocates nor throws. See docs/shield.md.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "swarm/world/config.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::shield {
+
+// How the other UAVs are predicted: coasting (no force, damping only) from the velocity
+// estimated from the last two views, or holding the acceleration estimated from the last
+// three views (a UAV that is speeding up keeps speeding up).
+enum class Prediction { kCoast, kHold };
+const char* to_string(Prediction p);
+
+// The mission file's top-level `shield:` section.
+struct Params {
+  bool enabled = false;  // off by default: old mission files fly as before
+  double margin = 0.05;  // m, kept beyond the sum of the two radii
+  int horizon = 6;       // steps predicted; the action affects positions from step 2 on
+  Prediction others = Prediction::kHold;
+};
+constexpr int kMaxHorizon = 50;
+
+// Reads the `shield:` map (null node: the defaults). Throws world::ConfigError naming
+// file:line: shield.key: problem.
+Params parse_params(const YAML::Node& node, const std::string& file);
+// Checks ranges; throws std::invalid_argument naming the field.
+void validate(const Params& p);
+
+// Whether the shield acts for this agent: navigate UAVs and roundup pursuers.
+bool shielded(const world::MissionParams& p, int agent);
+
+class Shield {
+ public:
+  Shield() = default;
+  // Configure: sizes every buffer for this mission (may allocate and throw).
+  Shield(const world::MissionParams& world, int agent, const Params& params);
+
+  // A new episode or mission: forgets the previous view and zeroes the count.
+  void reset();
+  // The action to fly at `step` (the view's step: 0 right after reset). `u` is the actor's
+  // action; it is returned unchanged (bit for bit) when it is safe, when the shield is off
+  // and for agents that are not shielded. A changed action has float-exact components, so
+  // it survives the float ActionCommand unchanged. Never allocates, never throws.
+  world::Vec2 filter(int step, const world::AgentsView& view, world::Vec2 u);
+
+  bool last_changed() const { return last_changed_; }
+  // Actions changed since reset().
+  std::uint32_t interventions() const { return interventions_; }
+  // Minimum predicted clearance (m, distance minus radii minus margin) of the action flown
+  // by the last filter() call; +inf when there is nothing to avoid.
+  double last_clearance() const { return last_clearance_; }
+  const Params& params() const { return params_; }
+
+ private:
+  struct Obstacle {
+    int index;      // agent index, or fixed-entity index when fixed
+    bool fixed;
+    double radius;  // m, the obstacle's radius + own radius + margin
+  };
+  // Minimum clearance of candidate c over the horizon; with stop_if_unsafe it returns the
+  // first negative clearance found. `worst` (may be null) gets the obstacle it was against.
+  double clearance(world::Vec2 c, bool stop_if_unsafe, int* worst) const;
+  void remember(int step, const world::AgentsView& view);
+
+  world::MissionParams world_;
+  Params params_;
+  int agent_ = 0;
+  bool active_ = false;
+  double own_speed_cap_ = 0.0;
+  double accel_ = 0.0;
+  std::vector<Obstacle> obstacles_;
+  std::vector<world::Vec2> predicted_;  // obstacles x horizon: positions at steps 2..H+1
+  std::vector<world::Vec2> offsets_;    // candidate actions relative to the actor's
+  std::vector<world::Vec2> prev_p_;     // every agent's position in the previous view
+  std::vector<world::Vec2> prev2_p_;    // ... and in the one before
+  int prev_step_ = -1;
+  int prev2_step_ = -1;
+  world::Vec2 p1_, v0_;                 // own position after step 1, own velocity now
+  bool last_changed_ = false;
+  std::uint32_t interventions_ = 0;
+  double last_clearance_ = 0.0;
+};
+
+// One shield per agent, for the simulator's loop (swarm-trainer eval): every agent sees
+// the world state.
+class TeamShield {
+ public:
+  TeamShield(const world::MissionParams& world, const Params& params);
+  void reset();
+  // Filters u[i] for every agent from the state after `step` steps; returns how many
+  // actions changed. Never allocates.
+  int apply(const world::State& s, world::Vec2* u);
+  bool enabled() const { return params_.enabled; }
+  std::uint32_t interventions() const;
+
+ private:
+  Params params_;
+  std::vector<Shield> shields_;
+};
+
+}  // namespace swarm::shield

@@ -1,0 +1,270 @@
+#include "swarm/shield/shield.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace swarm::shield {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Among candidates at (nearly) the same distance from the actor's action, prefer the one
+// that turns right of the line of sight to the worst threat: two UAVs that meet head-on
+// then both turn to their own right and pass, instead of dodging the same way.
+constexpr double kRightBias = 0.02;
+
+// Candidate actions: rings around the actor's action (clamped to the action box), 16
+// directions each. Directions are normalised integer vectors, so the set is the same on
+// every IEEE-754 machine (sqrt is correctly rounded; no libm cos/sin).
+constexpr double kRingRadii[] = {0.1, 0.2, 0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 2.8};
+
+std::vector<world::Vec2> candidate_offsets() {
+  const int dirs[16][2] = {{1, 0},  {2, 1},  {1, 1},  {1, 2},  {0, 1},  {-1, 2},
+                           {-1, 1}, {-2, 1}, {-1, 0}, {-2, -1}, {-1, -1}, {-1, -2},
+                           {0, -1}, {1, -2}, {1, -1}, {2, -1}};
+  std::vector<world::Vec2> out;
+  for (double r : kRingRadii) {
+    for (const auto& d : dirs) {
+      const double len = std::sqrt(static_cast<double>(d[0] * d[0] + d[1] * d[1]));
+      out.push_back({r * d[0] / len, r * d[1] / len});
+    }
+  }
+  return out;
+}
+
+inline double clamp1(double x) { return std::isfinite(x) ? std::clamp(x, -1.0, 1.0) : 0.0; }
+// The action as the world applies it, rounded to float so that it crosses the float
+// ActionCommand unchanged.
+inline world::Vec2 as_flown(world::Vec2 u) {
+  return {static_cast<double>(static_cast<float>(clamp1(u.x))),
+          static_cast<double>(static_cast<float>(clamp1(u.y)))};
+}
+
+inline void cap_speed(world::Vec2& v, double max_speed) {
+  if (max_speed <= 0.0) return;
+  const double s = std::sqrt(v.x * v.x + v.y * v.y);
+  if (s > max_speed) v = world::Vec2{v.x / s * max_speed, v.y / s * max_speed};
+}
+
+}  // namespace
+
+void validate(const Params& p) {
+  if (!std::isfinite(p.margin) || p.margin < 0.0 || p.margin > 10.0) {
+    throw std::invalid_argument("margin: must be in [0, 10] m");
+  }
+  if (p.horizon < 1 || p.horizon > kMaxHorizon) {
+    throw std::invalid_argument("horizon: must be in [1, " + std::to_string(kMaxHorizon) +
+                                "] steps");
+  }
+}
+
+bool shielded(const world::MissionParams& p, int agent) {
+  return world::role_of(p, agent) != world::Role::kTarget;
+}
+
+Shield::Shield(const world::MissionParams& world, int agent, const Params& params)
+    : world_(world), params_(params), agent_(agent) {
+  validate(params_);
+  const int n = world::num_agents(world_);
+  if (agent < 0 || agent >= n) throw std::invalid_argument("shield: agent index out of range");
+  active_ = params_.enabled && shielded(world_, agent);
+  const world::AgentKind& own = world::kind_of(world_, agent);
+  own_speed_cap_ = own.max_speed;
+  accel_ = own.accel;
+  for (int j = 0; j < n; ++j) {
+    // Other UAVs of ours; never the target a pursuer must catch.
+    if (j == agent || !shielded(world_, j)) continue;
+    obstacles_.push_back({j, false, own.size + world::kind_of(world_, j).size + params_.margin});
+  }
+  if (world_.mission == world::Mission::kRoundup) {
+    for (int k = 0; k < world_.num_obstacles; ++k) {
+      obstacles_.push_back({k, true, own.size + world_.obstacle_size + params_.margin});
+    }
+  }
+  predicted_.assign(obstacles_.size() * static_cast<std::size_t>(params_.horizon), {});
+  offsets_ = candidate_offsets();
+  prev_p_.assign(static_cast<std::size_t>(n), {});
+  prev2_p_.assign(static_cast<std::size_t>(n), {});
+  reset();
+}
+
+void Shield::reset() {
+  prev_step_ = -1;
+  prev2_step_ = -1;
+  last_changed_ = false;
+  interventions_ = 0;
+  last_clearance_ = kInf;
+}
+
+void Shield::remember(int step, const world::AgentsView& view) {
+  prev2_p_.swap(prev_p_);  // no allocation: both have every agent's slot
+  prev2_step_ = prev_step_;
+  for (std::size_t j = 0; j < prev_p_.size(); ++j) prev_p_[j] = view.p[j];
+  prev_step_ = step;
+}
+
+double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst) const {
+  const double dt = world_.dt;
+  const double keep = 1.0 - world_.damping;
+  const world::Vec2 dv = c * (accel_ * dt);
+  world::Vec2 p = p1_;
+  world::Vec2 v = v0_ * keep + dv;
+  cap_speed(v, own_speed_cap_);
+  double best = kInf;
+  const int h_max = params_.horizon;
+  const std::size_t m = obstacles_.size();
+  for (int h = 0; h < h_max; ++h) {
+    p += v * dt;  // own position after step h + 2
+    for (std::size_t o = 0; o < m; ++o) {
+      const double d = world::norm(p - predicted_[o * h_max + h]) - obstacles_[o].radius;
+      if (d < best) {
+        best = d;
+        if (worst) *worst = static_cast<int>(o);
+        if (stop_if_unsafe && best < 0.0) return best;
+      }
+    }
+    v = v * keep + dv;
+    cap_speed(v, own_speed_cap_);
+  }
+  return best;
+}
+
+world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 u) {
+  last_changed_ = false;
+  last_clearance_ = kInf;
+  if (!active_ || obstacles_.empty()) {
+    remember(step, view);
+    return u;
+  }
+  const double dt = world_.dt;
+  const double keep = 1.0 - world_.damping;
+  const world::Vec2 p0 = view.p[agent_];
+  v0_ = view.v[agent_];
+  if (!world::finite(p0) || !world::finite(v0_)) {
+    remember(step, view);
+    return u;
+  }
+  p1_ = p0 + v0_ * dt;  // the action cannot change the next position (old velocity)
+  // The others' velocities are not in this UAV's observation: the displacement since the
+  // previous view is the velocity of the last step (positions advance with the old
+  // velocity). Under kHold, the change of that velocity between the last two steps gives
+  // the acceleration (force x dt) they last flew with, held over the horizon; under kCoast
+  // they fly with none. With no previous view (the first step after reset, or a gap) they
+  // are taken as still, which is exact right after reset (every velocity is 0 there).
+  const bool have_prev = prev_step_ >= 0 && step == prev_step_ + 1;
+  const bool have_prev2 = have_prev && params_.others == Prediction::kHold && prev2_step_ >= 0 &&
+                          prev_step_ == prev2_step_ + 1;
+  const int h_max = params_.horizon;
+  for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+    const Obstacle& ob = obstacles_[o];
+    world::Vec2 q = ob.fixed ? view.fixed[ob.index] : view.p[ob.index];
+    world::Vec2 v{}, a{};
+    double cap = 0.0;
+    if (!ob.fixed && have_prev) {
+      const world::AgentKind& kind = world::kind_of(world_, ob.index);
+      cap = kind.max_speed;
+      const world::Vec2 v_last = (q - prev_p_[ob.index]) * (1.0 / dt);
+      if (have_prev2) {
+        a = v_last - (prev_p_[ob.index] - prev2_p_[ob.index]) * (1.0 / dt) * keep;
+        // At most what its motors can give (contact pushes are not held).
+        const double a_max = kind.accel * dt * std::sqrt(2.0);
+        const double a_len = world::norm(a);
+        if (a_len > a_max) a = a * (a_max / a_len);
+      }
+      v = v_last * keep + a;
+      cap_speed(v, cap);
+    }
+    if (!world::finite(q) || !world::finite(v) || !world::finite(a)) q = {kInf, kInf}, v = {}, a = {};
+    q += v * dt;  // step 1
+    for (int h = 0; h < h_max; ++h) {
+      v = v * keep + a;
+      cap_speed(v, cap);
+      q += v * dt;
+      predicted_[o * h_max + h] = q;
+    }
+  }
+  remember(step, view);
+
+  const world::Vec2 uc = as_flown(u);
+  int worst = -1;
+  const double c0 = clearance(uc, false, &worst);
+  if (c0 >= 0.0) {
+    last_clearance_ = c0;
+    return u;
+  }
+  world::Vec2 right{};
+  if (worst >= 0) {
+    const Obstacle& ob = obstacles_[worst];
+    const world::Vec2 rel = (ob.fixed ? view.fixed[ob.index] : view.p[ob.index]) - p0;
+    const double len = world::norm(rel);
+    if (len > 0.0 && std::isfinite(len)) right = {rel.y / len, -rel.x / len};
+  }
+  auto key = [&](world::Vec2 c) {
+    const world::Vec2 d = c - uc;
+    return d.x * d.x + d.y * d.y - kRightBias * (d.x * right.x + d.y * right.y);
+  };
+  // The nearest safe candidate.
+  world::Vec2 best = uc;
+  double best_key = kInf;
+  bool found = false;
+  for (const world::Vec2& off : offsets_) {
+    const world::Vec2 c = as_flown(uc + off);
+    const double k = key(c);
+    if (k >= best_key) continue;  // cannot win: skip the prediction
+    if (clearance(c, true, nullptr) >= 0.0) {
+      best = c;
+      best_key = k;
+      found = true;
+    }
+  }
+  double best_clear = c0;
+  if (found) {
+    best_clear = clearance(best, false, nullptr);
+  } else {
+    // None is safe: the one that keeps the most clearance (ties: the nearest).
+    best_key = key(uc);
+    for (const world::Vec2& off : offsets_) {
+      const world::Vec2 c = as_flown(uc + off);
+      const double cl = clearance(c, false, nullptr);
+      const double k = key(c);
+      if (cl > best_clear || (cl == best_clear && k < best_key)) {
+        best = c;
+        best_clear = cl;
+        best_key = k;
+      }
+    }
+  }
+  last_clearance_ = best_clear;
+  if (best == u) return u;
+  last_changed_ = true;
+  ++interventions_;
+  return best;
+}
+
+TeamShield::TeamShield(const world::MissionParams& world, const Params& params) : params_(params) {
+  const int n = world::num_agents(world);
+  for (int i = 0; i < n; ++i) shields_.emplace_back(world, i, params);
+}
+
+void TeamShield::reset() {
+  for (Shield& s : shields_) s.reset();
+}
+
+int TeamShield::apply(const world::State& s, world::Vec2* u) {
+  const world::AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};
+  int changed = 0;
+  for (std::size_t i = 0; i < shields_.size(); ++i) {
+    u[i] = shields_[i].filter(s.t, view, u[i]);
+    changed += shields_[i].last_changed() ? 1 : 0;
+  }
+  return changed;
+}
+
+std::uint32_t TeamShield::interventions() const {
+  std::uint32_t n = 0;
+  for (const Shield& s : shields_) n += s.interventions();
+  return n;
+}
+
+}  // namespace swarm::shield
