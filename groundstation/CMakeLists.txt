@@ -10,7 +10,7 @@ add_library(swarm::gs_core ALIAS swarm_gs_core)
 target_include_directories(swarm_gs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # swarm::trainer: the one definition of the episode seeding rule and model file names.
 target_link_libraries(swarm_gs_core
-  PUBLIC swarm::link swarm::world swarm::trainer
+  PUBLIC swarm::link swarm::world swarm::shield swarm::trainer
   PRIVATE swarm::plot nlohmann_json::nlohmann_json swarm::warnings)
 
 add_library(swarm_gs_dds STATIC src/gs_node.cpp)

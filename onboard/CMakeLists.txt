@@ -3,7 +3,7 @@
 add_library(swarm_onboard_core STATIC src/agent.cpp)
 add_library(swarm::onboard_core ALIAS swarm_onboard_core)
 target_include_directories(swarm_onboard_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_onboard_core PUBLIC swarm::link swarm::policy swarm::world
+target_link_libraries(swarm_onboard_core PUBLIC swarm::link swarm::policy swarm::world swarm::shield
                                          PRIVATE swarm::warnings)
 
 add_library(swarm_onboard_dds STATIC src/onboard_node.cpp)

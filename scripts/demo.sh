@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and flies the navigate mission with the shipped models:
 # the ground station simulates the world and starts one swarm-onboard process per UAV; they
-# talk over Fast DDS on this host only (config/qos/swarm_profiles.xml).
+# talk over Fast DDS on this host only (config/qos/swarm_profiles.xml). The UAVs fly with
+# the collision shield on (the mission file's shield: section), and the result says how
+# many collisions there were: a mission with more than its success rule allows has failed.
 #
 #   scripts/demo.sh [--mission navigate|roundup] [--seed S] [--mode realtime|lockstep]
 set -euo pipefail
@@ -34,18 +36,22 @@ rm -rf "$out"
 # A domain of its own per run, so a demo never meets another DDS application.
 domain=$(( ($$ % 200) + 20 ))
 swarm_log "flying $mission (seed $seed, $mode at 10 Hz) on DDS domain $domain"
+mkdir -p "$out"
 set +e
 "$SWARM_BUILD/bin/swarm-groundstation" --mission "$SWARM_ROOT/config/missions/$mission.yaml" \
   --launch-onboard --models "$models" --seed "$seed" --mode "$mode" --rate 10 \
-  --domain "$domain" --out "$out"
-status=$?
+  --domain "$domain" --out "$out" | tee "$out/groundstation.txt"
+status=${PIPESTATUS[0]}
 set -e
+verdict=$(sed -n 's/^verdict=//p' "$out/groundstation.txt")
+shielded=$(sed -n 's/^shield_interventions=//p' "$out/groundstation.txt")
 case $status in
-  0) swarm_log "mission succeeded" ;;
-  1) swarm_log "mission flown, goal not met (every landmark occupied / a capture)" ;;
+  0) swarm_log "mission succeeded: $verdict; the shield changed $shielded actions" ;;
+  1) swarm_log "mission FAILED: $verdict; the shield changed $shielded actions" ;;
   *) swarm_log "error: the mission did not run (exit $status)"; exit $status ;;
 esac
 swarm_log "results in $out:"
-swarm_log "  $out/summary.json    metrics, mode, missed deadlines, per-UAV status"
+swarm_log "  $out/summary.json    verdict, collisions, shield, metrics, per-UAV status"
+swarm_log "  $out/groundstation.txt  the ground station's report"
 swarm_log "  $out/trajectory.csv  episode,step,uav,x,y,vx,vy,ax,ay"
 swarm_log "  $out/trajectory.svg  the arena and each UAV's path"

@@ -25,9 +25,9 @@ success:
 # `shield:` the collision shield between each UAV's actor and its motors (docs/shield.md);
 # swarm-trainer eval --shield on|off overrides `enabled`.
 shield:
-  enabled: false            # (the onboard side lands next; until then eval only)
-  margin: 0.05               # m kept beyond the sum of the two radii
-  horizon: 6                 # steps predicted
+  enabled: true              # fly with it (swarm-trainer eval and swarm-onboard alike)
+  margin: 0.05               # m kept beyond the sum of the two radii (tuned: docs/shield.md)
+  horizon: 4                 # steps predicted
 # `run:` is read by swarm-groundstation (every key optional; command-line options override).
 run:
   seed: 1                # episode seed: the world resets as `swarm-trainer eval --seed S`, episode 0

@@ -70,6 +70,7 @@ void to_msg(const link::ActionMsg& in, msg::ActionCommand& out) {
   out.ax(in.ax);
   out.ay(in.ay);
   out.failsafe(in.failsafe);
+  out.shielded(in.shielded);
 }
 
 void from_msg(const msg::ActionCommand& in, link::ActionMsg& out) {
@@ -81,6 +82,7 @@ void from_msg(const msg::ActionCommand& in, link::ActionMsg& out) {
   out.ax = in.ax();
   out.ay = in.ay();
   out.failsafe = in.failsafe();
+  out.shielded = in.shielded();
 }
 
 void to_msg(const link::MissionInfo& in, msg::Mission& out) {
@@ -111,6 +113,9 @@ void to_msg(const link::MissionInfo& in, msg::Mission& out) {
   out.dt(in.dt);
   out.step_limit(in.step_limit);
   out.state_timeout(in.state_timeout);
+  out.shield_enabled(in.shield_enabled);
+  out.shield_margin(in.shield_margin);
+  out.shield_horizon(static_cast<std::uint16_t>(in.shield_horizon));
 }
 
 void from_msg(const msg::Mission& in, link::MissionInfo& out) {
@@ -134,6 +139,10 @@ void from_msg(const msg::Mission& in, link::MissionInfo& out) {
   out.dt = in.dt();
   out.step_limit = in.step_limit();
   out.state_timeout = in.state_timeout();
+  // Checked by the receiver (swarm::shield::validate in onboard::Agent::accept).
+  out.shield_enabled = in.shield_enabled();
+  out.shield_margin = in.shield_margin();
+  out.shield_horizon = in.shield_horizon();
 }
 
 void to_msg(const link::AgentStatusMsg& in, msg::AgentStatus& out) {
@@ -146,6 +155,7 @@ void to_msg(const link::AgentStatusMsg& in, msg::AgentStatus& out) {
   out.last_step(in.last_step);
   out.inference_us(in.inference_us);
   out.failsafe_count(in.failsafe_count);
+  out.shield_interventions(in.shield_interventions);
   // string<200>: fixed_string truncates, which is acceptable for a human-readable detail.
   out.detail(in.detail);
 }
@@ -161,6 +171,7 @@ void from_msg(const msg::AgentStatus& in, link::AgentStatusMsg& out) {
   out.last_step = in.last_step();
   out.inference_us = in.inference_us();
   out.failsafe_count = in.failsafe_count();
+  out.shield_interventions = in.shield_interventions();
   out.detail.assign(in.detail().c_str());
 }
 

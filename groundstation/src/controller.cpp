@@ -120,7 +120,8 @@ class Loop {
       link_.publish_mission(mission_);
       result.outcome = link::Outcome::kAborted;
     } else {
-      result.outcome = run_.goal_met() ? link::Outcome::kSucceeded : link::Outcome::kFailed;
+      // Succeeded only when the goal is met within the mission's collision limits.
+      result.outcome = run_.succeeded() ? link::Outcome::kSucceeded : link::Outcome::kFailed;
     }
     publish_status(result.outcome);
     return result;

@@ -1,6 +1,7 @@
 // swarm-groundstation: simulates the world, commands the mission over DDS, and writes
-// the results. Exit status: 0 mission succeeded, 1 flown but goal not met, 2 error
-// (bad input, UAVs not ready), 3 aborted (operator or Ctrl-C).
+// the results. Exit status: 0 mission succeeded (goal met within the mission's collision
+// limits), 1 flown but not succeeded (goal not met, or too many collisions), 2 error (bad
+// input, UAVs not ready), 3 aborted (operator or Ctrl-C).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
@@ -38,7 +39,7 @@ int exit_code(swarm::link::Outcome o) {
 
 int main(int argc, char** argv) {
   CLI::App app{"swarm-groundstation: runs a mission with onboard UAV processes over DDS"};
-  std::string mission_file, models_dir, out_dir, mode;
+  std::string mission_file, models_dir, out_dir, mode, shield_mode;
   std::int64_t seed = -1;
   double rate = 0.0, timeout = 0.0;
   bool launch = false;
@@ -52,6 +53,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--rate", rate, "realtime step rate, Hz (overrides run.rate_hz)")
       ->check(CLI::Range(0.1, 10000.0));
+  app.add_option("--shield", shield_mode, "on | off: the collision shield (overrides shield.enabled)")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--launch-onboard", launch, "start one swarm-onboard per UAV as a child");
   app.add_option("--models", models_dir, "model directory (agent<i>.actor) for --launch-onboard");
   app.add_option("--out", out_dir, "write trajectory.csv, summary.json, trajectory.svg here");
@@ -85,6 +88,9 @@ int main(int argc, char** argv) {
         (static_cast<std::uint32_t>(getpid()) << 12) ^
         static_cast<std::uint32_t>(std::chrono::system_clock::now().time_since_epoch().count()));
     sg::MissionRun run(mf.params, config.seed, mission_id == 0 ? 1 : mission_id, config.steps);
+    swarm::shield::Params shield = swarm::shield::parse_params(mf.shield, mission_file);
+    if (!shield_mode.empty()) shield.enabled = shield_mode == "on";
+    run.set_rules(mf.success, shield);
 
     std::unique_ptr<sg::OnboardLauncher> launcher;
     if (launch) {
@@ -108,10 +114,11 @@ int main(int argc, char** argv) {
 
     std::fprintf(stderr,
                  "swarm-groundstation: mission %s (id %u), %d UAVs, %d steps, %s, seed %llu, "
-                 "domain %d\n",
+                 "domain %d, shield %s\n",
                  swarm::world::to_string(run.params().mission), run.mission_id(), run.num_agents(),
                  run.steps(), sg::to_string(config.mode),
-                 static_cast<unsigned long long>(config.seed), options.domain);
+                 static_cast<unsigned long long>(config.seed), options.domain,
+                 shield.enabled ? "on" : "off");
     const int every = std::max(1, run.steps() / 5);
     sg::Hooks hooks;
     hooks.progress = [every](const sg::MissionRun& r) {
@@ -137,13 +144,14 @@ int main(int argc, char** argv) {
     if (!result.error.empty()) std::fprintf(stderr, "swarm-groundstation: error: %s\n", result.error.c_str());
 
     const sg::StepTimes t = sg::step_times(result.step_us);
-    std::printf("outcome=%s\nsteps=%d\nR=%.6f\nlandmarks_occupied=%d\ncaptures=%d\n"
-                "collisions=%d\nmissed_deadlines=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
-                "dropped_messages=%llu\nstep_median_us=%.1f\n"
-                "step_p99_us=%.1f\n",
-                swarm::link::to_string(result.outcome), run.step(), run.metrics().R,
-                run.metrics().landmarks_occupied, run.metrics().captures, run.metrics().collisions,
-                run.total_missed(), run.rejected_unknown(),
+    std::printf("outcome=%s\nverdict=%s\nsteps=%d\nR=%.6f\nlandmarks_occupied=%d\ncaptures=%d\n"
+                "collisions=%d\nobstacle_contacts=%d\nshield_interventions=%u\n"
+                "missed_deadlines=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
+                "dropped_messages=%llu\nstep_median_us=%.1f\nstep_p99_us=%.1f\n",
+                swarm::link::to_string(result.outcome), run.verdict().c_str(), run.step(),
+                run.metrics().R, run.metrics().landmarks_occupied, run.metrics().captures,
+                run.metrics().collisions, run.metrics().obstacle_contacts,
+                run.total_shield_interventions(), run.total_missed(), run.rejected_unknown(),
                 static_cast<unsigned long long>(node.refused()),
                 static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us);
     for (const sg::UavRecord& u : run.uavs()) {

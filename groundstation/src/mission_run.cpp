@@ -38,6 +38,12 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
   record_rows();
 }
 
+void MissionRun::set_rules(const world::SuccessRule& success, const shield::Params& shield) {
+  shield::validate(shield);
+  success_ = success;
+  shield_ = shield;
+}
+
 link::MissionInfo MissionRun::mission_info(link::Command command, double state_timeout) const {
   link::MissionInfo m;
   m.mission_id = mission_id_;
@@ -56,6 +62,9 @@ link::MissionInfo MissionRun::mission_info(link::Command command, double state_t
   m.dt = params_.dt;
   m.step_limit = steps_;
   m.state_timeout = state_timeout;
+  m.shield_enabled = shield_.enabled;
+  m.shield_margin = shield_.margin;
+  m.shield_horizon = shield_.horizon;
   return m;
 }
 
@@ -88,6 +97,7 @@ Verdict MissionRun::submit(const link::ActionMsg& a) {
   }
   u_[a.uav_id] = {static_cast<double>(a.ax), static_cast<double>(a.ay)};
   if (a.failsafe) ++r.flags.failsafe_steps;
+  if (a.shielded) ++r.shield_interventions;
   answered_[a.uav_id] = true;
   valid_[a.uav_id] = true;
   return Verdict::kAccepted;
@@ -197,6 +207,30 @@ bool MissionRun::goal_met() const {
     return state_.t > 0 && metrics_.landmarks_occupied == params_.num_landmarks;
   }
   return metrics_.captures > 0;
+}
+
+bool MissionRun::succeeded() const {
+  return goal_met() && metrics_.collisions <= success_.max_collisions &&
+         metrics_.obstacle_contacts <= success_.max_obstacle_contacts;
+}
+
+std::string MissionRun::verdict() const {
+  std::string s = goal_met() ? "goal met" : "goal not met";
+  s += ", " + std::to_string(metrics_.collisions) + " collision" +
+       (metrics_.collisions == 1 ? "" : "s") + " (at most " +
+       std::to_string(success_.max_collisions) + ")";
+  if (params_.mission == world::Mission::kRoundup) {
+    s += ", " + std::to_string(metrics_.obstacle_contacts) + " obstacle contact" +
+         (metrics_.obstacle_contacts == 1 ? "" : "s") + " (at most " +
+         std::to_string(success_.max_obstacle_contacts) + ")";
+  }
+  return s;
+}
+
+std::uint32_t MissionRun::total_shield_interventions() const {
+  std::uint32_t n = 0;
+  for (const UavRecord& u : uavs_) n += u.shield_interventions;
+  return n;
 }
 
 std::uint32_t MissionRun::total_missed() const {

@@ -52,6 +52,17 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
   j["step_limit"] = run.steps();
   j["outcome"] = link::to_string(result.outcome);
   j["success"] = result.outcome == link::Outcome::kSucceeded;
+  // Why: the goal alone is not success when UAVs collided (mission file `success:`).
+  j["goal_met"] = run.goal_met();
+  j["verdict"] = run.verdict();
+  j["collisions"] = m.collisions;
+  j["obstacle_contacts"] = m.obstacle_contacts;
+  j["success_rule"] = {{"max_collisions", run.success_rule().max_collisions},
+                       {"max_obstacle_contacts", run.success_rule().max_obstacle_contacts}};
+  j["shield"] = {{"enabled", run.shield_params().enabled},
+                 {"margin", run.shield_params().margin},
+                 {"horizon", run.shield_params().horizon}};
+  j["shield_interventions"] = run.total_shield_interventions();
   if (!result.error.empty()) j["error"] = result.error;
   // The eval metrics of this one episode, named as in `swarm-trainer eval --json`.
   j["metrics"] = {{"R", m.R},
@@ -80,6 +91,8 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     x["state"] = u.seen ? link::to_string(u.last_status.state) : "never seen";
     x["model_checksum"] = u.last_status.model_checksum;
     x["onboard_failsafe_count"] = u.last_status.failsafe_count;
+    x["shield_interventions"] = u.shield_interventions;  // from the actions' flags
+    x["onboard_shield_interventions"] = u.last_status.shield_interventions;  // last status
     x["inference_us"] = u.last_status.inference_us;
     if (!u.last_status.detail.empty()) x["detail"] = u.last_status.detail;
     uavs.push_back(x);

@@ -67,9 +67,20 @@ std::string Agent::accept(const link::MissionInfo& m) {
   if (!mine->model_checksum.empty() && mine->model_checksum != checksum_) {
     return "model checksum " + checksum_ + ", mission expects " + mine->model_checksum;
   }
+  shield::Params shield_params;
+  shield_params.enabled = m.shield_enabled;
+  shield_params.margin = m.shield_margin;
+  shield_params.horizon = m.shield_horizon;
+  try {
+    shield::validate(shield_params);
+  } catch (const std::exception& e) {
+    return std::string("shield parameters invalid: ") + e.what();
+  }
   const int n = world::num_agents(params);
-  // A replace keeps the received states; a new mission starts from none.
+  // A replace keeps the received states (and the shield's memory of them); a new mission
+  // starts from none.
   if (!has_mission_ || mission_.mission_id != m.mission_id || static_cast<int>(p_.size()) != n) {
+    shield_ = shield::Shield(params, uav_id_, shield_params);
     p_.assign(n, {});
     v_.assign(n, {});
     seen_.assign(n, 0);
@@ -144,8 +155,13 @@ link::ActionMsg Agent::act(int step) {
     const auto t1 = std::chrono::steady_clock::now();
     last_inference_us_ = std::chrono::duration<double, std::micro>(t1 - t0).count();
     if (std::isfinite(out[0]) && std::isfinite(out[1])) {
-      a.ax = out[0];
-      a.ay = out[1];
+      // The same call as swarm-trainer eval's (shield::TeamShield), with this UAV's view.
+      const world::Vec2 u = shield_.filter(
+          step, world::AgentsView{p_.data(), v_.data(), places->fixed.data()},
+          {static_cast<double>(out[0]), static_cast<double>(out[1])});
+      a.ax = static_cast<float>(u.x);  // float-exact: the shield returns float values
+      a.ay = static_cast<float>(u.y);
+      a.shielded = shield_.last_changed();
       a.failsafe = false;
     }
   }

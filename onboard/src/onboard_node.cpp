@@ -152,6 +152,7 @@ void OnboardNode::publish_status(link::Lifecycle state, const char* detail) {
     s.role.assign(agent_->meta().role);
     s.inference_us = agent_->last_inference_us();
     s.failsafe_count = agent_->failsafe_count();
+    s.shield_interventions = agent_->shield_interventions();
   }
   dds::to_msg(s, status_sample_);
   status_writer_->write(&status_sample_);

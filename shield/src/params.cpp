@@ -4,8 +4,6 @@
 
 namespace swarm::shield {
 
-const char* to_string(Prediction p) { return p == Prediction::kCoast ? "coast" : "hold"; }
-
 Params parse_params(const YAML::Node& node, const std::string& file) {
   Params p;
   if (!node || node.IsNull()) return p;
@@ -13,9 +11,6 @@ Params parse_params(const YAML::Node& node, const std::string& file) {
   p.enabled = r.get_bool("enabled", p.enabled);
   p.margin = r.get_double("margin", p.margin, 0.0, 10.0);
   p.horizon = r.get_int("horizon", p.horizon, 1, kMaxHorizon);
-  p.others = r.get_choice("others", to_string(p.others), {"coast", "hold"}) == "coast"
-                 ? Prediction::kCoast
-                 : Prediction::kHold;
   r.finish();
   validate(p);
   return p;

@@ -75,36 +75,34 @@ Shield::Shield(const world::MissionParams& world, int agent, const Params& param
   for (int j = 0; j < n; ++j) {
     // Other UAVs of ours; never the target a pursuer must catch.
     if (j == agent || !shielded(world_, j)) continue;
-    obstacles_.push_back({j, false, own.size + world::kind_of(world_, j).size + params_.margin});
+    const double r = own.size + world::kind_of(world_, j).size + params_.margin;
+    obstacles_.push_back({j, false, r, r * r});
   }
   if (world_.mission == world::Mission::kRoundup) {
     for (int k = 0; k < world_.num_obstacles; ++k) {
-      obstacles_.push_back({k, true, own.size + world_.obstacle_size + params_.margin});
+      const double r = own.size + world_.obstacle_size + params_.margin;
+      obstacles_.push_back({k, true, r, r * r});
     }
   }
   predicted_.assign(obstacles_.size() * static_cast<std::size_t>(params_.horizon), {});
   offsets_ = candidate_offsets();
   prev_p_.assign(static_cast<std::size_t>(n), {});
-  prev2_p_.assign(static_cast<std::size_t>(n), {});
   reset();
 }
 
 void Shield::reset() {
   prev_step_ = -1;
-  prev2_step_ = -1;
   last_changed_ = false;
   interventions_ = 0;
   last_clearance_ = kInf;
 }
 
 void Shield::remember(int step, const world::AgentsView& view) {
-  prev2_p_.swap(prev_p_);  // no allocation: both have every agent's slot
-  prev2_step_ = prev_step_;
   for (std::size_t j = 0; j < prev_p_.size(); ++j) prev_p_[j] = view.p[j];
   prev_step_ = step;
 }
 
-double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst) const {
+double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst, double floor) const {
   const double dt = world_.dt;
   const double keep = 1.0 - world_.damping;
   const world::Vec2 dv = c * (accel_ * dt);
@@ -117,11 +115,21 @@ double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst) const {
   for (int h = 0; h < h_max; ++h) {
     p += v * dt;  // own position after step h + 2
     for (std::size_t o = 0; o < m; ++o) {
-      const double d = world::norm(p - predicted_[o * h_max + h]) - obstacles_[o].radius;
-      if (d < best) {
-        best = d;
+      const Obstacle& ob = obstacles_[o];
+      const world::Vec2 d = p - predicted_[o * h_max + h];
+      const double d2 = d.x * d.x + d.y * d.y;
+      if (stop_if_unsafe) {
+        if (d2 < ob.radius2) return -1.0;  // only the sign is asked for: no sqrt
+        continue;
+      }
+      // Only a distance below best + radius can lower the minimum: most pairs need no sqrt.
+      const double t = best + ob.radius;
+      if (t <= 0.0 || d2 >= t * t) continue;
+      const double gap = std::sqrt(d2) - ob.radius;
+      if (gap < best) {
+        best = gap;
         if (worst) *worst = static_cast<int>(o);
-        if (stop_if_unsafe && best < 0.0) return best;
+        if (best < floor) return best;  // the caller cannot use it any more
       }
     }
     v = v * keep + dv;
@@ -146,40 +154,26 @@ world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 
     return u;
   }
   p1_ = p0 + v0_ * dt;  // the action cannot change the next position (old velocity)
-  // The others' velocities are not in this UAV's observation: the displacement since the
-  // previous view is the velocity of the last step (positions advance with the old
-  // velocity). Under kHold, the change of that velocity between the last two steps gives
-  // the acceleration (force x dt) they last flew with, held over the horizon; under kCoast
-  // they fly with none. With no previous view (the first step after reset, or a gap) they
-  // are taken as still, which is exact right after reset (every velocity is 0 there).
+  // The others coast (no force, damping only): their velocities are not in this UAV's
+  // observation, so each is estimated from the displacement since the previous view (the
+  // velocity of the last step: positions advance with the old velocity) and one step of
+  // damping. With no previous view (the first step after reset, or a gap) they are taken
+  // as still, which is exact right after reset (every velocity is 0 there). Holding their
+  // last acceleration instead was measured worse: a swerve is not held (docs/shield.md).
   const bool have_prev = prev_step_ >= 0 && step == prev_step_ + 1;
-  const bool have_prev2 = have_prev && params_.others == Prediction::kHold && prev2_step_ >= 0 &&
-                          prev_step_ == prev2_step_ + 1;
   const int h_max = params_.horizon;
   for (std::size_t o = 0; o < obstacles_.size(); ++o) {
     const Obstacle& ob = obstacles_[o];
     world::Vec2 q = ob.fixed ? view.fixed[ob.index] : view.p[ob.index];
-    world::Vec2 v{}, a{};
-    double cap = 0.0;
+    world::Vec2 v{};
     if (!ob.fixed && have_prev) {
-      const world::AgentKind& kind = world::kind_of(world_, ob.index);
-      cap = kind.max_speed;
-      const world::Vec2 v_last = (q - prev_p_[ob.index]) * (1.0 / dt);
-      if (have_prev2) {
-        a = v_last - (prev_p_[ob.index] - prev2_p_[ob.index]) * (1.0 / dt) * keep;
-        // At most what its motors can give (contact pushes are not held).
-        const double a_max = kind.accel * dt * std::sqrt(2.0);
-        const double a_len = world::norm(a);
-        if (a_len > a_max) a = a * (a_max / a_len);
-      }
-      v = v_last * keep + a;
-      cap_speed(v, cap);
+      v = (q - prev_p_[ob.index]) * (1.0 / dt) * keep;
+      cap_speed(v, world::kind_of(world_, ob.index).max_speed);
     }
-    if (!world::finite(q) || !world::finite(v) || !world::finite(a)) q = {kInf, kInf}, v = {}, a = {};
+    if (!world::finite(q) || !world::finite(v)) q = {kInf, kInf}, v = {};
     q += v * dt;  // step 1
     for (int h = 0; h < h_max; ++h) {
-      v = v * keep + a;
-      cap_speed(v, cap);
+      v = v * keep;
       q += v * dt;
       predicted_[o * h_max + h] = q;
     }
@@ -226,7 +220,7 @@ world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 
     best_key = key(uc);
     for (const world::Vec2& off : offsets_) {
       const world::Vec2 c = as_flown(uc + off);
-      const double cl = clearance(c, false, nullptr);
+      const double cl = clearance(c, false, nullptr, best_clear);
       const double k = key(c);
       if (cl > best_clear || (cl == best_clear && k < best_key)) {
         best = c;

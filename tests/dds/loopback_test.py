@@ -90,16 +90,24 @@ def summary():
     return json.loads((TMP / "out" / "summary.json").read_text())
 
 
-def offline_matches(mission_file, models, seed):
-    """The lockstep trajectory equals `swarm-trainer eval --dump` byte for byte."""
+def offline_matches(mission_file, models, seed, shield=None):
+    """The lockstep trajectory equals `swarm-trainer eval --dump` byte for byte (with the
+    same shield setting: the mission file's, or --shield on|off)."""
     dump = TMP / "eval"
+    extra = ["--shield", shield] if shield else []
     subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
-                    str(mission_file), "--episodes", "1", "--seed", str(seed), "--dump", str(dump)],
+                    str(mission_file), "--episodes", "1", "--seed", str(seed), "--dump", str(dump),
+                    "--json", str(TMP / "eval.json")] + extra,
                    check=True, stdout=subprocess.DEVNULL, timeout=60)
     offline = (dump / "trajectories.csv").read_bytes()
     online = (TMP / "out" / "trajectory.csv").read_bytes()
     if offline != online:
         fail("trajectory over DDS differs from the offline rollout")
+    # The shield changed the same actions on board as offline.
+    interventions = json.loads((TMP / "eval.json").read_text())["shield_interventions"]["mean"]
+    if summary()["shield_interventions"] != interventions:
+        fail(f"shield interventions: {summary()['shield_interventions']} over DDS, "
+             f"{interventions} offline")
 
 
 def mission_copy(name, run_yaml):
@@ -117,20 +125,29 @@ def check_completed(s, steps):
 
 
 def test_full(mission, seed):
+    """The shipped mission (collision shield on), then navigate again with --shield off."""
     models = make_models(mission)
     mf = SRC / "config" / "missions" / f"{mission}.yaml"
-    gs = groundstation(mf, ["--seed", str(seed), "--launch-onboard", "--models", str(models),
-                            "--timeout", "20"])
-    rc = finish(gs, 60)
-    s = summary()
-    check_completed(s, 25)
-    if rc != (0 if s["success"] else 1):
-        fail(f"exit status {rc} does not match outcome {s['outcome']}")
-    if any(not u["alive"] or u["failsafe_steps"] or u["missed_deadlines"] for u in s["uavs"]):
-        fail(f"a UAV was lost or flown with failsafe: {s['uavs']}")
-    if len(s["uavs"]) != (3 if mission == "navigate" else 4):
-        fail("wrong number of UAVs")
-    offline_matches(mf, models, seed)
+    for shield in [None] + (["off"] if mission == "navigate" else []):
+        gs = groundstation(mf, ["--seed", str(seed), "--launch-onboard", "--models", str(models),
+                                "--timeout", "20"] + (["--shield", shield] if shield else []))
+        rc = finish(gs, 60)
+        s = summary()
+        check_completed(s, 25)
+        if rc != (0 if s["success"] else 1):
+            fail(f"exit status {rc} does not match outcome {s['outcome']}")
+        if s["success"] and (s["collisions"] or s["obstacle_contacts"]):
+            fail(f"succeeded with {s['collisions']} collisions: {s['verdict']}")
+        if any(not u["alive"] or u["failsafe_steps"] or u["missed_deadlines"] for u in s["uavs"]):
+            fail(f"a UAV was lost or flown with failsafe: {s['uavs']}")
+        if len(s["uavs"]) != (3 if mission == "navigate" else 4):
+            fail("wrong number of UAVs")
+        if s["shield"]["enabled"] != (shield is None):
+            fail(f"shield setting not applied: {s['shield']}")
+        # The random-weight actors fly into each other: with the shield on it must act.
+        if shield is None and s["shield_interventions"] == 0:
+            fail("the shield never changed an action; the shield-on equality is not tested")
+        offline_matches(mf, models, seed, shield)
 
 
 def test_late_onboard():

@@ -263,4 +263,66 @@ TEST(OnboardAgent, TakingAStepAndActingDoNotAllocate) {
   EXPECT_EQ(flown, 5);
 }
 
+TEST(OnboardAgent, ShieldFiltersTheActorsActionAsEvalDoesAndCounts) {
+  // Three UAVs closer than the sum of radii plus margin: the shield has work to do.
+  world::State s = some_state(12);
+  s.p = {{0.0, 0.0}, {0.33, 0.05}, {-0.1, 0.36}};
+  MissionInfo m = mission_of(s);
+  m.shield_enabled = true;
+  m.shield_margin = 0.1;
+  m.shield_horizon = 6;
+  policy::Actor actor;
+  swarm::onboard::Agent agent(0, model_file(0, &actor));
+  ASSERT_EQ(agent.accept(m), "");
+  // The reference: the same actor and one shield::Shield fed the same views.
+  policy::ActorRunner runner(actor);
+  swarm::shield::Params sp;
+  sp.enabled = true;
+  sp.margin = 0.1;
+  sp.horizon = 6;
+  swarm::shield::Shield reference(navigate3(), 0, sp);
+  std::uint32_t changed = 0;
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < 3; ++i) s.p[i] += world::Vec2{0.01 * k, -0.02 * i};
+    agent.on_states(step_msg(s, k));
+    const swarm::link::ActionMsg a = agent.act(k);
+    ASSERT_FALSE(a.failsafe);
+    std::vector<float> obs = expected_obs(s, s.fixed, 0);
+    float out[2];
+    runner.run(obs.data(), out);
+    const world::Vec2 u = reference.filter(k, world::AgentsView{s.p.data(), s.v.data(), s.fixed.data()},
+                                           {static_cast<double>(out[0]), static_cast<double>(out[1])});
+    EXPECT_EQ(a.ax, static_cast<float>(u.x)) << "step " << k;
+    EXPECT_EQ(a.ay, static_cast<float>(u.y)) << "step " << k;
+    EXPECT_EQ(a.shielded, reference.last_changed());
+    changed += a.shielded ? 1 : 0;
+  }
+  EXPECT_GT(changed, 0u);
+  EXPECT_EQ(agent.shield_interventions(), changed);
+  // Out-of-range shield settings from the wire are refused with a reason.
+  MissionInfo bad = m;
+  bad.mission_id = kMission + 1;
+  bad.shield_horizon = 0;
+  EXPECT_NE(agent.accept(bad).find("shield parameters invalid"), std::string::npos);
+}
+
+TEST(OnboardAgent, ShieldedActingDoesNotAllocate) {
+  world::State s = some_state(13);
+  s.p = {{0.0, 0.0}, {0.33, 0.05}, {-0.1, 0.36}};
+  MissionInfo m = mission_of(s);
+  m.shield_enabled = true;
+  swarm::onboard::Agent agent(2, model_file(2));
+  ASSERT_EQ(agent.accept(m), "");
+  std::vector<StepStatesMsg> steps;
+  for (int k = 0; k < 6; ++k) steps.push_back(step_msg(s, k));
+  agent.on_states(steps[0]);
+  agent.act(0);
+  swarm::test::start_counting_allocations();
+  for (int k = 1; k < 6; ++k) {
+    agent.on_states(steps[k]);
+    agent.act(k);
+  }
+  EXPECT_EQ(swarm::test::stop_counting_allocations(), 0u);
+}
+
 }  // namespace

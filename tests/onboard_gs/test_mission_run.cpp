@@ -209,6 +209,54 @@ TEST(Outputs, SummaryJsonHasTheEpisodeAndPerUavFields) {
   EXPECT_EQ(j.at("uavs")[2].at("state"), "never seen");
 }
 
+TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {
+  // Two UAVs so big that they always overlap, landmarks always occupied: the goal is met
+  // at every step, and every step has a collision.
+  world::MissionParams p = world::default_params(world::Mission::kNavigate);
+  p.num_uavs = 2;
+  p.num_landmarks = 2;
+  p.uav.size = 3.0;
+  p.occupy_radius = 10.0;
+  gs::MissionRun run(p, 1, kMission, 2);
+  swarm::shield::Params shield;
+  shield.enabled = true;
+  shield.margin = 0.2;
+  run.set_rules(world::SuccessRule{}, shield);
+  const swarm::link::MissionInfo info = run.mission_info(swarm::link::Command::kStart, 1.0);
+  EXPECT_TRUE(info.shield_enabled);
+  EXPECT_EQ(info.shield_margin, 0.2);
+  ActionMsg a = action(0, 0, 0.1f, 0.0f);
+  a.shielded = true;
+  run.submit(a);
+  run.advance();
+  run.advance();
+  EXPECT_TRUE(run.goal_met());
+  EXPECT_EQ(run.metrics().collisions, 2);
+  EXPECT_FALSE(run.succeeded());
+  EXPECT_EQ(run.verdict(), "goal met, 2 collisions (at most 0)");
+  EXPECT_EQ(run.uavs()[0].shield_interventions, 1u);
+  EXPECT_EQ(run.total_shield_interventions(), 1u);
+  world::SuccessRule lenient;
+  lenient.max_collisions = 2;
+  run.set_rules(lenient, shield);
+  EXPECT_TRUE(run.succeeded());
+  gs::RunResult result;
+  result.outcome = swarm::link::Outcome::kSucceeded;
+  const std::string path = ::testing::TempDir() + "unit_summary_rule.json";
+  gs::write_summary_json(path, run, gs::RunConfig{}, result);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("collisions"), 2);
+  EXPECT_EQ(j.at("goal_met"), true);
+  EXPECT_EQ(j.at("success_rule").at("max_collisions"), 2);
+  EXPECT_EQ(j.at("shield").at("enabled"), true);
+  EXPECT_EQ(j.at("shield_interventions"), 1);
+  EXPECT_EQ(j.at("uavs")[0].at("shield_interventions"), 1);
+  swarm::shield::Params bad;
+  bad.horizon = 0;
+  EXPECT_THROW(run.set_rules(lenient, bad), std::invalid_argument);
+}
+
 TEST(Outputs, StepTimesSkipUnansweredSteps) {
   const gs::StepTimes t = gs::step_times({-1.0, 30.0, 10.0, 20.0, -1.0});
   EXPECT_EQ(t.counted, 3);

@@ -92,6 +92,21 @@ TEST(Shield, HeadOnPairNeverOverlaps) {
   expect_shield_separates({{{-1.2, 0.0}, {1.2, 0.0}}, {{1.2, 0.0}, {-1.2, 0.0}}}, 0.15);
 }
 
+TEST(Shield, CrossingAtRightAnglesNeverOverlaps) {
+  expect_shield_separates({{{-1.2, 0.0}, {0.0, -1.2}}, {{1.2, 0.0}, {0.0, 1.2}}}, 0.15);
+}
+
+TEST(Shield, ThreeConvergingOnOnePointNeverOverlap) {
+  // On a circle at 120 degrees, each flying through the centre to the opposite side.
+  std::vector<sw::Vec2> start, goal;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2.0 * M_PI * i / 3.0;
+    start.push_back({1.2 * std::cos(a), 1.2 * std::sin(a)});
+    goal.push_back({-1.2 * std::cos(a), -1.2 * std::sin(a)});
+  }
+  expect_shield_separates({start, goal}, 0.2);
+}
+
 TEST(Shield, ParkedOnLandmarkWithAnotherArrivingNeverOverlaps) {
   // UAV 0 holds its landmark at the origin; UAV 1's goal lies just behind it, so its
   // straight path runs through the parked UAV.

@@ -116,6 +116,48 @@ void JointPolicy::act_own(const world::MissionParams& p, const world::State& s, 
   }
 }
 
+namespace {
+
+// The pairs that overlap in the reset state, followed until they first separate: under the
+// speed cap a deep spawn overlap can take a few steps to clear whatever anyone does.
+class SpawnContacts {
+ public:
+  SpawnContacts(const world::MissionParams& p, const world::State& s) {
+    const double uav_dmin = 2.0 * p.uav.size;
+    for (int a = 0; a < p.num_uavs; ++a) {
+      for (int b = a + 1; b < p.num_uavs; ++b) {
+        if (world::norm(s.p[a] - s.p[b]) < uav_dmin) pairs_.push_back({a, b, false});
+      }
+      if (p.mission != world::Mission::kRoundup) continue;
+      for (int k = 0; k < p.num_obstacles; ++k) {
+        if (world::norm(s.p[a] - s.fixed[k]) < p.uav.size + p.obstacle_size) pairs_.push_back({a, k, true});
+      }
+    }
+  }
+  // After each step: counts the pairs still in their first contact.
+  void count(const world::MissionParams& p, const world::State& s, int& uav_steps, int& obstacle_steps) {
+    for (Pair& q : pairs_) {
+      if (q.a < 0) continue;
+      const bool overlap = q.fixed ? world::norm(s.p[q.a] - s.fixed[q.b]) < p.uav.size + p.obstacle_size
+                                   : world::norm(s.p[q.a] - s.p[q.b]) < 2.0 * p.uav.size;
+      if (!overlap) {
+        q.a = -1;  // separated: any later contact is a new one
+        continue;
+      }
+      ++(q.fixed ? obstacle_steps : uav_steps);
+    }
+  }
+
+ private:
+  struct Pair {
+    int a, b;
+    bool fixed;
+  };
+  std::vector<Pair> pairs_;
+};
+
+}  // namespace
+
 EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
                              std::uint64_t episode, const StepSink& sink, shield::TeamShield* shield) {
   const int n = world::num_agents(p);
@@ -129,6 +171,7 @@ EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy,
   const world::StepMetrics spawn = world::metrics(p, s);
   out.spawn_overlaps = spawn.uav_collisions;
   out.spawn_obstacle_overlaps = spawn.obstacle_contacts;
+  SpawnContacts spawn_contacts(p, s);
   if (shield != nullptr) shield->reset();
   double d_sum = 0.0;
   world::StepMetrics m;
@@ -140,6 +183,7 @@ EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy,
     world::rewards(p, s, r.data());
     for (int i = 0; i < n; ++i) out.returns[i] += r[i];
     m = world::metrics(p, s);
+    spawn_contacts.count(p, s, out.spawn_contact_steps, out.spawn_obstacle_contact_steps);
     out.R += m.literature_reward;
     d_sum += m.nearest_sum;
     out.collisions += m.uav_collisions;
@@ -192,6 +236,7 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
   std::unique_ptr<shield::TeamShield> shield;
   if (shield_params.enabled) shield = std::make_unique<shield::TeamShield>(p, shield_params);
   std::vector<double> R, d, col, obs, lm, cap, first, spawn, spawn_obs, avoid, avoid_obs, interventions;
+  std::vector<double> spawn_steps, spawn_obs_steps, beyond, beyond_obs;
   int successes = 0;
   int safe_successes = 0;
   for (int e = 0; e < n; ++e) {
@@ -220,12 +265,20 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
     avoid.push_back(st.collisions - st.spawn_overlaps);
     avoid_obs.push_back(st.obstacle_contacts - st.spawn_obstacle_overlaps);
     interventions.push_back(st.shield_interventions);
+    spawn_steps.push_back(st.spawn_contact_steps);
+    spawn_obs_steps.push_back(st.spawn_obstacle_contact_steps);
+    beyond.push_back(st.collisions - st.spawn_contact_steps);
+    beyond_obs.push_back(st.obstacle_contacts - st.spawn_obstacle_contact_steps);
   }
   sum.spawn_overlaps = stat_of(spawn);
   sum.spawn_obstacle_overlaps = stat_of(spawn_obs);
   sum.avoidable_collisions = stat_of(avoid);
   sum.avoidable_obstacle_contacts = stat_of(avoid_obs);
   sum.shield_interventions = stat_of(interventions);
+  sum.spawn_contact_steps = stat_of(spawn_steps);
+  sum.spawn_obstacle_contact_steps = stat_of(spawn_obs_steps);
+  sum.collisions_beyond_spawn_contact = stat_of(beyond);
+  sum.obstacle_contacts_beyond_spawn_contact = stat_of(beyond_obs);
   sum.safe_success_rate = n > 0 ? static_cast<double>(safe_successes) / n : 0.0;
   sum.R = stat_of(R);
   sum.d_per_step = stat_of(d);
@@ -259,6 +312,10 @@ std::string summary_json(const EvalSummary& s) {
   j["obstacle_contacts"] = stat(s.obstacle_contacts);
   j["spawn_obstacle_overlaps"] = stat(s.spawn_obstacle_overlaps);
   j["avoidable_obstacle_contacts"] = stat(s.avoidable_obstacle_contacts);
+  j["spawn_contact_steps"] = stat(s.spawn_contact_steps);
+  j["spawn_obstacle_contact_steps"] = stat(s.spawn_obstacle_contact_steps);
+  j["collisions_beyond_spawn_contact"] = stat(s.collisions_beyond_spawn_contact);
+  j["obstacle_contacts_beyond_spawn_contact"] = stat(s.obstacle_contacts_beyond_spawn_contact);
   j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon}};
   j["shield_interventions"] = stat(s.shield_interventions);
   j["landmarks_occupied"] = stat(s.landmarks_occupied);
@@ -289,9 +346,11 @@ std::string summary_table(const EvalSummary& s) {
   row("UAV-UAV collisions / ep", s.collisions);
   row("  of which spawn overlaps", s.spawn_overlaps);
   row("  avoidable", s.avoidable_collisions);
+  row("  beyond the spawn contact", s.collisions_beyond_spawn_contact);
   row("obstacle contacts / ep", s.obstacle_contacts);
   row("  of which spawn overlaps", s.spawn_obstacle_overlaps);
   row("  avoidable", s.avoidable_obstacle_contacts);
+  row("  beyond the spawn contact", s.obstacle_contacts_beyond_spawn_contact);
   row("shield interventions / ep", s.shield_interventions);
   row("landmarks occupied (last)", s.landmarks_occupied);
   std::snprintf(line, sizeof line, "  %-28s %12.4f\n", "success rate (goal)", s.success_rate);

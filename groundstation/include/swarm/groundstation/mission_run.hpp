@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "swarm/link/messages.hpp"
+#include "swarm/shield/shield.hpp"
+#include "swarm/world/config.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::groundstation {
@@ -27,6 +29,7 @@ struct UavRecord {
   int lost_at_step = -1;           // step at which liveliness was lost (-1 = never)
   link::AgentStatusMsg last_status;
   bool seen = false;               // any status received
+  std::uint32_t shield_interventions = 0;  // accepted actions flagged `shielded`
 };
 
 // One row of trajectory.csv: the state after `step` and the u applied in it (0 at step 0).
@@ -61,6 +64,12 @@ class MissionRun {
   int step() const { return state_.t; }
   std::uint32_t mission_id() const { return mission_id_; }
   std::uint64_t seed() const { return seed_; }
+
+  // The success rule and the shield settings sent to the UAVs (defaults: at most 0
+  // collisions, shield off). Call before mission_info().
+  void set_rules(const world::SuccessRule& success, const shield::Params& shield);
+  const world::SuccessRule& success_rule() const { return success_; }
+  const shield::Params& shield_params() const { return shield_; }
 
   link::MissionInfo mission_info(link::Command command, double state_timeout) const;
   // Every UAV's state of the current step, in place: no allocation once out.uavs has room
@@ -99,6 +108,11 @@ class MissionRun {
   // Navigate: every landmark occupied at the last step (as the trainer's success);
   // roundup: at least one capture in the episode.
   bool goal_met() const;
+  // The goal met and the collisions within the success rule: the mission succeeded.
+  bool succeeded() const;
+  // One line for people: goal met or not, collisions and contacts against the rule.
+  std::string verdict() const;
+  std::uint32_t total_shield_interventions() const;
 
   const std::vector<UavRecord>& uavs() const { return uavs_; }
   const std::vector<TrajectoryRow>& trajectory() const { return rows_; }
@@ -125,6 +139,8 @@ class MissionRun {
   EpisodeMetrics metrics_;
   world::StepMetrics last_;
   std::uint32_t rejected_unknown_ = 0;
+  world::SuccessRule success_;
+  shield::Params shield_;
 };
 
 }  // namespace swarm::groundstation

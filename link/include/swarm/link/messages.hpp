@@ -39,6 +39,9 @@ struct MissionInfo {
   double dt = 0.1;     // s
   int step_limit = 0;  // steps
   double state_timeout = 1.0;  // s, see Mission.idl
+  bool shield_enabled = false;  // the collision shield (Mission.idl, docs/shield.md)
+  double shield_margin = 0.1;   // m
+  int shield_horizon = 6;       // steps
 };
 
 // One UAV's state (UavState.idl).
@@ -66,6 +69,7 @@ struct ActionMsg {
   float ax = 0.0f;  // normalised, [-1, 1]
   float ay = 0.0f;
   bool failsafe = false;
+  bool shielded = false;  // the collision shield changed the actor's action
 };
 
 struct AgentStatusMsg {
@@ -78,6 +82,7 @@ struct AgentStatusMsg {
   int last_step = -1;
   double inference_us = 0.0;
   std::uint32_t failsafe_count = 0;
+  std::uint32_t shield_interventions = 0;
   std::string detail;
 };
 

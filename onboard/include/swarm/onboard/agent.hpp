@@ -13,6 +13,7 @@
 
 #include "swarm/link/messages.hpp"
 #include "swarm/policy/actor.hpp"
+#include "swarm/shield/shield.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::onboard {
@@ -49,12 +50,15 @@ class Agent {
   // Whether the places of mission revision `revision` are known.
   bool has_revision(std::uint32_t revision) const { return places_of(revision) != nullptr; }
 
-  // The action for `step`: the actor's when every state of that step is there and finite,
-  // else the failsafe action. The observation uses the places of the revision the
+  // The action for `step`: the actor's, passed through the collision shield when the
+  // mission enables it, when every state of that step is there and finite, else the
+  // failsafe action. The observation uses the places of the revision the
   // step's states carry, never newer or older ones. Never allocates; never throws.
   link::ActionMsg act(int step);
 
   std::uint32_t failsafe_count() const { return failsafe_count_; }
+  // Actions the shield changed in this mission.
+  std::uint32_t shield_interventions() const { return shield_.interventions(); }
   // The observation of the last act() that reached the actor (for tests and tools).
   const std::vector<float>& last_observation() const { return obs_; }
   double last_inference_us() const { return last_inference_us_; }
@@ -89,6 +93,7 @@ class Agent {
   std::array<Places, kRevisions> places_;
   std::uint32_t failsafe_count_ = 0;
   double last_inference_us_ = 0.0;
+  shield::Shield shield_;  // configured in accept(); its buffers are sized there
 };
 
 }  // namespace swarm::onboard

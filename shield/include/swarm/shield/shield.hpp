@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "swarm/world/config.hpp"
@@ -18,18 +19,11 @@
 
 namespace swarm::shield {
 
-// How the other UAVs are predicted: coasting (no force, damping only) from the velocity
-// estimated from the last two views, or holding the acceleration estimated from the last
-// three views (a UAV that is speeding up keeps speeding up).
-enum class Prediction { kCoast, kHold };
-const char* to_string(Prediction p);
-
 // The mission file's top-level `shield:` section.
 struct Params {
   bool enabled = false;  // off by default: old mission files fly as before
-  double margin = 0.05;  // m, kept beyond the sum of the two radii
+  double margin = 0.1;   // m, kept beyond the sum of the two radii
   int horizon = 6;       // steps predicted; the action affects positions from step 2 on
-  Prediction others = Prediction::kHold;
 };
 constexpr int kMaxHorizon = 50;
 
@@ -68,11 +62,14 @@ class Shield {
   struct Obstacle {
     int index;      // agent index, or fixed-entity index when fixed
     bool fixed;
-    double radius;  // m, the obstacle's radius + own radius + margin
+    double radius;   // m, the obstacle's radius + own radius + margin
+    double radius2;  // m^2, radius squared
   };
-  // Minimum clearance of candidate c over the horizon; with stop_if_unsafe it returns the
-  // first negative clearance found. `worst` (may be null) gets the obstacle it was against.
-  double clearance(world::Vec2 c, bool stop_if_unsafe, int* worst) const;
+  // Minimum clearance of candidate c over the horizon; with stop_if_unsafe it returns -1
+  // at the first intrusion found (and otherwise +inf). `worst` (may be null) gets the
+  // obstacle it was against. It returns as soon as the minimum is below `floor`.
+  double clearance(world::Vec2 c, bool stop_if_unsafe, int* worst,
+                   double floor = -std::numeric_limits<double>::infinity()) const;
   void remember(int step, const world::AgentsView& view);
 
   world::MissionParams world_;
@@ -85,9 +82,7 @@ class Shield {
   std::vector<world::Vec2> predicted_;  // obstacles x horizon: positions at steps 2..H+1
   std::vector<world::Vec2> offsets_;    // candidate actions relative to the actor's
   std::vector<world::Vec2> prev_p_;     // every agent's position in the previous view
-  std::vector<world::Vec2> prev2_p_;    // ... and in the one before
   int prev_step_ = -1;
-  int prev2_step_ = -1;
   world::Vec2 p1_, v0_;                 // own position after step 1, own velocity now
   bool last_changed_ = false;
   std::uint32_t interventions_ = 0;

@@ -83,6 +83,11 @@ struct EpisodeStats {
   int spawn_overlaps = 0;            // UAV-UAV (roundup: pursuer) pairs
   int spawn_obstacle_overlaps = 0;   // (pursuer, obstacle) pairs
   int shield_interventions = 0;      // actions the shield changed, summed over agents and steps
+  // Overlap steps of those spawn pairs until they first separate (counted in collisions /
+  // obstacle_contacts too): a deep spawn overlap takes more than one step to clear under
+  // the speed cap, whatever anyone does.
+  int spawn_contact_steps = 0;
+  int spawn_obstacle_contact_steps = 0;
 };
 
 // Called with step 0 and the reset state (u = nullptr), then after each step t = 1..T with
@@ -112,6 +117,10 @@ struct EvalSummary {
   // Avoidable = per episode, collisions (contacts) minus the pairs that overlapped at spawn.
   Stat spawn_overlaps, spawn_obstacle_overlaps, avoidable_collisions, avoidable_obstacle_contacts;
   Stat shield_interventions;
+  // The same with the whole first contact of the spawn pairs taken out (collisions minus
+  // spawn_contact_steps).
+  Stat spawn_contact_steps, spawn_obstacle_contact_steps, collisions_beyond_spawn_contact,
+      obstacle_contacts_beyond_spawn_contact;
   double success_rate = 0.0;       // the goal met (collisions not considered)
   double safe_success_rate = 0.0;  // the goal met within the success rule's collision limits
   int episodes_with_capture = 0;
