@@ -147,6 +147,13 @@ Refusal check(const MissionInfo& m) {
   if (!in(m.state_timeout, 0.0, kMaxStateTimeout) || m.state_timeout == 0.0) {
     r.set("state_timeout %g: must be finite, in (0, %g] s", m.state_timeout, kMaxStateTimeout);
   }
+  // The collision shield's ranges (swarm::shield::validate, which the onboard agent applies too).
+  if (!in(m.shield_margin, 0.0, 10.0)) {
+    r.set("shield_margin %g: must be finite, in [0, 10] m", m.shield_margin);
+  }
+  if (m.shield_horizon < 1 || m.shield_horizon > 50) {
+    r.set("shield_horizon %d: must be in [1, 50] steps", m.shield_horizon);
+  }
   // One replace per step boundary at most (the first may come before step 0).
   if (m.command == Command::kStart && m.revision != 0) {
     r.set("revision %u: a start is revision 0", m.revision);

@@ -344,7 +344,7 @@ def test_bad_mission():
 def main():
     passed = False
     try:
-        {"navigate3": lambda: test_full("navigate", 7),
+        {"navigate3": lambda: test_full("navigate", 6),  # a seed where the shield acts
          "roundup4": lambda: test_full("roundup", 8),
          "late_onboard": test_late_onboard,
          "killed_onboard": test_killed_onboard,

@@ -210,8 +210,8 @@ TEST(Outputs, SummaryJsonHasTheEpisodeAndPerUavFields) {
 }
 
 TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {
-  // Two UAVs so big that they always overlap, landmarks always occupied: the goal is met
-  // at every step, and every step has a collision.
+  // Two UAVs so big that they spawn overlapping (the contact then throws them apart),
+  // landmarks always occupied: the goal is met, with one collision.
   world::MissionParams p = world::default_params(world::Mission::kNavigate);
   p.num_uavs = 2;
   p.num_landmarks = 2;
@@ -231,13 +231,13 @@ TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {
   run.advance();
   run.advance();
   EXPECT_TRUE(run.goal_met());
-  EXPECT_EQ(run.metrics().collisions, 2);
+  EXPECT_EQ(run.metrics().collisions, 1);
   EXPECT_FALSE(run.succeeded());
-  EXPECT_EQ(run.verdict(), "goal met, 2 collisions (at most 0)");
+  EXPECT_EQ(run.verdict(), "goal met, 1 collision (at most 0)");
   EXPECT_EQ(run.uavs()[0].shield_interventions, 1u);
   EXPECT_EQ(run.total_shield_interventions(), 1u);
   world::SuccessRule lenient;
-  lenient.max_collisions = 2;
+  lenient.max_collisions = 1;
   run.set_rules(lenient, shield);
   EXPECT_TRUE(run.succeeded());
   gs::RunResult result;
@@ -246,9 +246,9 @@ TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {
   gs::write_summary_json(path, run, gs::RunConfig{}, result);
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(j.at("collisions"), 2);
+  EXPECT_EQ(j.at("collisions"), 1);
   EXPECT_EQ(j.at("goal_met"), true);
-  EXPECT_EQ(j.at("success_rule").at("max_collisions"), 2);
+  EXPECT_EQ(j.at("success_rule").at("max_collisions"), 1);
   EXPECT_EQ(j.at("shield").at("enabled"), true);
   EXPECT_EQ(j.at("shield_interventions"), 1);
   EXPECT_EQ(j.at("uavs")[0].at("shield_interventions"), 1);
