@@ -3,7 +3,8 @@
 # and compiled into one library, swarm::idl.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(SWARM_IDL_MESSAGES UavState StepStates ActionCommand Mission AgentStatus MissionStatus)
+set(SWARM_IDL_MESSAGES UavState StepStates ActionCommand Mission AgentStatus MissionStatus
+                       ModelDeploy)
 set(SWARM_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen/swarm/msg)
 # fastddsgen's -d needs an existing directory.
 file(MAKE_DIRECTORY ${SWARM_IDL_OUT})

@@ -56,7 +56,10 @@
       </rtps>
     </participant>
 
-    <!-- Optional, never the default: UDP on every interface for UAVs on other hosts. -->
+    <!-- Optional, never the default: UDP on every interface for UAVs on other hosts.
+         Secure: the programs refuse it without a DDS Security keystore (dash-dash security
+         DIR, docs/security.md) unless dash-dash insecure is given. The security properties
+         are added by the programs (each identity has its own certificate and permissions). -->
     <participant profile_name="swarm_participant_multihost">
       <rtps>
         <builtin>
@@ -258,6 +261,52 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+    </data_reader>
+
+    <!-- Model files deployed over the air (swarm-ctl deploy -> UAVs), one instance per UAV
+         (keyed by uav_id), about 80 KB each (IDL bound 256 KiB).
+         RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1: the newest model of each UAV is kept for
+         a UAV that starts while swarm-ctl still runs; an older one is of no use.
+         Memory: history slots are allocated on demand and reused (DYNAMIC_REUSABLE), so a
+         256 KiB bound costs
+         memory only when models arrive (a UAV's reader filters on its own uav_id, so it
+         holds its own model only). ASYNCHRONOUS: a model is larger than one UDP
+         datagram and is sent in fragments by Fast DDS's own thread. -->
+    <data_writer profile_name="deploy_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+      </qos>
+      <times>
+        <heartbeatPeriod><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="deploy_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
   </profiles>
 </dds>

@@ -1,10 +1,13 @@
 #include "swarm/dds/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
 
 #include <unistd.h>
+
+#include <algorithm>
 
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +22,8 @@
 #include "swarm/msg/MissionStatusPubSubTypes.h"
 #include "swarm/msg/MissionStatusTypeObject.h"
 #include "swarm/msg/MissionTypeObject.h"
+#include "swarm/msg/ModelDeployPubSubTypes.h"
+#include "swarm/msg/ModelDeployTypeObject.h"
 #include "swarm/msg/StepStatesPubSubTypes.h"
 #include "swarm/msg/StepStatesTypeObject.h"
 #include "swarm/msg/UavStateTypeObject.h"
@@ -65,6 +70,7 @@ const char* topic_suffix(Participant::TopicId id) {
     case Participant::TopicId::kAgentStatus: return "agent_status";
     case Participant::TopicId::kMissionStatus: return "mission_status";
     case Participant::TopicId::kCommand: return "operator_command";
+    case Participant::TopicId::kDeploy: return "model_deploy";
   }
   return "?";
 }
@@ -81,13 +87,88 @@ fdds::TypeSupport type_of(Participant::TopicId id) {
       return fdds::TypeSupport(new CheckedType<msg::AgentStatusPubSubType>());
     case Participant::TopicId::kMissionStatus:
       return fdds::TypeSupport(new CheckedType<msg::MissionStatusPubSubType>());
+    case Participant::TopicId::kDeploy:
+      return fdds::TypeSupport(new CheckedType<msg::ModelDeployPubSubType>());
   }
   return fdds::TypeSupport();
 }
 
+// "uav<N>" -> N (0..127), else -1.
+int uav_of_partition(const std::string& name) {
+  if (name.size() < 4 || name.size() > 6 || name.compare(0, 3, "uav") != 0) return -1;
+  int id = 0;
+  for (std::size_t i = 3; i < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9') return -1;
+    id = id * 10 + (name[i] - '0');
+  }
+  return id <= 127 ? id : -1;
+}
+
+bool uav_topic(Participant::TopicId id) {
+  return id == Participant::TopicId::kAction || id == Participant::TopicId::kAgentStatus;
+}
+
 }  // namespace
 
-Participant::Participant(const Options& options) {
+std::vector<std::pair<std::string, std::string>> security_properties(const std::string& keystore,
+                                                                     const std::string& identity) {
+  std::error_code ec;
+  const fs::path ks = fs::absolute(keystore, ec);
+  if (!fs::is_directory(ks, ec)) {
+    throw DdsError("keystore " + keystore + " not found (make one with scripts/swarm-keys init)");
+  }
+  if (identity.empty()) throw DdsError("keystore " + keystore + ": no identity chosen");
+  const fs::path enclave = ks / "enclaves" / identity;
+  if (!fs::is_directory(enclave, ec)) {
+    throw DdsError("keystore " + keystore + " has no identity " + identity + " (" +
+                   enclave.string() + "; add it with scripts/swarm-keys add-uav / add-operator)");
+  }
+  const auto file = [&ec](const fs::path& p) {
+    if (!fs::is_regular_file(p, ec)) throw DdsError("keystore file missing: " + p.string());
+    return "file://" + p.string();
+  };
+  const std::string ca = file(ks / "public" / "ca.cert.pem");
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  return {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {auth + "identity_ca", ca},
+      {auth + "identity_certificate", file(enclave / "cert.pem")},
+      {auth + "private_key", file(enclave / "key.pem")},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {access + "permissions_ca", ca},
+      {access + "governance", file(ks / "public" / "governance.p7s")},
+      {access + "permissions", file(enclave / "permissions.p7s")},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+}
+
+void Participant::DiscoveryListener::on_publisher_discovery(
+    fdds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+  const eprosima::fastrtps::rtps::InstanceHandle_t handle(info.info.guid());
+  int uav = -1;
+  if (info.status == Status::DISCOVERED_WRITER || info.status == Status::CHANGED_QOS_WRITER) {
+    // A writer in several partitions speaks for none (ours use exactly one).
+    const std::vector<std::string> names = info.info.m_qos.m_partition.names();
+    if (names.size() == 1) uav = uav_of_partition(names[0]);
+  }
+  std::lock_guard<std::mutex> lock(p_.writers_mutex_);
+  auto& w = p_.writer_uav_;
+  w.erase(std::remove_if(w.begin(), w.end(), [&](const auto& e) { return e.first == handle; }),
+          w.end());
+  if (uav >= 0 && w.size() < 4096) w.emplace_back(handle, uav);  // bounded: untrusted peers
+}
+
+int Participant::writer_uav(const eprosima::fastrtps::rtps::InstanceHandle_t& publication) const {
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  for (const auto& e : writer_uav_) {
+    if (e.first == publication) return e.second;
+  }
+  return -1;
+}
+
+Participant::Participant(const Options& options) : uav_id_(options.uav_id) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot load QoS profiles from " + options.qos_file);
@@ -99,6 +180,24 @@ Participant::Participant(const Options& options) {
     throw DdsError("QoS file " + options.qos_file + " has no participant profile " + profile);
   }
   pqos.name(options.name);
+  if (!options.keystore.empty()) {
+    for (const auto& [key, value] : security_properties(options.keystore, options.identity)) {
+      pqos.properties().properties().emplace_back(key, value);
+    }
+    // $SWARM_DDS_SECURITY_LOG=FILE: the security plugins' own log (why a handshake or a
+    // permission check failed), which Fast DDS does not print otherwise.
+    if (const char* log = std::getenv("SWARM_DDS_SECURITY_LOG"); log && *log) {
+      auto& props = pqos.properties().properties();
+      props.emplace_back("dds.sec.log.plugin", "builtin.DDS_LogTopic");
+      props.emplace_back("dds.sec.log.builtin.DDS_LogTopic.logging_level", "DEBUG_LEVEL");
+      props.emplace_back("dds.sec.log.builtin.DDS_LogTopic.log_file", log);
+    }
+    secure_ = true;
+  } else if (profile == kMultihostProfile && !options.insecure) {
+    throw DdsError(std::string("participant profile ") + kMultihostProfile +
+                   " carries traffic off this host: give a keystore (--security DIR, see "
+                   "docs/security.md) or --insecure to run it without DDS Security");
+  }
   // Type objects are registered (for content filters and tools) once, before any
   // participant exists: Fast DDS 2.9's TypeObjectFactory is not safe against discovery
   // threads using it at the same time (seen as a crash in check_and_notify_type_discovery).
@@ -109,18 +208,35 @@ Participant::Participant(const Options& options) {
     registerMissionTypes();
     registerAgentStatusTypes();
     registerMissionStatusTypes();
+    registerModelDeployTypes();
     return true;
   }();
   (void)registered;
-  participant_ = factory->create_participant(options.domain, pqos);
+  // Status mask none: the listener only gets the discovery callbacks (not masked).
+  participant_ = factory->create_participant(options.domain, pqos, &discovery_listener_,
+                                             fdds::StatusMask::none());
   if (!participant_) {
-    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain));
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain) +
+                   (secure_ ? " with identity " + options.identity + " of keystore " +
+                                  options.keystore + " (certificate, key or signed files invalid?)"
+                            : std::string()));
   }
   try {
     publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (!publisher_ || !subscriber_) throw DdsError("cannot create publisher/subscriber");
-    for (int i = 0; i < 6; ++i) {
+    fdds::SubscriberQos uav_sub = fdds::SUBSCRIBER_QOS_DEFAULT;
+    uav_sub.partition().push_back("uav*");
+    uav_subscriber_ = participant_->create_subscriber(uav_sub);
+    if (!publisher_ || !subscriber_ || !uav_subscriber_) {
+      throw DdsError("cannot create publisher/subscriber");
+    }
+    if (uav_id_ >= 0) {
+      fdds::PublisherQos uav_pub = fdds::PUBLISHER_QOS_DEFAULT;
+      uav_pub.partition().push_back(("uav" + std::to_string(uav_id_)).c_str());
+      uav_publisher_ = participant_->create_publisher(uav_pub);
+      if (!uav_publisher_) throw DdsError("cannot create the publisher of uav partition");
+    }
+    for (int i = 0; i < kTopics; ++i) {
       const auto id = static_cast<TopicId>(i);
       fdds::TypeSupport type = type_of(id);
       // Type objects stay local: sending them makes every remote participant build dynamic
@@ -149,15 +265,38 @@ fdds::Topic* Participant::topic(TopicId id) { return topics_[static_cast<int>(id
 
 fdds::DataWriter* Participant::writer(TopicId id, const char* profile,
                                       fdds::DataWriterListener* l, fdds::StatusMask mask) {
-  fdds::DataWriter* w = publisher_->create_datawriter_with_profile(topic(id), profile, l, mask);
-  if (!w) throw DdsError(std::string("cannot create data writer with profile ") + profile);
+  fdds::Publisher* pub = publisher_;
+  if (uav_topic(id)) {
+    if (!uav_publisher_) {
+      throw DdsError(std::string("a writer of ") + topic(id)->get_name() +
+                     " needs the UAV id it speaks for (dds::Options::uav_id)");
+    }
+    pub = uav_publisher_;
+  }
+  fdds::DataWriter* w = pub->create_datawriter_with_profile(topic(id), profile, l, mask);
+  if (!w) {
+    throw DdsError(std::string("cannot create data writer with profile ") + profile + " on " +
+                   topic(id)->get_name() + (secure_ ? " (not allowed by the permissions?)" : ""));
+  }
   return w;
 }
 
 fdds::DataReader* Participant::reader(TopicId id, const char* profile,
                                       fdds::DataReaderListener* l, fdds::StatusMask mask) {
-  fdds::DataReader* r = subscriber_->create_datareader_with_profile(topic(id), profile, l, mask);
-  if (!r) throw DdsError(std::string("cannot create data reader with profile ") + profile);
+  fdds::Subscriber* sub = uav_topic(id) ? uav_subscriber_ : subscriber_;
+  fdds::TopicDescription* description = topic(id);
+  if (id == TopicId::kDeploy && uav_id_ >= 0) {
+    // A UAV reads only its own model (filtered by the writer when it can).
+    description = participant_->create_contentfilteredtopic(
+        topic(id)->get_name() + "_uav" + std::to_string(uav_id_), topic(id), "uav_id = %0",
+        {std::to_string(uav_id_)});
+    if (!description) throw DdsError("cannot create the content filter of " + topic(id)->get_name());
+  }
+  fdds::DataReader* r = sub->create_datareader_with_profile(description, profile, l, mask);
+  if (!r) {
+    throw DdsError(std::string("cannot create data reader with profile ") + profile + " on " +
+                   topic(id)->get_name() + (secure_ ? " (not allowed by the permissions?)" : ""));
+  }
   return r;
 }
 

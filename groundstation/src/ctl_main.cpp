@@ -115,6 +115,10 @@ int main(int argc, char** argv) {
   app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
   app.add_option("--timeout", timeout, "s to wait for the ground station")->check(CLI::Range(0.1, 600.0));
+  app.add_option("--security", options.keystore,
+                 "DDS Security keystore (scripts/swarm-keys; docs/security.md)");
+  app.add_option("--identity", options.identity, "operator identity in the keystore (default: operator)");
+  app.add_flag("--insecure", options.insecure, "allow the multihost profile without security");
   CLI::App* abort = app.add_subcommand("abort", "UAVs go to failsafe, the mission ends");
   CLI::App* replace = app.add_subcommand("replace", "new landmarks/obstacles; UAVs continue");
   replace->add_option("FILE", file, "YAML with places: [[x, y], ...]")->required()->check(CLI::ExistingFile);
@@ -131,6 +135,7 @@ int main(int argc, char** argv) {
     }
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-ctl";
+    if (options.identity.empty()) options.identity = "operator";
     swarm::dds::Participant p(options);
     if (*status) return print_status(p, timeout);
     return send_command(p, command, timeout);

@@ -109,6 +109,21 @@ void GsNode::poll(std::chrono::steady_clock::time_point until, Inbox& inbox) {
   drain(inbox);
 }
 
+bool GsNode::unauthorised(const fdds::SampleInfo& info, int uav_id) {
+  if (!participant_.secure() || participant_.writer_uav(info.publication_handle) == uav_id) {
+    return false;
+  }
+  const std::uint64_t n = rejected_unauthorised_.fetch_add(1) + 1;
+  if ((n & (n - 1)) == 0) {  // 1st, 2nd, 4th, 8th...: the log stays short under a flood
+    std::fprintf(stderr,
+                 "swarm-groundstation: refused a sample for uav %d from a writer not "
+                 "authorised for it (partition uav%d); %llu refused so far\n",
+                 uav_id, participant_.writer_uav(info.publication_handle),
+                 static_cast<unsigned long long>(n));
+  }
+  return true;
+}
+
 void GsNode::refuse(const char* what, const link::Refusal& why) {
   ++refused_;
   if (refusal_log_.admit()) {
@@ -140,6 +155,7 @@ bool take_some(fdds::DataReader* reader, Sample& sample, std::size_t budget, Use
 void GsNode::drain(Inbox& inbox) {
   bool more = take_some(agent_reader_, agent_sample_, 2 * inbox.statuses.size(),
                         [&](const fdds::SampleInfo& info) {
+    if (unauthorised(info, agent_sample_.uav_id())) return;
     link::AgentStatusMsg* s = inbox.next_status();
     if (!s) return;
     dds::from_msg(agent_sample_, *s);
@@ -158,7 +174,8 @@ void GsNode::drain(Inbox& inbox) {
     }
   });
   more |= take_some(action_reader_, action_sample_, 2 * inbox.actions.capacity(),
-                    [&](const fdds::SampleInfo&) {
+                    [&](const fdds::SampleInfo& info) {
+    if (unauthorised(info, action_sample_.uav_id())) return;
     if (link::ActionMsg* a = inbox.add_action()) dds::from_msg(action_sample_, *a);
   });
   more |= take_some(command_reader_, mission_sample_, 2 * inbox.commands.capacity(),

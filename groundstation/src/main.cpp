@@ -63,6 +63,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
+  app.add_option("--security", options.keystore,
+                 "DDS Security keystore (scripts/swarm-keys; docs/security.md); also given to "
+                 "--launch-onboard's UAVs");
+  app.add_option("--identity", options.identity,
+                 "identity in the keystore (default: groundstation)");
+  app.add_flag("--insecure", options.insecure, "allow the multihost profile without security");
   CLI11_PARSE(app, argc, argv);
 
   // One shutdown path: a signal sets the stop request (read by the mission loop) and
@@ -81,6 +87,7 @@ int main(int argc, char** argv) {
 
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-groundstation";
+    if (options.identity.empty()) options.identity = "groundstation";
     sg::GsNode node(options);
     const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.wake(); });
     // Unique per run, so UAVs and tools never mix up two runs' samples.
@@ -100,10 +107,12 @@ int main(int argc, char** argv) {
                                  std::to_string(config.models.size()) + " files for " +
                                  std::to_string(n) + " UAVs");
       }
+      std::vector<std::string> common{"--domain", std::to_string(options.domain), "--qos",
+                                      options.qos_file, "--topic-prefix", options.topic_prefix};
+      if (!options.keystore.empty()) common.insert(common.end(), {"--security", options.keystore});
+      if (options.insecure) common.push_back("--insecure");
       launcher = std::make_unique<sg::OnboardLauncher>(
-          sg::OnboardLauncher::beside_self("swarm-onboard"),
-          std::vector<std::string>{"--domain", std::to_string(options.domain), "--qos",
-                                   options.qos_file, "--topic-prefix", options.topic_prefix});
+          sg::OnboardLauncher::beside_self("swarm-onboard"), common);
       for (int i = 0; i < n; ++i) {
         const std::string model = config.models.empty()
                                       ? swarm::trainer::model_path(models_dir, i)
@@ -154,6 +163,8 @@ int main(int argc, char** argv) {
                 run.total_shield_interventions(), run.total_missed(), run.rejected_unknown(),
                 static_cast<unsigned long long>(node.refused()),
                 static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us);
+    std::printf("rejected_unauthorised=%llu\n",
+                static_cast<unsigned long long>(node.rejected_unauthorised()));
     for (const sg::UavRecord& u : run.uavs()) {
       std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u\n", u.flags.uav_id,
                   u.flags.alive ? "alive" : "lost",

@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
+  app.add_option("--security", options.keystore,
+                 "DDS Security keystore (scripts/swarm-keys; docs/security.md)");
+  app.add_option("--identity", options.identity, "identity in the keystore (default: uav<ID>)");
+  app.add_flag("--insecure", options.insecure, "allow the multihost profile without security");
   CLI11_PARSE(app, argc, argv);
 
   // One shutdown path: a signal sets the stop request, which stops the node once it is
@@ -29,6 +33,8 @@ int main(int argc, char** argv) {
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-onboard-" + std::to_string(uav_id);
+    options.uav_id = uav_id;
+    if (options.identity.empty()) options.identity = "uav" + std::to_string(uav_id);
     swarm::onboard::OnboardNode node(options, uav_id);
     const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.stop(); });
     if (stop.requested()) return 0;  // stopped while configuring

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
+    options.uav_id = uav;
     swarm::dds::Participant p(options);
     auto* action_w = p.writer(TopicId::kAction, swarm::dds::kActionWriterProfile);
     auto* status_w = p.writer(TopicId::kAgentStatus, swarm::dds::kStatusWriterProfile);

@@ -4,20 +4,24 @@
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "swarm/link/messages.hpp"
 #include "swarm/msg/ActionCommand.h"
 #include "swarm/msg/AgentStatus.h"
 #include "swarm/msg/Mission.h"
 #include "swarm/msg/MissionStatus.h"
+#include "swarm/msg/ModelDeploy.h"
 #include "swarm/msg/StepStates.h"
 
 namespace swarm::dds {
@@ -49,13 +53,35 @@ inline constexpr const char* kMissionStatusReaderProfile = "mission_status_reade
 // volatile: a command is meant for the ground station running now.
 inline constexpr const char* kCommandWriterProfile = "command_writer";
 inline constexpr const char* kCommandReaderProfile = "command_reader";
+// Model files deployed over the air (swarm-ctl deploy -> UAVs), one instance per UAV.
+inline constexpr const char* kDeployWriterProfile = "deploy_writer";
+inline constexpr const char* kDeployReaderProfile = "deploy_reader";
+
+// Participant profiles that carry traffic off this host: they need DDS Security
+// (Options::keystore) unless Options::insecure says otherwise.
+inline constexpr const char* kMultihostProfile = "swarm_participant_multihost";
 
 struct Options {
   int domain = 0;
   std::string qos_file;              // resolved with find_qos_file()
   std::string topic_prefix = "swarm";  // tests use their own prefix
   std::string name = "swarm";        // participant name, shown by discovery tools
+  // The UAV this participant speaks for: its action and status writers publish in the
+  // partition "uav<id>" (DDS Security permissions let UAV i write only there). -1: none
+  // (such a participant cannot create action or status writers).
+  int uav_id = -1;
+  // DDS Security (docs/security.md): the keystore made by scripts/swarm-keys and the
+  // identity (enclave) to use in it. Empty keystore: no security.
+  std::string keystore;
+  std::string identity;
+  // Allows the multihost profile without security (on purpose, e.g. a closed test network).
+  bool insecure = false;
 };
+
+// The DDS Security participant properties of `identity` in `keystore` (PKI-DH, Access-
+// Permissions, AES-GCM-GMAC). Throws DdsError naming a missing file.
+std::vector<std::pair<std::string, std::string>> security_properties(const std::string& keystore,
+                                                                     const std::string& identity);
 
 // One participant with a publisher, a subscriber and every topic registered. The
 // constructor throws DdsError on any failure; the destructor deletes all entities.
@@ -66,7 +92,10 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
-  enum class TopicId { kState, kAction, kMission, kAgentStatus, kMissionStatus, kCommand };
+  enum class TopicId {
+    kState, kAction, kMission, kAgentStatus, kMissionStatus, kCommand, kDeploy
+  };
+  static constexpr int kTopics = 7;
 
   // Listener may be null; it must outlive the entity (the adapters own both).
   eprosima::fastdds::dds::DataWriter* writer(TopicId topic, const char* profile,
@@ -81,13 +110,39 @@ class Participant {
                                                  eprosima::fastdds::dds::StatusMask::none());
   eprosima::fastdds::dds::DomainParticipant* get() { return participant_; }
 
+  bool secure() const { return secure_; }
+  // The UAV id whose partition ("uav<id>") the remote writer `publication` announced, -1
+  // when unknown or none. With DDS Security the partition is authorised by the writer's
+  // signed permissions, so it says which UAV may speak through that writer.
+  int writer_uav(const eprosima::fastrtps::rtps::InstanceHandle_t& publication) const;
+
  private:
   eprosima::fastdds::dds::Topic* topic(TopicId id);
+
+  // Records each discovered writer's UAV partition (participant discovery callbacks).
+  class DiscoveryListener : public eprosima::fastdds::dds::DomainParticipantListener {
+   public:
+    explicit DiscoveryListener(Participant& p) : p_(p) {}
+    void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+
+   private:
+    Participant& p_;
+  };
+
+  bool secure_ = false;
+  int uav_id_ = -1;
+  DiscoveryListener discovery_listener_{*this};
+  mutable std::mutex writers_mutex_;
+  std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, int>> writer_uav_;
 
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  eprosima::fastdds::dds::Topic* topics_[6] = {};
+  // Partition "uav<id>" (writers of actions and status) and "uav*" (their readers).
+  eprosima::fastdds::dds::Publisher* uav_publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* uav_subscriber_ = nullptr;
+  eprosima::fastdds::dds::Topic* topics_[kTopics] = {};
 };
 
 // Generated <-> plain conversions. from_msg() copies what arrived (enum values too) and

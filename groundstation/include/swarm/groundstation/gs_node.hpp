@@ -4,9 +4,11 @@
 #pragma once
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -34,7 +36,14 @@ class GsNode : public GsLink {
   // MissionRun::submit and counted per UAV).
   std::uint64_t refused() const { return refused_; }
 
+  // With DDS Security: actions and statuses refused because their uav_id is not the UAV
+  // whose partition (and so whose certificate) their writer has. Never applied.
+  std::uint64_t rejected_unauthorised() const { return rejected_unauthorised_.load(); }
+
  private:
+  // True (and counted) when a sample claiming `uav_id` came from a writer not authorised
+  // to speak for it. Only with DDS Security; without it the partition proves nothing.
+  bool unauthorised(const eprosima::fastdds::dds::SampleInfo& info, int uav_id);
   // Actions wake poll() only when the step's last expected one is in.
   class ActionListener : public eprosima::fastdds::dds::DataReaderListener {
    public:
@@ -78,6 +87,7 @@ class GsNode : public GsLink {
 
   std::atomic<int> actions_expected_{0};
   std::atomic<int> actions_arrived_{0};
+  std::atomic<std::uint64_t> rejected_unauthorised_{0};
   Listener listener_;
   ActionListener action_listener_;
   dds::Participant participant_;
