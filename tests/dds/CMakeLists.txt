@@ -15,3 +15,25 @@ foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_ac
   set_tests_properties(loopback_${name} PROPERTIES TIMEOUT 90 LABELS dds
     FAIL_REGULAR_EXPRESSION "FAIL ")
 endforeach()
+
+# DDS Security: keystores made at test time in the build tree (never committed), by the
+# project's own tool; one more keystore with a foreign CA for the rogue tests.
+set(SWARM_TEST_KEYS ${CMAKE_BINARY_DIR}/test-keys)
+add_test(NAME secure_keys
+  COMMAND sh -c "rm -rf '${SWARM_TEST_KEYS}' && '${CMAKE_SOURCE_DIR}/scripts/swarm-keys' init '${SWARM_TEST_KEYS}/main' --uavs 4 && '${CMAKE_SOURCE_DIR}/scripts/swarm-keys' init '${SWARM_TEST_KEYS}/foreign' --uavs 1")
+set_tests_properties(secure_keys PROPERTIES TIMEOUT 120 FIXTURES_SETUP secure_keys LABELS dds)
+
+add_executable(secure_tests test_secure.cpp)
+target_link_libraries(secure_tests PRIVATE swarm::gs_dds swarm::warnings GTest::gtest_main)
+target_compile_definitions(secure_tests PRIVATE SWARM_TEST_KEYS="${SWARM_TEST_KEYS}")
+gtest_discover_tests(secure_tests TEST_PREFIX "secure_"
+  PROPERTIES FIXTURES_REQUIRED secure_keys LABELS dds TIMEOUT 90)
+
+# Whole missions with DDS Security (tests/dds/secure_test.py).
+foreach(name lockstep)
+  add_test(NAME secure_${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.py
+            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${SWARM_TEST_KEYS}/main ${name})
+  set_tests_properties(secure_${name} PROPERTIES TIMEOUT 200 LABELS dds
+    FIXTURES_REQUIRED secure_keys FAIL_REGULAR_EXPRESSION "FAIL ")
+endforeach()

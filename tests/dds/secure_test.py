@@ -1,0 +1,226 @@
+#!/usr/bin/env python3
+"""Loopback tests of the secure runtime and of deploying models over the air.
+
+Fresh processes on this host only, each test on its own DDS domain and topic prefix, every
+wait bounded by a timeout. The keystore is made at test time in the build tree (fixture
+secure_keys). Models are small random-weight actors made with `swarm-model random`.
+Usage: secure_test.py BIN_DIR SOURCE_DIR KEYSTORE TEST_NAME
+"""
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
+                        pathlib.Path(sys.argv[3]), sys.argv[4])
+QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
+OFFSETS = {"lockstep": 0, "deploy_fly": 1, "deploy_refused": 2}
+DOMAIN = 140 + (os.getpid() % 20) * 3 + OFFSETS[NAME]  # 140..199
+PREFIX = f"secure_{NAME}_{os.getpid()}"
+TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_secure_{NAME}_"))
+CHILDREN = []
+
+
+def fail(msg):
+    print(f"FAIL {NAME}: {msg}")
+    sys.exit(1)
+
+
+def dds_args(secure=True):
+    a = ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+    return a + (["--security", str(KEYS)] if secure else [])
+
+
+def make_models(name, seed):
+    d = TMP / name
+    d.mkdir(exist_ok=True)
+    for i in range(3):
+        subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(d / f"agent{i}.actor"),
+                        "--mission", "navigate", "--role", "uav", "--agent", str(i), "--agents",
+                        "3", "--obs", "18", "--seed", str(seed + i)],
+                       check=True, stdout=subprocess.DEVNULL, timeout=30)
+    return d
+
+
+def spawn(args, log):
+    f = open(TMP / log, "w")
+    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT)
+    CHILDREN.append(p)
+    return p
+
+
+def log_text(log):
+    return (TMP / log).read_text()
+
+
+def wait_for_line(log, text, timeout):
+    """Polls a child's log for `text` (10 ms granularity); False after `timeout` s."""
+    until = time.monotonic() + timeout
+    while time.monotonic() < until:
+        if text in log_text(log):
+            return True
+        time.sleep(0.01)
+    return False
+
+
+def groundstation(out, extra, secure=True, log="gs.log"):
+    mf = SRC / "config" / "missions" / "navigate.yaml"
+    p = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mf), "--seed", "7",
+               "--out", str(TMP / out), "--timeout", "30"] + extra + dds_args(secure), log)
+    try:
+        rc = p.wait(timeout=90)
+    except subprocess.TimeoutExpired:
+        fail(f"ground station timed out; log:\n{log_text(log)}")
+    return rc, json.loads((TMP / out / "summary.json").read_text()) if (TMP / out).exists() else None
+
+
+def check_clean(s, what):
+    if s is None or s["steps"] != 25 or s["outcome"] not in ("succeeded", "failed"):
+        fail(f"{what}: mission did not complete: {s}")
+    if any(not u["alive"] or u["failsafe_steps"] or u["rejected_actions"] for u in s["uavs"]):
+        fail(f"{what}: a UAV was lost, flown with failsafe or rejected: {s['uavs']}")
+
+
+def test_lockstep():
+    """A secure lockstep mission equals the insecure one bit for bit."""
+    models = make_models("models", 100)
+    t0 = time.monotonic()
+    _, secure = groundstation("secure", ["--launch-onboard", "--models", str(models)])
+    t_secure = time.monotonic() - t0
+    check_clean(secure, "secure")
+    if "rejected_unauthorised=0" not in log_text("gs.log"):
+        fail("secure run refused samples of its own UAVs:\n" + log_text("gs.log"))
+    t0 = time.monotonic()
+    _, plain = groundstation("plain", ["--launch-onboard", "--models", str(models)], secure=False,
+                             log="gs_plain.log")
+    t_plain = time.monotonic() - t0
+    check_clean(plain, "plain")
+    a = (TMP / "secure" / "trajectory.csv").read_bytes()
+    b = (TMP / "plain" / "trajectory.csv").read_bytes()
+    if a != b or len(a) < 1000:
+        fail("the secure trajectory differs from the insecure one")
+    print(f"secure and plain trajectory.csv identical ({len(a)} bytes); mission wall time "
+          f"secure {t_secure:.2f} s, plain {t_plain:.2f} s")
+
+
+def keygen():
+    prefix = TMP / "operator"
+    subprocess.run([str(BIN / "swarm-ctl"), "keygen", "--out", str(prefix)], check=True,
+                   stdout=subprocess.DEVNULL, timeout=30)
+    return prefix
+
+
+def start_onboards(models, key_prefix):
+    store = TMP / "store"
+    store.mkdir(exist_ok=True)
+    for i in range(3):
+        spawn([str(BIN / "swarm-onboard"), "--uav", str(i), "--model",
+               str(models / f"agent{i}.actor"), "--operator-key", f"{key_prefix}.pub",
+               "--model-store", str(store)] + dds_args(), f"onboard{i}.log")
+    for i in range(3):
+        if not wait_for_line(f"onboard{i}.log", "ready", 30):
+            fail(f"UAV {i} not ready:\n{log_text(f'onboard{i}.log')}")
+    return store
+
+
+def ctl(args, timeout=30):
+    return subprocess.run([str(BIN / "swarm-ctl")] + dds_args() + ["--timeout", "20"] + args,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def offline_matches(models, out):
+    dump = TMP / f"eval_{out}"
+    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
+                    str(SRC / "config" / "missions" / "navigate.yaml"), "--episodes", "1",
+                    "--seed", "7", "--dump", str(dump)],
+                   check=True, stdout=subprocess.DEVNULL, timeout=60)
+    if (dump / "trajectories.csv").read_bytes() != (TMP / out / "trajectory.csv").read_bytes():
+        fail(f"the mission in {out} did not fly the models of {models.name}")
+
+
+def test_deploy_fly():
+    """Deploy new models to 3 UAVs, then a mission requiring them flies them."""
+    old, new = make_models("old", 100), make_models("new", 200)
+    key = keygen()
+    store = start_onboards(old, key)
+    r = ctl(["deploy", "--models", str(new), "--key", f"{key}.key"])
+    print(r.stdout.strip())
+    if r.returncode != 0 or "deployed=3/3" not in r.stdout:
+        fail(f"deploy failed ({r.returncode}): {r.stdout}\n{r.stderr}")
+    for i in range(3):
+        if (store / f"agent{i}.actor").read_bytes() != (new / f"agent{i}.actor").read_bytes():
+            fail(f"UAV {i} did not store the deployed model")
+    rc, s = groundstation("out", ["--require-models", str(new)])
+    check_clean(s, "after deploy")
+    offline_matches(new, "out")
+    seconds = [l for l in r.stdout.splitlines() if l.startswith("deploy_seconds=")]
+    print(f"3 models deployed and active: {seconds[0] if seconds else '?'}")
+
+
+def test_deploy_refused():
+    """Tampered, unsigned, foreign-key and wrong-mission models are refused; the old ones fly."""
+    old, new = make_models("old", 100), make_models("new", 200)
+    key = keygen()
+    store = start_onboards(old, key)
+    other = TMP / "other"
+    subprocess.run([str(BIN / "swarm-ctl"), "keygen", "--out", str(other)], check=True,
+                   stdout=subprocess.DEVNULL, timeout=30)
+    forge = [str(BIN / "loopback_deploy_forge")] + dds_args() + ["--run-for", "20"]
+    cases = [("tampered", 0, f"{key}.key", "bad signature"),
+             ("unsigned", 1, None, "bad signature"),
+             ("foreign-key", 2, f"{other}.key", "bad signature")]
+    for mode, uav, k, why in cases:
+        args = forge + ["--mode", mode, "--uav", str(uav), "--model", str(new / f"agent{uav}.actor")]
+        r = subprocess.run(args + (["--key", k] if k else []), capture_output=True, text=True,
+                           timeout=40)
+        if r.returncode != 0 or why not in r.stdout:
+            fail(f"{mode} model to UAV {uav} not refused ({r.returncode}): {r.stdout}{r.stderr}")
+        print(f"{mode}: {r.stdout.strip()}")
+    # A correctly signed model of another mission (roundup pursuer) does not fit.
+    wrong = TMP / "wrong"
+    wrong.mkdir()
+    subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(wrong / "agent0.actor"),
+                    "--mission", "roundup", "--role", "pursuer", "--agent", "0", "--agents", "4",
+                    "--obs", "16", "--seed", "5"], check=True, stdout=subprocess.DEVNULL, timeout=30)
+    r = ctl(["deploy", "--models", str(wrong), "--uav", "0", "--key", f"{key}.key"])
+    if r.returncode == 0 or "uav0=refused" not in r.stdout or "does not fit" not in r.stdout:
+        fail(f"wrong-mission model not refused: {r.stdout}{r.stderr}")
+    print(r.stdout.strip())
+    for i in range(3):
+        if (store / f"agent{i}.actor").exists():
+            fail(f"a refused model was stored for UAV {i}")
+        if "refused" not in log_text(f"onboard{i}.log"):
+            fail(f"UAV {i} did not log why it refused")
+    rc, s = groundstation("out", ["--require-models", str(old)])
+    check_clean(s, "after refused deploys")
+    offline_matches(old, "out")
+
+
+def main():
+    passed = False
+    try:
+        {"lockstep": test_lockstep, "deploy_fly": test_deploy_fly,
+         "deploy_refused": test_deploy_refused}[NAME]()
+        print(f"PASS {NAME} (domain {DOMAIN})")
+        passed = True
+    finally:
+        for p in CHILDREN:
+            if p.poll() is None:
+                p.terminate()
+                try:
+                    p.wait(timeout=5)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+                    p.wait()
+        if passed:
+            shutil.rmtree(TMP, ignore_errors=True)  # kept on failure, for the logs
+        else:
+            print(f"files kept in {TMP}")
+
+
+if __name__ == "__main__":
+    main()
