@@ -4,6 +4,8 @@
 //               3-UAV mission)
 //  step3_*, step10_*  closed-loop lockstep step time (states out -> all actions in) of
 //               swarm-groundstation with 3 / 10 swarm-onboard processes
+//  step3_secure_*  the same with DDS Security (PKI-DH, AES-GCM; a keystore made with
+//               scripts/swarm-keys, or --security DIR), and its ratio to the plain step3
 //  inference_us actor forward pass per call (navigate actor, 64x64 hidden)
 //  realtime10_missed  missed deadlines at 100 Hz, 10 UAVs, 1000 steps
 // Models are random-weight actors made with swarm-model; everything runs on loopback.
@@ -16,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -71,6 +74,7 @@ double percentile(std::vector<double> v, double q) {
 
 // The echo child: answers each StepStates with an ActionCommand of the same step.
 int echo(swarm::dds::Options options, int count) {
+  options.uav_id = 0;
   swarm::dds::Participant p(options);
   auto* w = p.writer(TopicId::kAction, swarm::dds::kActionWriterProfile);
   auto* r = p.reader(TopicId::kState, swarm::dds::kStateReaderProfile);
@@ -157,7 +161,8 @@ std::string make_models(const fs::path& dir, int n) {
 }
 
 std::map<std::string, std::string> mission(const fs::path& tmp, int n, const std::string& mode,
-                                           int steps, int domain, const std::string& qos) {
+                                           int steps, int domain, const std::string& qos,
+                                           const std::string& keystore = "") {
   const fs::path models = tmp / ("models" + std::to_string(n));
   make_models(models, n);
   const fs::path yaml = tmp / ("mission" + std::to_string(n) + mode + ".yaml");
@@ -165,12 +170,26 @@ std::map<std::string, std::string> mission(const fs::path& tmp, int n, const std
                       << "\nrun:\n  mode: " << mode << "\n  rate_hz: 100\n  steps: " << steps
                       << "\n";
   int rc = 0;
-  const std::string out =
-      run_capture({exe_dir() + "/swarm-groundstation", "--mission", yaml.string(),
-                   "--launch-onboard", "--models", models.string(), "--domain",
-                   std::to_string(domain), "--qos", qos},
-                  &rc);
+  std::vector<std::string> args = {exe_dir() + "/swarm-groundstation", "--mission", yaml.string(),
+                                   "--launch-onboard", "--models", models.string(), "--domain",
+                                   std::to_string(domain), "--qos", qos};
+  if (!keystore.empty()) args.insert(args.end(), {"--security", keystore});
+  const std::string out = run_capture(args, &rc);
   return key_values(out);
+}
+
+// The keystore for the secure figures: --security DIR, else a new one made in `tmp` by
+// scripts/swarm-keys (found relative to build/bin); "" when neither is there.
+std::string bench_keystore(const std::string& given, const fs::path& tmp) {
+  if (!given.empty()) return given;
+  const fs::path tool = fs::path(exe_dir()) / ".." / ".." / "scripts" / "swarm-keys";
+  std::error_code ec;
+  if (!fs::exists(tool, ec)) return "";
+  fs::create_directories(tmp);
+  const std::string ks = (tmp / "keys").string();
+  int rc = 0;
+  run_capture({tool.lexically_normal().string(), "init", ks, "--uavs", "10"}, &rc);
+  return rc == 0 ? ks : "";
 }
 
 double inference_us(const fs::path& tmp) {
@@ -197,8 +216,10 @@ int main(int argc, char** argv) {
   bool is_echo = false;
   int count = 2000;
   int steps = 1000;
-  app.add_option("--domain", options.domain, "DDS domain id (bench uses D..D+3)")
+  app.add_option("--domain", options.domain, "DDS domain id (bench uses D..D+4)")
       ->check(CLI::Range(0, 228));
+  app.add_option("--security", options.keystore,
+                 "keystore for the secure figures (default: a new one made with scripts/swarm-keys)");
   app.add_option("--qos", options.qos_file, "QoS profile XML");
   app.add_option("--count", count, "round trips to measure");
   app.add_option("--steps", steps, "closed-loop steps per measurement");
@@ -207,6 +228,8 @@ int main(int argc, char** argv) {
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.topic_prefix = "swarm_bench";
+    const std::string given_keystore = options.keystore;  // for the missions only
+    options.keystore.clear();
     if (is_echo) return echo(options, count);
 
     const fs::path tmp = fs::temp_directory_path() / ("swarm-bench-" + std::to_string(getpid()));
@@ -217,6 +240,19 @@ int main(int argc, char** argv) {
     auto s3 = mission(tmp, 3, "lockstep", steps, options.domain + 1, options.qos_file);
     std::printf("step3_median_us=%s\nstep3_p99_us=%s\n", s3["step_median_us"].c_str(),
                 s3["step_p99_us"].c_str());
+    std::fflush(stdout);
+    const std::string keystore = bench_keystore(given_keystore, tmp);
+    if (keystore.empty()) {
+      std::printf("step3_secure=skipped (no --security DIR and no scripts/swarm-keys)\n");
+    } else {
+      auto sec = mission(tmp, 3, "lockstep", steps, options.domain + 4, options.qos_file,
+                         keystore);
+      std::printf("step3_secure_median_us=%s\nstep3_secure_p99_us=%s\n",
+                  sec["step_median_us"].c_str(), sec["step_p99_us"].c_str());
+      const double plain = std::atof(s3["step_median_us"].c_str());
+      const double secure = std::atof(sec["step_median_us"].c_str());
+      if (plain > 0.0 && secure > 0.0) std::printf("step3_secure_ratio=%.2f\n", secure / plain);
+    }
     std::fflush(stdout);
     auto s10 = mission(tmp, 10, "lockstep", steps, options.domain + 2, options.qos_file);
     std::printf("step10_median_us=%s\nstep10_p99_us=%s\n", s10["step_median_us"].c_str(),
