@@ -76,6 +76,12 @@ add_library(swarm_warnings INTERFACE)
 add_library(swarm::warnings ALIAS swarm_warnings)
 target_compile_options(swarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# swarm::cli: CLI11 with the project's exit statuses (cli/include/swarm/cli/parse.hpp).
+add_library(swarm_cli INTERFACE)
+add_library(swarm::cli ALIAS swarm_cli)
+target_include_directories(swarm_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
+target_link_libraries(swarm_cli INTERFACE CLI11::CLI11)
+
 # The git commit goes into model files, so a model names the code that made it.
 execute_process(COMMAND git rev-parse --short=12 HEAD
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SWARM_GIT_COMMIT

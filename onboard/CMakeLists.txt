@@ -13,5 +13,5 @@ target_link_libraries(swarm_onboard_dds PUBLIC swarm::onboard_core swarm::dds
 
 add_executable(swarm_onboard src/main.cpp)
 set_target_properties(swarm_onboard PROPERTIES OUTPUT_NAME swarm-onboard)
-target_link_libraries(swarm_onboard PRIVATE swarm::onboard_dds swarm::process CLI11::CLI11
+target_link_libraries(swarm_onboard PRIVATE swarm::onboard_dds swarm::process swarm::cli
                                     swarm::warnings)

@@ -1,6 +1,6 @@
 # swarm-report: docs/results.md and its plots from the runs of scripts/reproduce.sh.
 add_executable(swarm-report swarm_report.cpp runs.cpp report.cpp sections.cpp)
-target_link_libraries(swarm-report PRIVATE swarm::plot swarm::trainer swarm::warnings CLI11::CLI11
+target_link_libraries(swarm-report PRIVATE swarm::plot swarm::trainer swarm::warnings swarm::cli
   nlohmann_json::nlohmann_json)
 
 # An expected run that is absent is an error naming it, never a row of zeros.

@@ -3,7 +3,7 @@
 // --variants x --seeds pair, <runs>/baseline_<mission>_<policy>.json, optionally the
 // experiments of scripts/experiments.sh and hand-written notes that quote figures as
 // {{name}}; writes <out>/results.md and <out>/results/*.svg.
-#include <CLI/CLI.hpp>
+#include "swarm/cli/parse.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   app.add_option("--notes", notes, "Markdown appended to results.md; {{name}} quotes a figure of the report")
       ->check(CLI::ExistingFile);
-  CLI11_PARSE(app, argc, argv);
+  SWARM_CLI_PARSE(app, argc, argv);
 
   try {
     swarm::report::Options o;

@@ -17,11 +17,11 @@ target_include_directories(swarm_trainer PUBLIC
 find_package(Threads REQUIRED)
 target_link_libraries(swarm_trainer
   PUBLIC swarm::world swarm::policy swarm::shield Eigen3::Eigen yaml-cpp
-  PRIVATE swarm::warnings nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE swarm::plot swarm::warnings nlohmann_json::nlohmann_json Threads::Threads)
 # The instruction set is chosen for the whole build in the root CMakeLists (SWARM_ARCH).
 target_compile_options(swarm_trainer PRIVATE -O3)
 
 add_executable(swarm-trainer src/main.cpp)
-target_link_libraries(swarm-trainer PRIVATE swarm::trainer swarm::warnings CLI11::CLI11)
+target_link_libraries(swarm-trainer PRIVATE swarm::trainer swarm::warnings swarm::cli)
 # The commit goes into every model file the trainer writes.
 target_compile_definitions(swarm-trainer PRIVATE SWARM_GIT_COMMIT="${SWARM_GIT_COMMIT}")

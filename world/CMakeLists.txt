@@ -10,5 +10,5 @@ target_link_libraries(swarm_world PUBLIC yaml-cpp PRIVATE swarm::warnings)
 target_compile_options(swarm_world PRIVATE -O3)
 
 add_executable(swarm-sim tools/swarm_sim.cpp)
-target_link_libraries(swarm-sim PRIVATE swarm::world swarm::warnings CLI11::CLI11
+target_link_libraries(swarm-sim PRIVATE swarm::world swarm::warnings swarm::cli
   nlohmann_json::nlohmann_json)

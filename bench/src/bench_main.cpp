@@ -9,7 +9,7 @@
 //  inference_us actor forward pass per call (navigate actor, 64x64 hidden)
 //  realtime10_missed  missed deadlines at 100 Hz, 10 UAVs, 1000 steps
 // Models are random-weight actors made with swarm-model; everything runs on loopback.
-#include <CLI/CLI.hpp>
+#include "swarm/cli/parse.hpp"
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spawn.h>
@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "round trips to measure");
   app.add_option("--steps", steps, "closed-loop steps per measurement");
   app.add_flag("--echo", is_echo, "internal: run as the echo process");
-  CLI11_PARSE(app, argc, argv);
+  SWARM_CLI_PARSE(app, argc, argv);
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.topic_prefix = "swarm_bench";

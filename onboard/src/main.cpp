@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "swarm/cli/parse.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/onboard/onboard_node.hpp"
 #include "swarm/process/signals.hpp"
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
                  "DDS Security keystore (scripts/swarm-keys; docs/security.md)");
   app.add_option("--identity", options.identity, "identity in the keystore (default: uav<ID>)");
   app.add_flag("--insecure", options.insecure, "allow the multihost profile without security");
-  CLI11_PARSE(app, argc, argv);
+  SWARM_CLI_PARSE(app, argc, argv);
 
   // One shutdown path: a signal sets the stop request, which stops the node once it is
   // attached; the attachment ends before the node is destroyed.

@@ -2,7 +2,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
+#include "swarm/cli/parse.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", bo.threads, "learner threads")->check(CLI::Range(1, 64));
   bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")->check(CLI::Range(1, 100000));
 
-  CLI11_PARSE(app, argc, argv);
+  SWARM_CLI_PARSE(app, argc, argv);
   try {
     if (*train) return cmd_train(ta);
     if (*eval) return cmd_eval(ea);

@@ -1,7 +1,7 @@
 // swarm-sim: the world on its own. `replay` runs a golden MPE episode through the world
 // (and checks it), `bench` measures env steps per second, `rollout` runs one seeded
 // episode of a mission file with random actions and prints what happened.
-#include <CLI/CLI.hpp>
+#include "swarm/cli/parse.hpp"
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -281,7 +281,7 @@ int main(int argc, char** argv) {
   rollout->add_option("--mission", mission, "mission YAML file")->required();
   rollout->add_option("--seed", seed, "reset and action seed");
 
-  CLI11_PARSE(app, argc, argv);
+  SWARM_CLI_PARSE(app, argc, argv);
   try {
     if (*replay) return run_replay(file, check);
     if (*bench) return run_bench(seconds);
