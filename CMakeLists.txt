@@ -17,7 +17,6 @@ find_package(CLI11 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 
 # Instruction set for the whole build (it must be the whole build: Eigen's alignment
 # depends on it and Eigen objects cross library boundaries). x86-64-v3 (AVX2 + FMA) makes

@@ -9,7 +9,7 @@ SWARM_PACKAGES=(
   build-essential cmake git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  googletest libgtest-dev libbenchmark-dev
+  googletest libgtest-dev
   clang-14 libclang-rt-14-dev  # scripts/check.sh: sanitizer and libFuzzer builds (runtimes)
 )
 

@@ -108,7 +108,6 @@ class Participant {
                                                  nullptr,
                                              eprosima::fastdds::dds::StatusMask mask =
                                                  eprosima::fastdds::dds::StatusMask::none());
-  eprosima::fastdds::dds::DomainParticipant* get() { return participant_; }
 
   bool secure() const { return secure_; }
   // The UAV id whose partition ("uav<id>") the remote writer `publication` announced, -1

@@ -36,7 +36,6 @@ class Agent {
   std::string accept(const link::MissionInfo& m);
   bool has_mission() const { return has_mission_; }
   const link::MissionInfo& mission() const { return mission_; }
-  void drop_mission() { has_mission_ = false; }
 
   // Records a step's states (ignored when they belong to another mission or an older
   // step than the newest taken). Never allocates.

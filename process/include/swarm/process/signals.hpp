@@ -51,8 +51,6 @@ class SignalWatcher {
 
   // Which signal arrived (0 = none yet).
   int received() const { return received_; }
-  // For a child process before exec: restore the default mask (signals unblocked).
-  static void unblock_in_child();
 
  private:
   std::function<void()> on_signal_;
