@@ -20,6 +20,7 @@ TEST(unit_limits, idl_sequence_bounds_equal_the_world_limits) {
       {"UavAssignment", sw::kMaxAgents},  // Mission.uavs: every agent's role
       {"UavFlags", sw::kMaxAgents},       // MissionStatus.uavs
       {"Point2", sw::kMaxPlaces},         // Mission.places: landmarks or obstacles
+      {"octet", sw::kMaxModelFileBytes},  // ModelDeploy.data: one model file
   };
   const std::filesystem::path dir = std::filesystem::path(SWARM_SOURCE_DIR) / "idl/swarm/msg";
   ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
@@ -42,7 +43,7 @@ TEST(unit_limits, idl_sequence_bounds_equal_the_world_limits) {
       ++checked;
     }
   }
-  EXPECT_GE(checked, 4);  // StepStates, Mission (2), MissionStatus
+  EXPECT_GE(checked, 5);  // StepStates, Mission (2), MissionStatus, ModelDeploy
 }
 
 TEST(unit_limits, episode_record_estimate) {

@@ -15,6 +15,9 @@ namespace swarm::world {
 constexpr int kMaxAgents = 128;
 // Landmarks (navigate) or obstacles (roundup): Mission.places is sequence<Point2, 64>.
 constexpr int kMaxPlaces = 64;
+// Bytes of one model file sent over DDS to a UAV (ModelDeploy.data is
+// sequence<octet, 262144>; a shipped actor is about 80 KB).
+constexpr int kMaxModelFileBytes = 262144;
 // Steps in one episode.
 constexpr int kMaxEpisodeLength = 1000000;
 
