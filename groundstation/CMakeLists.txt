@@ -8,9 +8,9 @@ add_library(swarm_gs_core STATIC
   src/launcher.cpp)
 add_library(swarm::gs_core ALIAS swarm_gs_core)
 target_include_directories(swarm_gs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# swarm::trainer: the one definition of the episode seeding rule and model file names.
+# The episode contract (seed rule, metrics, success, trajectory rows) comes from swarm::world.
 target_link_libraries(swarm_gs_core
-  PUBLIC swarm::link swarm::world swarm::shield swarm::trainer
+  PUBLIC swarm::link swarm::world swarm::shield
   PRIVATE swarm::plot nlohmann_json::nlohmann_json swarm::warnings)
 
 add_library(swarm_gs_dds STATIC src/gs_node.cpp)
@@ -19,7 +19,7 @@ target_link_libraries(swarm_gs_dds PUBLIC swarm::gs_core swarm::dds PRIVATE swar
 
 add_executable(swarm_groundstation src/main.cpp)
 set_target_properties(swarm_groundstation PROPERTIES OUTPUT_NAME swarm-groundstation)
-target_link_libraries(swarm_groundstation PRIVATE swarm::gs_dds swarm::process CLI11::CLI11
+target_link_libraries(swarm_groundstation PRIVATE swarm::gs_dds swarm::process swarm::policy CLI11::CLI11
                                           swarm::warnings)
 
 add_executable(swarm_ctl src/ctl_main.cpp)

@@ -1,4 +1,5 @@
-# The actor network and its model file. Pure C++ with Eigen; no DDS.
+# The actor network and its model file. Pure C++ with Eigen, and swarm::world for its
+# SplitMix64 and file reader; no DDS.
 add_library(swarm_policy
   src/actor.cpp
   src/model_file.cpp)
@@ -7,7 +8,7 @@ target_include_directories(swarm_policy PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(swarm_policy
   PUBLIC Eigen3::Eigen
-  PRIVATE swarm::warnings)
+  PRIVATE swarm::world swarm::warnings)
 
 # swarm-model: inspect, verify and make model files.
 add_executable(swarm_model tools/swarm_model_main.cpp)

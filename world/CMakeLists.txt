@@ -1,8 +1,11 @@
-# The world library: physics, observations, rewards, metrics, mission YAML. No DDS.
+# The world library: physics, observations, rewards, metrics, mission YAML, and the
+# episode contract (seed rule, metric accumulator, success rule, trajectory CSV row). No DDS.
 add_library(swarm_world
   src/world.cpp
   src/rng.cpp
   src/config.cpp
+  src/episode.cpp
+  src/file.cpp
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

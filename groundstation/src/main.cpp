@@ -19,7 +19,8 @@
 #include "swarm/groundstation/outputs.hpp"
 #include "swarm/groundstation/run_config.hpp"
 #include "swarm/process/signals.hpp"
-#include "swarm/trainer/train.hpp"
+#include "swarm/policy/actor.hpp"
+#include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
 
 namespace sg = swarm::groundstation;
@@ -115,7 +116,7 @@ int main(int argc, char** argv) {
           sg::OnboardLauncher::beside_self("swarm-onboard"), common);
       for (int i = 0; i < n; ++i) {
         const std::string model = config.models.empty()
-                                      ? swarm::trainer::model_path(models_dir, i)
+                                      ? swarm::policy::model_path(models_dir, i)
                                       : (fs::path(models_dir) / config.models[i]).string();
         launcher->launch(i, model);
       }

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "swarm/trainer/rollout.hpp"
 #include "swarm/world/rng.hpp"
 
 namespace swarm::groundstation {
@@ -16,8 +15,8 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
       n_(world::num_agents(params)),
       steps_(steps > 0 ? steps : params.episode_length) {
   world::validate(params_);
-  // The trainer's seeding rule for episode 0, so a lockstep run equals `eval --seed S`.
-  world::Rng rng(trainer::episode_seed(seed, 0));
+  // The seed rule for episode 0, so a lockstep run equals `eval --seed S`.
+  world::Rng rng(world::episode_seed(seed, 0));
   state_ = world::reset(params_, rng);
   u_.assign(n_, {});
   answered_.assign(n_, false);
@@ -33,7 +32,7 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
     uavs_[i].last_status.detail.reserve(200);
   }
   rewards_.assign(n_, 0.0);
-  metrics_.returns.assign(n_, 0.0);
+  metrics_.start(n_);
   rows_.reserve(static_cast<std::size_t>(steps_ + 1) * n_);
   record_rows();
 }
@@ -152,15 +151,7 @@ void MissionRun::advance() {
   world::step(params_, state_, u_.data());
   record_rows();
   world::rewards(params_, state_, rewards_.data());
-  for (int i = 0; i < n_; ++i) metrics_.returns[i] += rewards_[i];
-  last_ = world::metrics(params_, state_);
-  metrics_.R += last_.literature_reward;
-  metrics_.d_sum += last_.nearest_sum;
-  metrics_.collisions += last_.uav_collisions;
-  metrics_.obstacle_contacts += last_.obstacle_contacts;
-  metrics_.captures += last_.captures;
-  metrics_.landmarks_occupied = last_.landmarks_occupied;
-  if (last_.captures > 0 && metrics_.first_capture_step < 0) metrics_.first_capture_step = state_.t;
+  metrics_.add(state_.t, world::metrics(params_, state_), rewards_.data());
   for (int i = 0; i < n_; ++i) {
     answered_[i] = false;
     valid_[i] = false;
@@ -196,18 +187,7 @@ void MissionRun::fill_status(link::Outcome outcome, std::uint64_t stamp_ns,
   for (std::size_t i = 0; i < uavs_.size(); ++i) s.uavs[i] = uavs_[i].flags;
 }
 
-link::MissionStatusMsg MissionRun::status(link::Outcome outcome, std::uint64_t stamp_ns) const {
-  link::MissionStatusMsg s;
-  fill_status(outcome, stamp_ns, s);
-  return s;
-}
-
-bool MissionRun::goal_met() const {
-  if (params_.mission == world::Mission::kNavigate) {
-    return state_.t > 0 && metrics_.landmarks_occupied == params_.num_landmarks;
-  }
-  return metrics_.captures > 0;
-}
+bool MissionRun::goal_met() const { return world::episode_success(params_, metrics_); }
 
 bool MissionRun::succeeded() const {
   return goal_met() && metrics_.collisions <= success_.max_collisions &&

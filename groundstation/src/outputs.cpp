@@ -29,10 +29,9 @@ StepTimes step_times(const std::vector<double>& step_us) {
 void write_trajectory_csv(const std::string& path, const MissionRun& run) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  std::fputs("episode,step,uav,x,y,vx,vy,ax,ay\n", f);
+  std::fputs(world::kTrajectoryCsvHeader, f);
   for (const TrajectoryRow& r : run.trajectory()) {
-    std::fprintf(f, "0,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r.step, r.uav, r.p.x, r.p.y,
-                 r.v.x, r.v.y, r.u.x, r.u.y);
+    std::fputs(world::trajectory_row(0, r.step, r.uav, r.p, r.v, r.u).c_str(), f);
   }
   if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
 }
@@ -40,8 +39,7 @@ void write_trajectory_csv(const std::string& path, const MissionRun& run) {
 void write_summary_json(const std::string& path, const MissionRun& run, const RunConfig& config,
                         const RunResult& result) {
   using nlohmann::json;
-  const EpisodeMetrics& m = run.metrics();
-  const int steps = std::max(1, run.step());
+  const world::EpisodeMetrics& m = run.metrics();
   json j;
   j["mission"] = world::to_string(run.params().mission);
   j["mode"] = to_string(config.mode);
@@ -66,7 +64,7 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
   if (!result.error.empty()) j["error"] = result.error;
   // The eval metrics of this one episode, named as in `swarm-trainer eval --json`.
   j["metrics"] = {{"R", m.R},
-                  {"D_per_step", m.d_sum / steps},
+                  {"D_per_step", m.d_per_step()},
                   {"collisions", m.collisions},
                   {"obstacle_contacts", m.obstacle_contacts},
                   {"landmarks_occupied", m.landmarks_occupied},

@@ -10,7 +10,7 @@ RunConfig parse_run(const YAML::Node& run, const std::string& file, int agents) 
   RunConfig c;
   if (!run || run.IsNull()) return c;
   world::MapReader r(run, file, "run");
-  // Seeds up to 2^31: the trainer puts the seed in the high 32 bits of the episode seed.
+  // Seeds up to 2^31: the seed rule (world::episode_seed) puts it in the high 32 bits.
   c.seed = static_cast<std::uint64_t>(r.get_int("seed", 1, 0, 2147483647));
   c.mode = r.get_choice("mode", "lockstep", {"lockstep", "realtime"}) == "lockstep"
                ? Mode::kLockstep

@@ -3,23 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 
 namespace swarm::onboard {
 
-namespace {
-
-std::vector<std::uint8_t> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw policy::ModelError(path + ": cannot open model file");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-}  // namespace
-
 Agent::Agent(int uav_id, const std::string& model_path) : uav_id_(uav_id) {
-  const std::vector<std::uint8_t> bytes = read_file(model_path);
+  const std::vector<std::uint8_t> bytes = policy::read_model_file(model_path);
   actor_ = policy::decode_actor(bytes, model_path);
   checksum_ = policy::actor_checksum(bytes);
   runner_ = std::make_unique<policy::ActorRunner>(actor_);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "swarm/world/rng.hpp"
+
 namespace swarm::policy {
 namespace {
 
@@ -33,16 +35,10 @@ bool is_known(Activation a) {
   throw ModelError(what + ": " + problem);
 }
 
-// SplitMix64: enough for weight initialisation, and defined here so the same seed gives
-// the same actor everywhere.
-std::uint64_t splitmix64(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+// Weights from world::splitmix64 (defined by the project, so the same seed gives the same
+// actor everywhere).
 float uniform(std::uint64_t& state, float lo, float hi) {
-  const double u = static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
+  const double u = static_cast<double>(world::splitmix64(state) >> 11) * 0x1.0p-53;
   return static_cast<float>(lo + (hi - lo) * u);
 }
 

@@ -5,11 +5,12 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "swarm/policy/actor.hpp"
+#include "swarm/world/file.hpp"
 
 namespace swarm::policy {
 namespace {
@@ -318,14 +319,20 @@ Actor decode_actor(const std::vector<std::uint8_t>& bytes, const std::string& wh
   return actor;
 }
 
-Actor load_actor(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot open: ") + std::strerror(errno));
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                  std::istreambuf_iterator<char>());
-  if (in.bad()) fail(path, "read error");
-  return decode_actor(bytes, path);
+std::string model_path(const std::string& dir, int agent) {
+  return (std::filesystem::path(dir) / ("agent" + std::to_string(agent) + ".actor")).string();
 }
+
+std::vector<std::uint8_t> read_model_file(const std::string& path) {
+  try {
+    const std::string bytes = world::read_file(path);
+    return {bytes.begin(), bytes.end()};
+  } catch (const world::FileError& e) {
+    throw ModelError(e.what());
+  }
+}
+
+Actor load_actor(const std::string& path) { return decode_actor(read_model_file(path), path); }
 
 void save_actor(const std::string& path, const Actor& actor) {
   const std::vector<std::uint8_t> bytes = [&] {

@@ -3,9 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,12 +30,6 @@ int usage_error(const std::string& msg) {
   return 2;
 }
 
-std::vector<std::uint8_t> read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw swarm::policy::ModelError(path + ": cannot open");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 void print_floats(const char* name, const std::vector<float>& v) {
   std::printf("%-15s [", name);
   for (std::size_t i = 0; i < v.size(); ++i) std::printf("%s%.6g", i ? ", " : "", v[i]);
@@ -46,7 +38,7 @@ void print_floats(const char* name, const std::vector<float>& v) {
 
 int info(const std::string& path, bool show_config) {
   using namespace swarm::policy;
-  const std::vector<std::uint8_t> bytes = read_bytes(path);
+  const std::vector<std::uint8_t> bytes = swarm::policy::read_model_file(path);
   const Actor a = decode_actor(bytes, path);  // verifies everything, or throws
   const ActorMeta& m = a.meta;
   std::printf("file            %s (%zu bytes)\n", path.c_str(), bytes.size());
@@ -155,7 +147,7 @@ int main(int argc, char** argv) {
       int rc = 0;
       for (int i = 2; i < argc; ++i) {
         try {
-          const std::vector<std::uint8_t> bytes = read_bytes(argv[i]);
+          const std::vector<std::uint8_t> bytes = swarm::policy::read_model_file(argv[i]);
           swarm::policy::decode_actor(bytes, argv[i]);
           std::printf("%s: ok (checksum %s)\n", argv[i],
                       swarm::policy::actor_checksum(bytes).c_str());

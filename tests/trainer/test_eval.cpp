@@ -34,7 +34,7 @@ TEST(TrainerEval, ReferencePoliciesRankAsExpectedOnNavigate) {
   // The same seed gives the same numbers; the no-op policy has no randomness of its own,
   // so its first episode equals a direct reset with the documented seed.
   EXPECT_EQ(st::evaluate(p, random, 3, 200).R.mean, r.R.mean);
-  sw::Rng rng(st::episode_seed(3, 0));
+  sw::Rng rng(sw::episode_seed(3, 0));
   const sw::State s0 = sw::reset(p, rng);
   double first_x = 0.0;
   st::rollout_episode(p, noop, 3, 0, [&](int step, const sw::State& s, const sw::Vec2*) {
@@ -55,7 +55,8 @@ TEST(TrainerEval, RoundupCountsCapturesAndFirstCaptureStep) {
   EXPECT_GT(o.episodes_with_capture, 0);
   EXPECT_GE(o.first_capture_step.mean, 1.0);
   EXPECT_LE(o.first_capture_step.mean, 25.0);
-  EXPECT_EQ(o.success_rate, 0.0);  // success is a navigate notion
+  // Roundup success: at least one capture in the episode (world::episode_success).
+  EXPECT_EQ(o.success_rate, o.episodes_with_capture / 100.0);
 }
 
 namespace {
@@ -164,13 +165,15 @@ TEST(TrainerEval, ShieldOffIsTheActionsAloneAndOnCutsAvoidableCollisions) {
 TEST(TrainerEval, SuccessRuleCountsCollisions) {
   const sw::MissionParams p = sw::default_params(sw::Mission::kNavigate);
   st::EpisodeStats e;
-  e.success = true;
+  e.start(sw::num_agents(p));
+  e.steps = p.episode_length;
+  e.landmarks_occupied = p.num_landmarks;  // the goal met
   e.collisions = 1;
   sw::SuccessRule strict;  // at most 0 collisions
   EXPECT_FALSE(st::safe_success(p, e, strict));
   sw::SuccessRule lenient;
   lenient.max_collisions = 1;
   EXPECT_TRUE(st::safe_success(p, e, lenient));
-  e.success = false;
+  e.landmarks_occupied = p.num_landmarks - 1;
   EXPECT_FALSE(st::safe_success(p, e, lenient));
 }

@@ -56,7 +56,7 @@ TEST(TrainerTrainingRun, ShortNavigateRunBeatsRandomByMargin) {
 
   std::vector<swarm::policy::Actor> actors;
   for (int i = 0; i < 3; ++i) {
-    actors.push_back(swarm::policy::load_actor(st::model_path(opt.out_dir, i)));
+    actors.push_back(swarm::policy::load_actor(swarm::policy::model_path(opt.out_dir, i)));
     const auto& m = actors.back().meta;
     EXPECT_EQ(m.mission, "navigate");
     EXPECT_EQ(m.role, "uav");
@@ -104,7 +104,7 @@ TEST(TrainerTrainingRun, RolloutIsReproducibleAndDumpsAppliedActions) {
   ASSERT_EQ(rows[0].size(), 4u * 26u);  // reset state plus 25 steps, 4 agents
   EXPECT_EQ(rows[0], rows[1]);
   // Replaying the dumped u through the world gives the dumped states bit for bit.
-  sw::Rng rng(st::episode_seed(5, 3));
+  sw::Rng rng(sw::episode_seed(5, 3));
   sw::State s = sw::reset(p, rng);
   for (int t = 1; t <= 25; ++t) {
     sw::Vec2 u[4];
@@ -116,7 +116,7 @@ TEST(TrainerTrainingRun, RolloutIsReproducibleAndDumpsAppliedActions) {
     }
   }
   // A different episode is a different reset.
-  const st::EpisodeStats e3 = st::rollout_episode(p, pol, 5, 3);
-  const st::EpisodeStats e4 = st::rollout_episode(p, pol, 5, 4);
+  const sw::EpisodeMetrics e3 = st::rollout_episode(p, pol, 5, 3);
+  const sw::EpisodeMetrics e4 = st::rollout_episode(p, pol, 5, 4);
   EXPECT_NE(e3.returns[3], e4.returns[3]);
 }

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace swarm::trainer {
@@ -23,14 +21,6 @@ Algorithm algorithm_from_string(const std::string& s) {
   if (s == "improved") return Algorithm::kImproved;
   if (s == "ddpg") return Algorithm::kDdpg;
   throw std::invalid_argument("unknown algorithm '" + s + "' (maddpg, improved, ddpg)");
-}
-
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 namespace {
@@ -95,7 +85,7 @@ MemoryEstimate estimate_memory(const TrainConfig& c) {
 TrainConfig load_train_config(const std::string& path) {
   TrainConfig c;
   c.config_path = path;
-  c.config_text = read_text_file(path);
+  c.config_text = world::read_config_text(path);
   YAML::Node root = world::load_yaml_file(path);
   world::MapReader top(root, path);
   const std::string mission_rel = top.get_string("mission", "");
@@ -107,7 +97,7 @@ TrainConfig load_train_config(const std::string& path) {
     top.fail("mission", "no mission file at " + c.mission_path + " (the path is relative to this file)");
   }
   world::MissionFile mission = world::load_mission_file(c.mission_path);
-  c.mission_text = read_text_file(c.mission_path);
+  c.mission_text = world::read_config_text(c.mission_path);
   c.params = mission.params;
 
   world::MapReader t = top.child("train");

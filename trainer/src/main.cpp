@@ -88,7 +88,7 @@ void apply_target(const EvalArgs& a, const world::MissionParams& params, trainer
   }
   std::vector<policy::Actor> targets;
   for (int i = params.num_uavs; i < world::num_agents(params); ++i) {
-    const std::string path = trainer::model_path(a.target_models, i);
+    const std::string path = policy::model_path(a.target_models, i);
     if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such target model (--target-models)");
     targets.push_back(policy::load_actor(path));
     if (targets.back().meta.obs_dim != world::obs_dim(params, i))
@@ -112,11 +112,11 @@ int cmd_eval(const EvalArgs& a) {
   }
   if (!a.models.empty()) {
     // agent0.actor, agent1.actor, ... until the first missing one.
-    for (int i = 0; std::filesystem::exists(trainer::model_path(a.models, i)); ++i)
-      actors.push_back(policy::load_actor(trainer::model_path(a.models, i)));
+    for (int i = 0; std::filesystem::exists(policy::model_path(a.models, i)); ++i)
+      actors.push_back(policy::load_actor(policy::model_path(a.models, i)));
     if (actors.empty()) throw std::runtime_error(a.models + ": no agent0.actor in this directory");
     if (!have_params) {
-      mission = trainer::mission_from_meta(actors[0].meta, trainer::model_path(a.models, 0));
+      mission = trainer::mission_from_meta(actors[0].meta, policy::model_path(a.models, 0));
       params = mission.params;
       have_params = true;
     }
@@ -129,7 +129,7 @@ int cmd_eval(const EvalArgs& a) {
                                std::to_string(n) + " agents");
     for (int i = 0; i < n; ++i) {
       if (actors[i].meta.obs_dim != world::obs_dim(params, i))
-        throw std::runtime_error(trainer::model_path(a.models, i) + ": obs_dim " +
+        throw std::runtime_error(policy::model_path(a.models, i) + ": obs_dim " +
                                  std::to_string(actors[i].meta.obs_dim) + " but the mission gives " +
                                  std::to_string(world::obs_dim(params, i)));
     }

@@ -161,39 +161,27 @@ class SpawnContacts {
 EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
                              std::uint64_t episode, const StepSink& sink, shield::TeamShield* shield) {
   const int n = world::num_agents(p);
-  world::Rng rng(episode_seed(seed, episode));
+  world::Rng rng(world::episode_seed(seed, episode));
   world::State s = world::reset(p, rng);
   std::vector<world::Vec2> u(static_cast<std::size_t>(n));
   std::vector<double> r(static_cast<std::size_t>(n));
   EpisodeStats out;
-  out.returns.assign(static_cast<std::size_t>(n), 0.0);
+  out.start(n);
   if (sink) sink(0, s, nullptr);
   const world::StepMetrics spawn = world::metrics(p, s);
   out.spawn_overlaps = spawn.uav_collisions;
   out.spawn_obstacle_overlaps = spawn.obstacle_contacts;
   SpawnContacts spawn_contacts(p, s);
   if (shield != nullptr) shield->reset();
-  double d_sum = 0.0;
-  world::StepMetrics m;
   for (int t = 1; t <= p.episode_length; ++t) {
     policy.act(p, s, rng, u.data());
     if (shield != nullptr) out.shield_interventions += shield->apply(s, u.data());
     world::step(p, s, u.data());
     if (sink) sink(t, s, u.data());
     world::rewards(p, s, r.data());
-    for (int i = 0; i < n; ++i) out.returns[i] += r[i];
-    m = world::metrics(p, s);
+    out.add(t, world::metrics(p, s), r.data());
     spawn_contacts.count(p, s, out.spawn_contact_steps, out.spawn_obstacle_contact_steps);
-    out.R += m.literature_reward;
-    d_sum += m.nearest_sum;
-    out.collisions += m.uav_collisions;
-    out.obstacle_contacts += m.obstacle_contacts;
-    out.captures += m.captures;
-    if (m.captures > 0 && out.first_capture_step < 0) out.first_capture_step = t;
   }
-  out.d_per_step = d_sum / std::max(1, p.episode_length);
-  out.landmarks_occupied = m.landmarks_occupied;
-  out.success = p.mission == world::Mission::kNavigate && m.landmarks_occupied == p.num_landmarks;
   return out;
 }
 
@@ -212,11 +200,10 @@ Stat stat_of(const std::vector<double>& xs) {
   return st;
 }
 
-void write_dump_header(std::FILE* f) { std::fputs("episode,step,uav,x,y,vx,vy,ax,ay\n", f); }
+void write_dump_header(std::FILE* f) { std::fputs(world::kTrajectoryCsvHeader, f); }
 
 bool safe_success(const world::MissionParams& p, const EpisodeStats& st, const world::SuccessRule& rule) {
-  const bool goal = p.mission == world::Mission::kNavigate ? st.success : st.captures > 0;
-  return goal && st.collisions <= rule.max_collisions && st.obstacle_contacts <= rule.max_obstacle_contacts;
+  return world::episode_success(p, st) && st.collisions <= rule.max_collisions && st.obstacle_contacts <= rule.max_obstacle_contacts;
 }
 
 EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed, int n,
@@ -245,20 +232,19 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
       sink = [&](int step, const world::State& s, const world::Vec2* u) {
         for (std::size_t i = 0; i < s.p.size(); ++i) {
           const world::Vec2 a = u != nullptr ? u[i] : world::Vec2{};
-          std::fprintf(dump_csv, "%d,%d,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", e, step, i, s.p[i].x,
-                       s.p[i].y, s.v[i].x, s.v[i].y, a.x, a.y);
+          std::fputs(world::trajectory_row(e, step, static_cast<int>(i), s.p[i], s.v[i], a).c_str(), dump_csv);
         }
       };
     }
     const EpisodeStats st = rollout_episode(p, policy, seed, static_cast<std::uint64_t>(e), sink, shield.get());
     R.push_back(st.R);
-    d.push_back(st.d_per_step);
+    d.push_back(st.d_per_step());
     col.push_back(st.collisions);
     obs.push_back(st.obstacle_contacts);
     lm.push_back(st.landmarks_occupied);
     cap.push_back(st.captures);
     if (st.first_capture_step >= 0) first.push_back(st.first_capture_step);
-    successes += st.success ? 1 : 0;
+    successes += world::episode_success(p, st) ? 1 : 0;
     safe_successes += safe_success(p, st, success) ? 1 : 0;
     spawn.push_back(st.spawn_overlaps);
     spawn_obs.push_back(st.spawn_obstacle_overlaps);

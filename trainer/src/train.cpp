@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "swarm/trainer/replay.hpp"
-#include "swarm/trainer/rollout.hpp"
+#include "swarm/world/episode.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::trainer {
@@ -32,39 +32,194 @@ std::string format_duration(double s) {
   return buf;
 }
 
-// Running means over the last kWindow episodes, for the progress line.
-constexpr std::size_t kWindow = 100;
-struct Recent {
-  std::deque<double> R, reward, collisions, captures;
-  void push(double r, double rew, double col, double cap) {
-    R.push_back(r);
-    reward.push_back(rew);
-    collisions.push_back(col);
-    captures.push_back(cap);
-    if (R.size() > kWindow) {
-      R.pop_front();
-      reward.pop_front();
-      collisions.pop_front();
-      captures.pop_front();
+// Seed offsets of the trainer's random streams (episode resets use world::episode_seed()).
+constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;  // "noise"
+constexpr std::uint64_t kInitStream = 0x696e6974ULL;     // "init"
+
+// DIR/train.csv: a header, then one row per episode; flushed about once a second so a
+// crash loses little.
+class TrainCsv {
+ public:
+  TrainCsv(const std::string& out_dir, int num_agents) {
+    path_ = (std::filesystem::path(out_dir) / "train.csv").string();
+    f_ = std::fopen(path_.c_str(), "w");
+    if (f_ == nullptr) throw std::runtime_error(path_ + ": cannot open for writing");
+    std::fputs("episode", f_);
+    for (int i = 0; i < num_agents; ++i) std::fprintf(f_, ",reward_%d", i);
+    std::fputs(",R,uav_collisions,obstacle_contacts,captures,landmarks_occupied,wall_s\n", f_);
+    last_flush_ = Clock::now();
+  }
+  ~TrainCsv() {
+    if (f_ != nullptr) std::fclose(f_);
+  }
+  TrainCsv(const TrainCsv&) = delete;
+  TrainCsv& operator=(const TrainCsv&) = delete;
+
+  void row(int episode, const world::EpisodeMetrics& m, double wall_s) {
+    std::fprintf(f_, "%d", episode);
+    for (double r : m.returns) std::fprintf(f_, ",%.6g", r);
+    std::fprintf(f_, ",%.6g,%d,%d,%d,%d,%.3f\n", m.R, m.collisions, m.obstacle_contacts, m.captures,
+                 m.landmarks_occupied, wall_s);
+    const auto now = Clock::now();
+    if (now - last_flush_ > std::chrono::seconds(1)) {
+      std::fflush(f_);
+      last_flush_ = now;
     }
+  }
+  void close() {
+    const int rc = std::fclose(f_);
+    f_ = nullptr;
+    if (rc != 0) throw std::runtime_error(path_ + ": write failed");
+  }
+
+ private:
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  Clock::time_point last_flush_;
+};
+
+// The progress line on stderr: running means over the last kWindow episodes, live (\r)
+// on a terminal, else a plain line every log_percent % of the episodes.
+class Progress {
+ public:
+  Progress(const TrainConfig& config, const TrainOptions& options, Clock::time_point t0)
+      : episodes_(config.episodes),
+        options_(options),
+        last_line_(t0),
+        log_every_(std::max(1, config.episodes * std::max(1, options.log_percent) / 100)) {}
+
+  void episode_done(int ep, const world::EpisodeMetrics& m, double noise, double wall) {
+    double reward_sum = 0.0;
+    for (double r : m.returns) reward_sum += r;
+    push(R_, m.R);
+    push(reward_, reward_sum);
+    push(collisions_, m.collisions);
+    push(captures_, m.captures);
+    if (options_.quiet) return;
+    const double eps = (ep + 1) / std::max(wall, 1e-9);
+    const double eta = (episodes_ - ep - 1) / std::max(eps, 1e-9);
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "episode %d/%d  %.0f ep/s  ETA %s  R(100) %.1f  reward(100) %.2f  collisions(100) %.2f%s  noise %.3f",
+                  ep + 1, episodes_, eps, format_duration(eta).c_str(), mean(R_), mean(reward_),
+                  mean(collisions_), captures_text().c_str(), noise);
+    const bool last = ep + 1 == episodes_;
+    if (options_.progress_tty) {
+      const auto now = Clock::now();
+      if (now - last_line_ > std::chrono::milliseconds(250) || last) {
+        std::fprintf(stderr, "\r%s\x1b[K", line);
+        last_line_ = now;
+      }
+    } else if (ep + 1 >= next_log_ || last) {
+      std::fprintf(stderr, "%s\n", line);
+      next_log_ = ep + 1 + log_every_;
+    }
+  }
+  void finish() const {
+    if (!options_.quiet && options_.progress_tty) std::fputc('\n', stderr);
+  }
+
+ private:
+  static constexpr std::size_t kWindow = 100;
+  static void push(std::deque<double>& d, double x) {
+    d.push_back(x);
+    if (d.size() > kWindow) d.pop_front();
   }
   static double mean(const std::deque<double>& d) {
     double s = 0.0;
     for (double x : d) s += x;
     return d.empty() ? 0.0 : s / static_cast<double>(d.size());
   }
+  std::string captures_text() const {
+    if (captures_.empty() || mean(captures_) == 0.0) return "";
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "  captures(100) %.2f", mean(captures_));
+    return buf;
+  }
+
+  int episodes_;
+  const TrainOptions& options_;
+  Clock::time_point last_line_;
+  int log_every_;
+  int next_log_ = 0;
+  std::deque<double> R_, reward_, collisions_, captures_;
 };
 
-// Seed offsets of the trainer's random streams (episode resets use episode_seed()).
-constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;  // "noise"
-constexpr std::uint64_t kInitStream = 0x696e6974ULL;     // "init"
+// Plays training episodes: exploration noise on the actors' actions, every transition
+// stored, a learning round every update_every env steps once the buffer holds warmup
+// transitions. Everything is allocated in the constructor.
+class EpisodePlayer {
+ public:
+  EpisodePlayer(const TrainConfig& config, Learner& learner, ReplayBuffer& buffer)
+      : config_(config),
+        p_(config.params),
+        n_(world::num_agents(p_)),
+        learner_(learner),
+        buffer_(buffer),
+        noise_rng_(config.seed ^ kNoiseStream),
+        obs_(static_cast<std::size_t>(learner.obs_total())),
+        next_obs_(obs_.size()),
+        act_(static_cast<std::size_t>(n_ * world::kActDim)),
+        rew_(static_cast<std::size_t>(n_)),
+        r_(static_cast<std::size_t>(n_)),
+        u_(static_cast<std::size_t>(n_)) {
+    metrics_.start(n_);
+  }
 
-std::string captures_text(const Recent& r) {
-  if (r.captures.empty() || Recent::mean(r.captures) == 0.0) return "";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "  captures(100) %.2f", Recent::mean(r.captures));
-  return buf;
-}
+  // Episode ep (reset by the seed rule) with exploration noise of std `noise`.
+  const world::EpisodeMetrics& play(int ep, double noise, TrainResult& res) {
+    world::Rng env_rng(world::episode_seed(config_.seed, static_cast<std::uint64_t>(ep)));
+    world::State s = world::reset(p_, env_rng);
+    world::observe_all(p_, s, obs_);
+    if (ep == 0) first_obs_ = obs_;
+    metrics_.start(n_);
+    for (int t = 1; t <= p_.episode_length; ++t) {
+      noisy_actions(noise);
+      world::step(p_, s, u_.data());
+      world::observe_all(p_, s, next_obs_);
+      world::rewards(p_, s, r_.data());
+      mix_team_rewards(p_, config_.team_reward, r_.data(), rew_.data());
+      metrics_.add(t, world::metrics(p_, s), r_.data());
+      buffer_.add(obs_.data(), act_.data(), rew_.data(), next_obs_.data());
+      obs_.swap(next_obs_);
+      ++res.env_steps;
+      if (buffer_.size() >= config_.warmup && res.env_steps % config_.update_every == 0) {
+        const auto tl = Clock::now();
+        learner_.update(buffer_);
+        res.learn_s += seconds_since(tl);
+        ++res.learning_rounds;
+      }
+    }
+    return metrics_;
+  }
+  // Every agent's observation at the reset of episode 0 (the models' examples).
+  const std::vector<float>& first_obs() const { return first_obs_; }
+
+ private:
+  void noisy_actions(double noise) {
+    const int a = world::kActDim;
+    for (int i = 0; i < n_; ++i) {
+      float* ai = act_.data() + a * i;
+      learner_.act(i, obs_.data() + learner_.obs_offset(i), ai);
+      for (int k = 0; k < a; ++k) {
+        const double x = ai[k] + noise * noise_rng_.normal();
+        ai[k] = static_cast<float>(std::clamp(x, -1.0, 1.0));
+      }
+      u_[i] = {static_cast<double>(ai[0]), static_cast<double>(ai[1])};
+    }
+  }
+
+  const TrainConfig& config_;
+  const world::MissionParams& p_;
+  const int n_;
+  Learner& learner_;
+  ReplayBuffer& buffer_;
+  world::Rng noise_rng_;
+  std::vector<float> obs_, next_obs_, first_obs_, act_, rew_;
+  std::vector<double> r_;
+  std::vector<world::Vec2> u_;
+  world::EpisodeMetrics metrics_;
+};
 
 }  // namespace
 
@@ -79,25 +234,6 @@ void mix_team_rewards(const world::MissionParams& p, double w, const double* r, 
   }
 }
 
-std::string obs_layout(const world::MissionParams& p, int agent) {
-  const int n = world::num_agents(p);
-  const int f = world::num_fixed(p);
-  std::string s = "v2,p2,";
-  if (p.mission == world::Mission::kNavigate) {
-    s += "rel_landmarks" + std::to_string(2 * f) + ",rel_others" + std::to_string(2 * (n - 1)) + ",comm" +
-         std::to_string(2 * (n - 1));
-  } else {
-    s += "rel_obstacles" + std::to_string(2 * f) + ",rel_others" + std::to_string(2 * (n - 1));
-    const int other_targets = p.num_targets - (world::role_of(p, agent) == world::Role::kTarget ? 1 : 0);
-    if (other_targets > 0) s += ",v_targets" + std::to_string(2 * other_targets);
-  }
-  return s;
-}
-
-std::string model_path(const std::string& dir, int agent) {
-  return (std::filesystem::path(dir) / ("agent" + std::to_string(agent) + ".actor")).string();
-}
-
 policy::Actor make_model(const TrainConfig& config, const Learner& learner, int agent,
                          const std::vector<float>& example_obs, const std::string& git_commit) {
   policy::Actor a;
@@ -108,7 +244,7 @@ policy::Actor make_model(const TrainConfig& config, const Learner& learner, int 
   m.num_agents = world::num_agents(config.params);
   m.obs_dim = world::obs_dim(config.params, agent);
   m.act_dim = world::kActDim;
-  m.obs_layout = obs_layout(config.params, agent);
+  m.obs_layout = world::obs_layout(config.params, agent);
   m.algorithm = to_string(config.algorithm);
   m.train_config = config.config_text;
   // The world as trained: the mission file with this config's overrides applied.
@@ -129,7 +265,7 @@ void save_models(const TrainConfig& config, const Learner& learner, const std::v
   for (int i = 0; i < learner.num_agents(); ++i) {
     const auto first = example_obs_all.begin() + learner.obs_offset(i);
     const std::vector<float> obs(first, first + learner.obs_dim(i));
-    policy::save_actor(model_path(dir, i), make_model(config, learner, i, obs, git_commit));
+    policy::save_actor(policy::model_path(dir, i), make_model(config, learner, i, obs, git_commit));
   }
 }
 
@@ -137,121 +273,34 @@ TrainResult train(const TrainConfig& config, const TrainOptions& options) {
   const world::MissionParams& p = config.params;
   world::validate(p);
   const int n = world::num_agents(p);
-  const int a = world::kActDim;
   std::vector<int> dims;
   for (int i = 0; i < n; ++i) dims.push_back(world::obs_dim(p, i));
 
   // Configure: everything the loop needs is allocated here.
   Learner learner(config, dims, config.seed ^ kInitStream);
-  ReplayBuffer buffer(config.buffer_size, n, learner.obs_total(), a);
-  world::Rng noise_rng(config.seed ^ kNoiseStream);
-  std::vector<float> obs(static_cast<std::size_t>(learner.obs_total()));
-  std::vector<float> next_obs(obs.size()), example_obs;
-  std::vector<float> act(static_cast<std::size_t>(n * a)), rew(static_cast<std::size_t>(n));
-  std::vector<double> r(static_cast<std::size_t>(n)), ep_reward(static_cast<std::size_t>(n));
-  std::vector<world::Vec2> u(static_cast<std::size_t>(n));
-
+  ReplayBuffer buffer(config.buffer_size, n, learner.obs_total(), world::kActDim);
+  EpisodePlayer player(config, learner, buffer);
   std::filesystem::create_directories(options.out_dir);
-  const std::string csv_path = (std::filesystem::path(options.out_dir) / "train.csv").string();
-  std::FILE* csv = std::fopen(csv_path.c_str(), "w");
-  if (csv == nullptr) throw std::runtime_error(csv_path + ": cannot open for writing");
-  std::fputs("episode", csv);
-  for (int i = 0; i < n; ++i) std::fprintf(csv, ",reward_%d", i);
-  std::fputs(",R,uav_collisions,obstacle_contacts,captures,landmarks_occupied,wall_s\n", csv);
+  TrainCsv csv(options.out_dir, n);
+  const auto t0 = Clock::now();
+  Progress progress(config, options, t0);
 
   TrainResult res;
-  Recent recent;
   double noise = config.noise_std;
-  const auto t0 = Clock::now();
-  auto last_flush = t0, last_progress = t0;
-  long long steps = 0;
-  int next_log = 0;
-  const int log_every = std::max(1, config.episodes * std::max(1, options.log_percent) / 100);
-
   for (int ep = 0; ep < config.episodes; ++ep) {
-    world::Rng env_rng(episode_seed(config.seed, static_cast<std::uint64_t>(ep)));
-    world::State s = world::reset(p, env_rng);
-    world::observe_all(p, s, obs);
-    if (ep == 0) example_obs = obs;
-    std::fill(ep_reward.begin(), ep_reward.end(), 0.0);
-    double R = 0.0;
-    int collisions = 0, contacts = 0, captures = 0;
-    world::StepMetrics m;
-    for (int t = 0; t < p.episode_length; ++t) {
-      for (int i = 0; i < n; ++i) {
-        float* ai = act.data() + a * i;
-        learner.act(i, obs.data() + learner.obs_offset(i), ai);
-        for (int k = 0; k < a; ++k) {
-          const double x = ai[k] + noise * noise_rng.normal();
-          ai[k] = static_cast<float>(std::clamp(x, -1.0, 1.0));
-        }
-        u[i] = {static_cast<double>(ai[0]), static_cast<double>(ai[1])};
-      }
-      world::step(p, s, u.data());
-      world::observe_all(p, s, next_obs);
-      world::rewards(p, s, r.data());
-      mix_team_rewards(p, config.team_reward, r.data(), rew.data());
-      for (int i = 0; i < n; ++i) ep_reward[i] += r[i];
-      m = world::metrics(p, s);
-      R += m.literature_reward;
-      collisions += m.uav_collisions;
-      contacts += m.obstacle_contacts;
-      captures += m.captures;
-      buffer.add(obs.data(), act.data(), rew.data(), next_obs.data());
-      obs.swap(next_obs);
-      ++steps;
-      if (buffer.size() >= config.warmup && steps % config.update_every == 0) {
-        const auto tl = Clock::now();
-        learner.update(buffer);
-        res.learn_s += seconds_since(tl);
-        ++res.learning_rounds;
-      }
-    }
+    const world::EpisodeMetrics& m = player.play(ep, noise, res);
     noise = std::max(config.noise_min, noise * config.noise_decay);
-
     const double wall = seconds_since(t0);
-    std::fprintf(csv, "%d", ep);
-    double reward_sum = 0.0;
-    for (int i = 0; i < n; ++i) {
-      std::fprintf(csv, ",%.6g", ep_reward[i]);
-      reward_sum += ep_reward[i];
-    }
-    std::fprintf(csv, ",%.6g,%d,%d,%d,%d,%.3f\n", R, collisions, contacts, captures, m.landmarks_occupied, wall);
-    recent.push(R, reward_sum, collisions, captures);
-
-    const auto now = Clock::now();
-    // Flush about once a second so a crash loses little.
-    if (now - last_flush > std::chrono::seconds(1)) {
-      std::fflush(csv);
-      last_flush = now;
-    }
+    csv.row(ep, m, wall);
     if ((ep + 1) % config.checkpoint_every == 0 && ep + 1 < config.episodes) {
-      save_models(config, learner, example_obs, options.out_dir, options.git_commit);
+      save_models(config, learner, player.first_obs(), options.out_dir, options.git_commit);
     }
-    if (!options.quiet) {
-      const double eps = (ep + 1) / std::max(wall, 1e-9);
-      const double eta = (config.episodes - ep - 1) / std::max(eps, 1e-9);
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "episode %d/%d  %.0f ep/s  ETA %s  R(100) %.1f  reward(100) %.2f  collisions(100) %.2f%s  noise %.3f",
-                    ep + 1, config.episodes, eps, format_duration(eta).c_str(), Recent::mean(recent.R),
-                    Recent::mean(recent.reward), Recent::mean(recent.collisions), captures_text(recent).c_str(), noise);
-      if (options.progress_tty) {
-        if (now - last_progress > std::chrono::milliseconds(250) || ep + 1 == config.episodes) {
-          std::fprintf(stderr, "\r%s\x1b[K", line);
-          last_progress = now;
-        }
-      } else if (ep + 1 >= next_log || ep + 1 == config.episodes) {
-        std::fprintf(stderr, "%s\n", line);
-        next_log = ep + 1 + log_every;
-      }
-    }
+    progress.episode_done(ep, m, noise, wall);
   }
-  if (!options.quiet && options.progress_tty) std::fputc('\n', stderr);
-  std::fclose(csv);
-  save_models(config, learner, example_obs, options.out_dir, options.git_commit);
+  progress.finish();
+  csv.close();
+  save_models(config, learner, player.first_obs(), options.out_dir, options.git_commit);
   res.episodes = config.episodes;
-  res.env_steps = steps;
   res.wall_s = seconds_since(t0);
   res.final_noise_std = noise;
   return res;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "swarm/world/file.hpp"
 #include "swarm/world/limits.hpp"
 
 namespace swarm::world {
@@ -178,6 +179,14 @@ void MapReader::finish() const {
       throw ConfigError(file_ + ":" + line_of(it->first.Mark()) + ": " + quoted(full_key(key)) +
                         ": unknown key");
     }
+  }
+}
+
+std::string read_config_text(const std::string& path) {
+  try {
+    return read_file(path);
+  } catch (const FileError& e) {
+    throw ConfigError(e.what());
   }
 }
 

@@ -172,6 +172,21 @@ int obs_dim(const MissionParams& p, int agent) {
   return base + 2 * other_targets;
 }
 
+std::string obs_layout(const MissionParams& p, int agent) {
+  const int n = num_agents(p);
+  const int f = num_fixed(p);
+  std::string s = "v2,p2,";
+  if (p.mission == Mission::kNavigate) {
+    s += "rel_landmarks" + std::to_string(2 * f) + ",rel_others" + std::to_string(2 * (n - 1)) +
+         ",comm" + std::to_string(2 * (n - 1));
+  } else {
+    s += "rel_obstacles" + std::to_string(2 * f) + ",rel_others" + std::to_string(2 * (n - 1));
+    const int other_targets = p.num_targets - (role_of(p, agent) == Role::kTarget ? 1 : 0);
+    if (other_targets > 0) s += ",v_targets" + std::to_string(2 * other_targets);
+  }
+  return s;
+}
+
 State reset(const MissionParams& p, Rng& rng) {
   State s;
   const int n = num_agents(p);

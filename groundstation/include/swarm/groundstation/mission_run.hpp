@@ -1,5 +1,6 @@
 // One mission as the ground station simulates it, without DDS: the world (reset by the
-// trainer's seeding rule, so lockstep runs equal `swarm-trainer eval`), the validation
+// episode contract's seed rule, world/episode.hpp, so lockstep runs equal
+// `swarm-trainer eval`), the validation
 // of incoming actions, per-UAV accounting (alive, failsafe, missed deadlines, rejected
 // actions), the metrics of the episode and the recorded trajectory.
 #pragma once
@@ -11,6 +12,7 @@
 #include "swarm/link/messages.hpp"
 #include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
+#include "swarm/world/episode.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::groundstation {
@@ -37,18 +39,6 @@ struct TrajectoryRow {
   int step = 0;
   int uav = 0;
   world::Vec2 p, v, u;
-};
-
-// The episode's metrics, as `swarm-trainer eval` defines them (trainer/rollout.hpp).
-struct EpisodeMetrics {
-  double R = 0.0;
-  double d_sum = 0.0;
-  int collisions = 0;
-  int obstacle_contacts = 0;
-  int captures = 0;
-  int landmarks_occupied = 0;
-  int first_capture_step = -1;
-  std::vector<double> returns;
 };
 
 class MissionRun {
@@ -104,9 +94,8 @@ class MissionRun {
   // this never allocates, so the loop can publish a status every step.
   void fill_status(link::Outcome outcome, std::uint64_t stamp_ns,
                    link::MissionStatusMsg& out) const;
-  link::MissionStatusMsg status(link::Outcome outcome, std::uint64_t stamp_ns) const;
-  // Navigate: every landmark occupied at the last step (as the trainer's success);
-  // roundup: at least one capture in the episode.
+  // The episode contract's success rule (world::episode_success): navigate, every
+  // landmark occupied at the last step; roundup, at least one capture.
   bool goal_met() const;
   // The goal met and the collisions within the success rule: the mission succeeded.
   bool succeeded() const;
@@ -116,7 +105,7 @@ class MissionRun {
 
   const std::vector<UavRecord>& uavs() const { return uavs_; }
   const std::vector<TrajectoryRow>& trajectory() const { return rows_; }
-  const EpisodeMetrics& metrics() const { return metrics_; }
+  const world::EpisodeMetrics& metrics() const { return metrics_; }
   std::uint32_t rejected_unknown() const { return rejected_unknown_; }
   std::uint32_t total_missed() const;
 
@@ -136,8 +125,7 @@ class MissionRun {
   std::vector<UavRecord> uavs_;
   std::vector<TrajectoryRow> rows_;
   std::vector<double> rewards_;
-  EpisodeMetrics metrics_;
-  world::StepMetrics last_;
+  world::EpisodeMetrics metrics_;
   std::uint32_t rejected_unknown_ = 0;
   world::SuccessRule success_;
   shield::Params shield_;

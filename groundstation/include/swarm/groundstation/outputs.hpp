@@ -1,5 +1,5 @@
-// The ground station's result files: trajectory.csv (the header and %.17g precision of
-// `swarm-trainer eval --dump`), summary.json and trajectory.svg.
+// The ground station's result files: trajectory.csv (the episode contract's rows, as
+// `swarm-trainer eval --dump` writes them), summary.json and trajectory.svg.
 #pragma once
 
 #include <string>

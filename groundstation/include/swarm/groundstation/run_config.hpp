@@ -15,13 +15,13 @@ enum class Mode { kLockstep, kRealtime };
 const char* to_string(Mode m);
 
 struct RunConfig {
-  std::uint64_t seed = 1;        // episode 0 of the trainer's seeding rule
+  std::uint64_t seed = 1;        // episode 0 of the seed rule (world::episode_seed)
   Mode mode = Mode::kLockstep;
   double rate_hz = 10.0;         // realtime: steps per second
   double ready_timeout = 20.0;   // s, wait for every UAV to be ready
   double action_timeout = 2.0;   // s, lockstep: wait for a step's actions, then failsafe
   int steps = 0;                 // steps to fly; 0 = the mission's episode_length
-  // Model file of each UAV relative to --models DIR (default: the trainer's agent<i>.actor).
+  // Model file of each UAV relative to --models DIR (default: agent<i>.actor, policy::model_path).
   std::vector<std::string> models;
 };
 

@@ -119,6 +119,10 @@ Actor make_actor(ActorMeta meta, const std::vector<int>& hidden, std::uint64_t s
 // reproduced within 1e-5.
 void validate_actor(const Actor& actor, const std::string& what);
 
+// Where a run keeps agent i's model: DIR/agent<i>.actor.
+std::string model_path(const std::string& dir, int agent);
+// A model file's bytes; throws ModelError "PATH: cannot open: <reason>" or "PATH: read error".
+std::vector<std::uint8_t> read_model_file(const std::string& path);
 // Throws ModelError naming the file and what is wrong (magic, version, truncation,
 // checksum, dims, example output mismatch).
 Actor load_actor(const std::string& path);

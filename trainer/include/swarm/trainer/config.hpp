@@ -74,6 +74,4 @@ constexpr std::uint64_t kMaxTrainingBytes = std::uint64_t{4} << 30;  // 4 GiB
 // Loads and validates a config file. Throws world::ConfigError.
 TrainConfig load_train_config(const std::string& path);
 
-std::string read_text_file(const std::string& path);
-
 }  // namespace swarm::trainer

@@ -1,9 +1,9 @@
-// Evaluation rollouts: one definition of how an episode is seeded and played, shared by
-// `swarm-trainer eval` and by the ground station, which must reproduce the same
-// trajectory bit for bit.
+// Evaluation rollouts: how `swarm-trainer eval` plays an episode. The episode contract it
+// shares with the ground station (seed rule, metrics, success, trajectory CSV row) is in
+// swarm/world/episode.hpp, so a lockstep mission over DDS equals `eval` bit for bit.
 //
 // Seeding rule: episode e (0-based) of a run with seed S resets the world with
-//   world::Rng rng(episode_seed(S, e));  state = world::reset(params, rng);
+//   world::Rng rng(world::episode_seed(S, e));  state = world::reset(params, rng);
 // and the `random` policy then draws from that same rng, agent by agent, u.x before u.y.
 //
 // Actor step rule: for each agent i in index order, world::observe(params, i, view of the
@@ -19,16 +19,11 @@
 #include "swarm/policy/actor.hpp"
 #include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
+#include "swarm/world/episode.hpp"
 #include "swarm/world/rng.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::trainer {
-
-// The seed of episode e: S in the high 32 bits, e in the low 32, so no two (S, e) pairs
-// with S, e < 2^32 share a stream.
-inline std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t episode) {
-  return (seed << 32) + episode;
-}
 
 enum class PolicyKind { kActor, kRandom, kNoop, kOracle };
 const char* to_string(PolicyKind k);
@@ -67,17 +62,9 @@ class JointPolicy {
   std::vector<world::Vec2> scripted_;  // scratch: the oracle's joint action
 };
 
-// What one episode gave. Counts are summed over the episode's steps.
-struct EpisodeStats {
-  double R = 0.0;                // literature-scale return (sum of StepMetrics::literature_reward)
-  double d_per_step = 0.0;       // mean over steps of D_t, m
-  int collisions = 0;            // UAV-UAV overlapping pairs, summed over steps
-  int obstacle_contacts = 0;
-  int captures = 0;
-  int landmarks_occupied = 0;    // at the last step
-  bool success = false;          // navigate: every landmark occupied at the last step
-  int first_capture_step = -1;   // roundup: first step (1-based) with a capture, -1 = none
-  std::vector<double> returns;   // per agent, sum of rewards under params.reward
+// What one episode gave: the episode contract's metrics (world::EpisodeMetrics, the same
+// accumulator as the ground station's) and what the shield and the spawn add to them.
+struct EpisodeStats : world::EpisodeMetrics {
   // Overlapping pairs in the reset state: they overlap at step 1 whatever anyone does
   // (positions advance with the old, zero velocity), the floor no controller can beat.
   int spawn_overlaps = 0;            // UAV-UAV (roundup: pursuer) pairs
@@ -94,8 +81,10 @@ struct EpisodeStats {
 // the state after the step and the u that was applied.
 using StepSink = std::function<void(int step, const world::State& s, const world::Vec2* u)>;
 
-// With a shield, every step's actions pass through shield->apply() (after the policy,
-// before world::step); the shield is reset at the start of the episode.
+// Plays episode `episode` of a run with seed `seed`; returns what its steps added up to
+// (returns under params.reward). With a shield, every step's actions pass through
+// shield->apply() (after the policy, before world::step); the shield is reset at the start
+// of the episode.
 EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
                              std::uint64_t episode, const StepSink& sink = {},
                              shield::TeamShield* shield = nullptr);

@@ -29,20 +29,17 @@ struct TrainResult {
   double final_noise_std = 0.0;
 };
 
-// Seeding: episode e resets the world with Rng(episode_seed(config.seed, e)) (rollout.hpp);
+// Seeding: episode e resets the world with Rng(world::episode_seed(config.seed, e));
 // exploration noise and network initialisation use their own streams of config.seed.
 TrainResult train(const TrainConfig& config, const TrainOptions& options);
-
-// "v2,p2,rel_landmarks6,rel_others4,comm4" etc. (spec world.md section 6).
-std::string obs_layout(const world::MissionParams& p, int agent);
 
 // One model file's content for agent i of a learner. example_obs: a real observation.
 policy::Actor make_model(const TrainConfig& config, const Learner& learner, int agent,
                          const std::vector<float>& example_obs, const std::string& git_commit);
-// Writes DIR/agent<i>.actor for every agent (each written to a temp file and renamed).
+// Writes DIR/agent<i>.actor (policy::model_path) for every agent, each written to a temp
+// file and renamed.
 void save_models(const TrainConfig& config, const Learner& learner, const std::vector<float>& example_obs_all,
                  const std::string& dir, const std::string& git_commit);
-std::string model_path(const std::string& dir, int agent);
 
 // Training rewards from the world's per-agent rewards r: out_i = (1 - w) r_i + w * (sum of
 // r_j over agent i's team), where the teams are the UAVs or pursuers, and the targets.

@@ -45,7 +45,6 @@ class MapReader {
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   const std::string& file() const { return file_; }
-  const YAML::Node& node() const { return node_; }
 
  private:
   std::string full_key(const std::string& key) const;
@@ -58,6 +57,9 @@ class MapReader {
   std::vector<std::string> read_;
 };
 
+// A config file's text (world::read_file); throws ConfigError naming the file when it
+// cannot be read.
+std::string read_config_text(const std::string& path);
 // Loads a YAML file; a syntax error becomes a ConfigError with file and line, and a file of
 // more than kMaxConfigFileBytes (1 MiB) is refused.
 YAML::Node load_yaml_file(const std::string& path);

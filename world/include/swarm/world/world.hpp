@@ -71,6 +71,9 @@ int num_fixed(const MissionParams& p);           // landmarks (navigate) or obst
 Role role_of(const MissionParams& p, int agent);
 const AgentKind& kind_of(const MissionParams& p, int agent);
 int obs_dim(const MissionParams& p, int agent);  // spec section 6
+// The same layout in words, as a model file records it: "v2,p2,rel_landmarks6,rel_others4,
+// comm4" (navigate N=3); roundup "v2,p2,rel_obstacles<2F>,rel_others<2(N-1)>[,v_targets<2k>]".
+std::string obs_layout(const MissionParams& p, int agent);
 constexpr int kActDim = 2;
 
 // The world state. Agents in index order; `fixed` holds the landmarks (navigate) or the

@@ -1,0 +1,58 @@
+// The episode contract: what every program that plays an episode of the world shares, so
+// `swarm-trainer` (training and eval) and the ground station (over DDS) count, seed and
+// record an episode the same way, bit for bit.
+//   - the seed rule: episode e of a run with seed S resets with Rng(episode_seed(S, e));
+//   - the metric accumulator: what an episode's steps add up to;
+//   - the success rule;
+//   - one row of a trajectory CSV (`swarm-trainer eval --dump`, the ground station's
+//     trajectory.csv).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarm/world/vec2.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::world {
+
+// The seed of episode e: S in the high 32 bits, e in the low 32, so no two (S, e) pairs
+// with S, e < 2^32 share a stream.
+constexpr std::uint64_t episode_seed(std::uint64_t seed, std::uint64_t episode) {
+  return (seed << 32) + episode;
+}
+
+// An episode's metrics, summed step by step in step order (the order fixes the floating
+// point sums). Sized by start(); add() never allocates.
+struct EpisodeMetrics {
+  int steps = 0;                // steps added
+  double R = 0.0;               // literature-scale return: sum of StepMetrics::literature_reward
+  double d_sum = 0.0;           // sum over steps of D_t (StepMetrics::nearest_sum), m
+  int collisions = 0;           // UAV-UAV overlapping pairs, summed over steps
+  int obstacle_contacts = 0;    // summed over steps
+  int captures = 0;             // summed over steps
+  int landmarks_occupied = 0;   // at the last step added
+  int first_capture_step = -1;  // first step (1-based) with a capture, -1 = none
+  std::vector<double> returns;  // per agent, sum of the rewards passed to add()
+
+  // Zeroes everything for an episode of num_agents agents.
+  void start(int num_agents);
+  // Adds step `step` (1-based): its metrics and every agent's reward (returns.size() values).
+  void add(int step, const StepMetrics& m, const double* rewards);
+  // Mean D_t over the steps added (0 before any step).
+  double d_per_step() const;
+};
+
+// The success rule. Navigate: at least one step and every landmark occupied at the last
+// step; roundup: at least one capture in the episode.
+bool episode_success(const MissionParams& p, const EpisodeMetrics& m);
+
+// Trajectory CSV: this header, then one row per agent and step: the state after `step`
+// (step 0: the reset state) and the u applied in that step (0 at step 0), every double
+// with %.17g so a row reads back to the same bits.
+inline constexpr const char* kTrajectoryCsvHeader = "episode,step,uav,x,y,vx,vy,ax,ay\n";
+// One row, newline included.
+std::string trajectory_row(int episode, int step, int uav, Vec2 p, Vec2 v, Vec2 u);
+
+}  // namespace swarm::world
