@@ -1,5 +1,7 @@
 // swarm-trainer as a fresh process: train a tiny run, then eval it with --json and --dump.
 #include <gtest/gtest.h>
+
+#include <iterator>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +36,13 @@ TEST(TrainerCli, TrainThenEvalWritesModelsCsvJsonAndDump) {
   ASSERT_EQ(run("train --config " + cfg + " --out " + out + " --seed 3"), 0);
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(std::filesystem::exists(out + "/agent" + std::to_string(i) + ".actor"));
   EXPECT_TRUE(std::filesystem::exists(out + "/train.csv"));
+  {
+    // The reward curve beside train.csv: 40 episodes, one bin each, drawn as a polyline.
+    std::ifstream svg(out + "/train.svg");
+    const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("training reward, roundup, improved"), std::string::npos);
+    EXPECT_NE(text.find("<polyline"), std::string::npos);
+  }
 
   const std::string json = (dir / "eval.json").string();
   const std::string dump = (dir / "dump").string();

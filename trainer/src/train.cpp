@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "swarm/plot/svg.hpp"
 #include "swarm/trainer/replay.hpp"
 #include "swarm/world/episode.hpp"
 #include "swarm/world/world.hpp"
@@ -97,11 +98,17 @@ class Progress {
     push(captures_, m.captures);
     if (options_.quiet) return;
     const double eps = (ep + 1) / std::max(wall, 1e-9);
-    const double eta = (episodes_ - ep - 1) / std::max(eps, 1e-9);
+    // The ETA counts from the first learning round: warm-up episodes (no learning) are much
+    // faster and would make it far too short. Unknown until an episode after it has ended.
+    const bool learning = learn_ep_ >= 0 && ep > learn_ep_ && wall > learn_wall_;
+    const double learn_eps = learning ? (ep - learn_ep_) / (wall - learn_wall_) : 0.0;
+    const std::string eta_text =
+        learning ? format_duration((episodes_ - ep - 1) / std::max(learn_eps, 1e-9))
+                 : std::string("after warm-up");
     char line[256];
     std::snprintf(line, sizeof line,
                   "episode %d/%d  %.0f ep/s  ETA %s  R(100) %.1f  reward(100) %.2f  collisions(100) %.2f%s  noise %.3f",
-                  ep + 1, episodes_, eps, format_duration(eta).c_str(), mean(R_), mean(reward_),
+                  ep + 1, episodes_, eps, eta_text.c_str(), mean(R_), mean(reward_),
                   mean(collisions_), captures_text().c_str(), noise);
     const bool last = ep + 1 == episodes_;
     if (options_.progress_tty) {
@@ -113,6 +120,13 @@ class Progress {
     } else if (ep + 1 >= next_log_ || last) {
       std::fprintf(stderr, "%s\n", line);
       next_log_ = ep + 1 + log_every_;
+    }
+  }
+  // The episode ep, ending at wall s, held the first learning round.
+  void learning_started(int ep, double wall) {
+    if (learn_ep_ < 0) {
+      learn_ep_ = ep;
+      learn_wall_ = wall;
     }
   }
   void finish() const {
@@ -142,6 +156,8 @@ class Progress {
   Clock::time_point last_line_;
   int log_every_;
   int next_log_ = 0;
+  int learn_ep_ = -1;
+  double learn_wall_ = 0.0;
   std::deque<double> R_, reward_, collisions_, captures_;
 };
 
@@ -221,6 +237,30 @@ class EpisodePlayer {
   world::EpisodeMetrics metrics_;
 };
 
+// train.svg: the literature-scale return R per episode, as the mean over bins of about
+// 1/200 of the run with a min-max band, so a 60,000-episode curve stays readable.
+void write_reward_curve(const std::string& path, const std::vector<double>& R,
+                        const std::string& title) {
+  if (R.empty()) return;
+  const std::size_t bin = std::max<std::size_t>(1, R.size() / 200);
+  plot::Series s;
+  s.name = "R (mean of " + std::to_string(bin) + " episodes)";
+  for (std::size_t k = 0; k < R.size(); k += bin) {
+    const std::size_t end = std::min(R.size(), k + bin);
+    double sum = 0.0, lo = R[k], hi = R[k];
+    for (std::size_t i = k; i < end; ++i) {
+      sum += R[i];
+      lo = std::min(lo, R[i]);
+      hi = std::max(hi, R[i]);
+    }
+    s.x.push_back(static_cast<double>(end));
+    s.mean.push_back(sum / static_cast<double>(end - k));
+    s.lo.push_back(lo);
+    s.hi.push_back(hi);
+  }
+  plot::write_line_plot_svg(path, "training reward, " + title, "episode", "return R", {s});
+}
+
 }  // namespace
 
 void mix_team_rewards(const world::MissionParams& p, double w, const double* r, float* out) {
@@ -287,18 +327,25 @@ TrainResult train(const TrainConfig& config, const TrainOptions& options) {
 
   TrainResult res;
   double noise = config.noise_std;
+  std::vector<double> curve_R;
+  curve_R.reserve(static_cast<std::size_t>(config.episodes));
   for (int ep = 0; ep < config.episodes; ++ep) {
     const world::EpisodeMetrics& m = player.play(ep, noise, res);
+    curve_R.push_back(m.R);
     noise = std::max(config.noise_min, noise * config.noise_decay);
     const double wall = seconds_since(t0);
     csv.row(ep, m, wall);
     if ((ep + 1) % config.checkpoint_every == 0 && ep + 1 < config.episodes) {
       save_models(config, learner, player.first_obs(), options.out_dir, options.git_commit);
     }
+    if (res.learning_rounds > 0) progress.learning_started(ep, wall);
     progress.episode_done(ep, m, noise, wall);
   }
   progress.finish();
   csv.close();
+  write_reward_curve((std::filesystem::path(options.out_dir) / "train.svg").string(), curve_R,
+                     world::to_string(config.params.mission) + std::string(", ") +
+                         to_string(config.algorithm));
   save_models(config, learner, player.first_obs(), options.out_dir, options.git_commit);
   res.episodes = config.episodes;
   res.wall_s = seconds_since(t0);
