@@ -19,9 +19,9 @@ target_link_libraries(swarm_gs_dds PUBLIC swarm::gs_core swarm::dds PRIVATE swar
 
 add_executable(swarm_groundstation src/main.cpp)
 set_target_properties(swarm_groundstation PROPERTIES OUTPUT_NAME swarm-groundstation)
-target_link_libraries(swarm_groundstation PRIVATE swarm::gs_dds swarm::process swarm::policy CLI11::CLI11
+target_link_libraries(swarm_groundstation PRIVATE swarm::gs_dds swarm::process swarm::policy swarm::cli
                                           swarm::warnings)
 
 add_executable(swarm_ctl src/ctl_main.cpp)
 set_target_properties(swarm_ctl PROPERTIES OUTPUT_NAME swarm-ctl)
-target_link_libraries(swarm_ctl PRIVATE swarm::dds swarm::world CLI11::CLI11 swarm::warnings)
+target_link_libraries(swarm_ctl PRIVATE swarm::dds swarm::world swarm::cli swarm::warnings)

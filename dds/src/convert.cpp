@@ -187,6 +187,10 @@ void to_msg(const link::MissionStatusMsg& in, msg::MissionStatus& out) {
   out.uav_collisions(in.uav_collisions);
   out.captures(in.captures);
   out.rejected_unknown(in.rejected_unknown);
+  out.revision(in.revision);
+  out.commands_handled(in.commands_handled);
+  out.last_command_ok(in.last_command_ok);
+  out.last_command_reply(in.last_command_reply);  // string<200>: truncated, human-readable
   out.uavs().resize(in.uavs.size());
   for (std::size_t i = 0; i < in.uavs.size(); ++i) {
     const link::UavFlags& f = in.uavs[i];
@@ -210,6 +214,10 @@ void from_msg(const msg::MissionStatus& in, link::MissionStatusMsg& out) {
   out.uav_collisions = in.uav_collisions();
   out.captures = in.captures();
   out.rejected_unknown = in.rejected_unknown();
+  out.revision = in.revision();
+  out.commands_handled = in.commands_handled();
+  out.last_command_ok = in.last_command_ok();
+  out.last_command_reply.assign(in.last_command_reply().c_str());
   out.uavs.resize(in.uavs().size());
   for (std::size_t i = 0; i < in.uavs().size(); ++i) {
     const msg::UavFlags& m = in.uavs()[i];

@@ -45,7 +45,10 @@ std::string find_qos_file(const std::string& cli_value) {
     throw DdsError("QoS profile file not found: " + cli_value + " (--qos)");
   }
   if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env && *env) {
+    // Set on purpose: a wrong path is an error, never a silent fallback to another profile.
     if (usable(env, "$FASTRTPS_DEFAULT_PROFILES_FILE")) return env;
+    throw DdsError("QoS profile file not found: " + std::string(env) +
+                   " ($FASTRTPS_DEFAULT_PROFILES_FILE; fix or unset it, or pass --qos FILE)");
   }
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);

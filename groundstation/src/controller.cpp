@@ -24,6 +24,9 @@ Clock::duration seconds(double s) {
 // reader matched after the first send (the state topic is volatile).
 constexpr std::chrono::milliseconds kResendAfter{250};
 
+// While the UAVs are awaited, say so (Hooks::waiting) this often.
+constexpr std::chrono::seconds kWaitingNoteEvery{3};
+
 bool ready_state(const UavRecord& u, std::uint32_t mission_id) {
   if (!u.seen) return false;
   const link::AgentStatusMsg& s = u.last_status;
@@ -42,6 +45,7 @@ class Loop {
     states_.uavs.reserve(n);
     run_.fill_states(0, states_);
     status_.uavs.reserve(n);
+    status_.last_command_reply.reserve(200);
     run_.fill_status(link::Outcome::kWaiting, 0, status_);
     pending_fixed_.reserve(run_.state().fixed.size());
   }
@@ -56,6 +60,7 @@ class Loop {
  private:
   RunResult fly(const Hooks& hooks) {
     RunResult result;
+    hooks_ = &hooks;
     t0_ = Clock::now();
     // In realtime a UAV waits at most half a period for the other states of a step.
     state_timeout_ = config_.mode == Mode::kLockstep ? config_.action_timeout
@@ -64,10 +69,11 @@ class Loop {
     link_.publish_mission(mission_);
     publish_status(link::Outcome::kWaiting);
     if (!wait_ready(result, hooks)) {
-      publish_status(link::Outcome::kFailed);
-      result.outcome = link::Outcome::kFailed;
+      result.outcome = aborted_ ? link::Outcome::kAborted : link::Outcome::kFailed;
+      publish_status(result.outcome);
       return result;
     }
+    started_ = true;
     result.step_us.reserve(run_.steps());
     const Clock::duration period = seconds(1.0 / config_.rate_hz);
     Clock::time_point tick = Clock::now();
@@ -108,14 +114,19 @@ class Loop {
         aborted = handle_inbox();
         if (aborted) break;
       }
-      if (stop_) aborted = true;
+      if (stop_) {
+        std::fprintf(stderr, "swarm-groundstation: interrupted at step %d\n", run_.step());
+        aborted = true;
+      }
       if (aborted) break;
       result.step_us.push_back(all_in ? step_us : -1.0);
+      run_.note_step_us(all_in ? step_us : -1.0);
       run_.advance();
       publish_status(link::Outcome::kRunning);
       if (hooks.progress) hooks.progress(run_);
     }
     if (aborted) {
+      run_.mark_aborted();
       mission_.command = link::Command::kAbort;
       link_.publish_mission(mission_);
       result.outcome = link::Outcome::kAborted;
@@ -136,6 +147,8 @@ class Loop {
     try {
       run_.replace_fixed(pending_fixed_);
     } catch (const std::exception& e) {
+      // Checked on receipt; the mission cannot change its count, so this is a bug guard.
+      run_.answer_command(false, e.what());
       std::fprintf(stderr, "swarm-groundstation: replace refused: %s\n", e.what());
       return;
     }
@@ -143,8 +156,11 @@ class Loop {
     mission_.revision = run_.revision();
     mission_.fixed = run_.state().fixed;  // same count: no allocation
     link_.publish_mission(mission_);
-    std::fprintf(stderr, "swarm-groundstation: places replaced from step %d (revision %u)\n",
-                 run_.step(), run_.revision());
+    char reply[96];
+    std::snprintf(reply, sizeof reply, "places replaced from step %d (revision %u)", run_.step(),
+                  run_.revision());
+    run_.answer_command(true, reply);
+    std::fprintf(stderr, "swarm-groundstation: %s\n", reply);
   }
 
   void publish_status(link::Outcome outcome) {
@@ -153,8 +169,10 @@ class Loop {
   }
 
   bool wait_ready(RunResult& result, const Hooks& hooks) {
-    const Clock::time_point until = Clock::now() + seconds(config_.ready_timeout);
-    while (!stop_) {
+    const Clock::time_point start = Clock::now();
+    const Clock::time_point until = start + seconds(config_.ready_timeout);
+    Clock::time_point next_note = start + kWaitingNoteEvery;
+    while (!stop_ && !aborted_) {
       if (hooks.health) {
         result.error = hooks.health();
         if (!result.error.empty()) return false;
@@ -169,24 +187,37 @@ class Loop {
         ready += ready_state(u, run_.mission_id()) ? 1 : 0;
       }
       if (ready == run_.num_agents() && link_.matched_uavs() >= run_.num_agents()) return true;
-      if (Clock::now() >= until) break;
+      const Clock::time_point now = Clock::now();
+      if (now >= until) break;
+      if (now >= next_note && hooks.waiting) {
+        next_note = now + kWaitingNoteEvery;
+        std::vector<int> missing;
+        for (const UavRecord& u : run_.uavs()) {
+          if (!ready_state(u, run_.mission_id())) missing.push_back(u.flags.uav_id);
+        }
+        hooks.waiting(missing, std::chrono::duration<double>(now - start).count());
+      }
       inbox_.clear();
       link_.poll(std::min(until, Clock::now() + std::chrono::milliseconds(100)), inbox_);
-      handle_inbox();
+      if (handle_inbox()) aborted_ = true;
     }
+    if (aborted_) return false;
     std::string missing;
     for (const UavRecord& u : run_.uavs()) {
       if (ready_state(u, run_.mission_id())) continue;
       missing += (missing.empty() ? "" : ", ") + std::to_string(u.flags.uav_id) + " (" +
                  (u.seen ? link::to_string(u.last_status.state) : "never seen") + ")";
     }
+    char waited_buf[32];
+    std::snprintf(waited_buf, sizeof waited_buf, "%g", config_.ready_timeout);
+    const std::string waited = waited_buf;
     if (stop_) {
       result.error = "stopped while waiting for the UAVs";
     } else if (missing.empty()) {
       result.error = "UAVs ready but not matched on the state/action topics after " +
-                     std::to_string(config_.ready_timeout) + " s";
+                     waited + " s";
     } else {
-      result.error = "UAVs not ready after " + std::to_string(config_.ready_timeout) +
+      result.error = "UAVs not ready after " + waited +
                      " s: " + missing;
     }
     return false;
@@ -215,17 +246,36 @@ class Loop {
                      uav, run_.step());
       }
     }
+    if (hooks_ && hooks_->commands) hooks_->commands(inbox_.commands);
     bool abort = false;
+    bool answered = false;
     for (const link::MissionInfo& c : inbox_.commands) {
       if (c.command == link::Command::kAbort) {
         std::fprintf(stderr, "swarm-groundstation: abort by the operator at step %d\n",
                      run_.step());
+        run_.answer_command(true, "aborted at step " + std::to_string(run_.step()));
         abort = true;
       } else if (c.command == link::Command::kReplace) {
-        // The count is checked when the replace is applied (MissionRun::replace_fixed).
-        pending_fixed_ = c.fixed;  // applied before the next step's states
+        const std::string why = replace_pending_ ? std::string("a replace is already pending")
+                                                 : run_.check_places(c.fixed);
+        if (!why.empty()) {
+          std::fprintf(stderr, "swarm-groundstation: replace refused: %s\n", why.c_str());
+          run_.answer_command(false, "replace refused: " + why);
+          answered = true;
+          continue;
+        }
+        pending_fixed_ = c.fixed;  // applied (and answered) before the next step's states
         replace_pending_ = true;
+      } else {
+        run_.answer_command(false, std::string("command ") + link::to_string(c.command) +
+                                       " is not an operator command");
+        answered = true;
       }
+    }
+    // A refusal goes out at once (swarm-ctl waits for it), not only after the next step.
+    if (answered && !abort) {
+      publish_status(started_ ? link::Outcome::kRunning : link::Outcome::kWaiting);
+      if (hooks_ && hooks_->progress) hooks_->progress(run_);
     }
     return abort;
   }
@@ -243,6 +293,9 @@ class Loop {
   std::vector<world::Vec2> pending_fixed_;  // places of a replace not applied yet
   bool replace_pending_ = false;
   link::LogLimit rejected_log_;  // counts every rejected action, prints a few
+  bool aborted_ = false;   // an operator aborted while the UAVs were awaited
+  bool started_ = false;   // every UAV was ready; the steps run
+  const Hooks* hooks_ = nullptr;
 };
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "swarm/groundstation/mission_run.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "swarm/world/rng.hpp"
@@ -34,6 +36,9 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
   rewards_.assign(n_, 0.0);
   metrics_.start(n_);
   rows_.reserve(static_cast<std::size_t>(steps_ + 1) * n_);
+  capture_steps_.reserve(static_cast<std::size_t>(steps_));
+  initial_fixed_ = state_.fixed;
+  last_command_reply_.reserve(200);  // MissionStatus.idl bound: fill_status copies it in place
   record_rows();
 }
 
@@ -127,17 +132,37 @@ void MissionRun::mark_lost(int uav) {
   uavs_[uav].lost_at_step = state_.t;
 }
 
+std::string MissionRun::check_places(const std::vector<world::Vec2>& places) const {
+  const char* what = params_.mission == world::Mission::kNavigate ? "landmarks" : "obstacles";
+  if (places.size() != state_.fixed.size()) {
+    return std::to_string(places.size()) + " places given, the mission has " +
+           std::to_string(state_.fixed.size()) + " " + what;
+  }
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    const world::Vec2& f = places[i];
+    if (!world::finite(f)) return "place " + std::to_string(i + 1) + " is not finite";
+    if (std::fabs(f.x) > kPlaceLimit || std::fabs(f.y) > kPlaceLimit) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "place %zu (%g, %g) is outside the arena [-%g, %g] m", i + 1,
+                    f.x, f.y, kPlaceLimit, kPlaceLimit);
+      return buf;
+    }
+  }
+  return "";
+}
+
 void MissionRun::replace_fixed(const std::vector<world::Vec2>& fixed) {
-  if (fixed.size() != state_.fixed.size()) {
-    throw std::invalid_argument("replace: " + std::to_string(fixed.size()) +
-                                " places given, the mission has " +
-                                std::to_string(state_.fixed.size()));
-  }
-  for (const world::Vec2& f : fixed) {
-    if (!world::finite(f)) throw std::invalid_argument("replace: non-finite position");
-  }
+  const std::string why = check_places(fixed);
+  if (!why.empty()) throw std::invalid_argument("replace: " + why);
   state_.fixed = fixed;
   ++revision_;
+  replaces_.push_back({state_.t, revision_, fixed});
+}
+
+void MissionRun::answer_command(bool ok, const std::string& reply) {
+  ++commands_handled_;
+  last_command_ok_ = ok;
+  last_command_reply_.assign(reply, 0, std::min<std::size_t>(reply.size(), 200));
 }
 
 void MissionRun::advance() {
@@ -151,7 +176,9 @@ void MissionRun::advance() {
   world::step(params_, state_, u_.data());
   record_rows();
   world::rewards(params_, state_, rewards_.data());
-  metrics_.add(state_.t, world::metrics(params_, state_), rewards_.data());
+  const world::StepMetrics sm = world::metrics(params_, state_);
+  metrics_.add(state_.t, sm, rewards_.data());
+  if (sm.captures > 0) capture_steps_.push_back(state_.t);
   for (int i = 0; i < n_; ++i) {
     answered_[i] = false;
     valid_[i] = false;
@@ -183,6 +210,10 @@ void MissionRun::fill_status(link::Outcome outcome, std::uint64_t stamp_ns,
   s.uav_collisions = metrics_.collisions;
   s.captures = metrics_.captures;
   s.rejected_unknown = rejected_unknown_;
+  s.revision = revision_;
+  s.commands_handled = commands_handled_;
+  s.last_command_ok = last_command_ok_;
+  s.last_command_reply = last_command_reply_;  // within the capacity reserved by the caller
   s.uavs.resize(uavs_.size());  // no allocation when the capacity is there
   for (std::size_t i = 0; i < uavs_.size(); ++i) s.uavs[i] = uavs_[i].flags;
 }

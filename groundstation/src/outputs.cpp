@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "swarm/plot/svg.hpp"
+#include "swarm/world/file.hpp"
 
 namespace swarm::groundstation {
 
@@ -26,14 +27,21 @@ StepTimes step_times(const std::vector<double>& step_us) {
   return t;
 }
 
+std::string trajectory_csv(const MissionRun& run) {
+  std::string out = world::kTrajectoryCsvHeader;
+  out.reserve(out.size() + run.trajectory().size() * 120);
+  for (const TrajectoryRow& r : run.trajectory()) {
+    out += world::trajectory_row(0, r.step, r.uav, r.p, r.v, r.u);
+  }
+  return out;
+}
+
 void write_trajectory_csv(const std::string& path, const MissionRun& run) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  std::fputs(world::kTrajectoryCsvHeader, f);
-  for (const TrajectoryRow& r : run.trajectory()) {
-    std::fputs(world::trajectory_row(0, r.step, r.uav, r.p, r.v, r.u).c_str(), f);
-  }
-  if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
+  const std::string text = trajectory_csv(run);
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": write failed");
 }
 
 void write_summary_json(const std::string& path, const MissionRun& run, const RunConfig& config,
@@ -48,8 +56,7 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
   j["mission_id"] = run.mission_id();
   j["steps"] = run.step();
   j["step_limit"] = run.steps();
-  j["outcome"] = link::to_string(result.outcome);
-  j["success"] = result.outcome == link::Outcome::kSucceeded;
+  j["success"] = result.outcome == link::Outcome::kSucceeded && result.error.empty();
   // Why: the goal alone is not success when UAVs collided (mission file `success:`).
   j["goal_met"] = run.goal_met();
   j["verdict"] = run.verdict();
@@ -61,16 +68,36 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
                  {"margin", run.shield_params().margin},
                  {"horizon", run.shield_params().horizon}};
   j["shield_interventions"] = run.total_shield_interventions();
-  if (!result.error.empty()) j["error"] = result.error;
-  // The eval metrics of this one episode, named as in `swarm-trainer eval --json`.
-  j["metrics"] = {{"R", m.R},
-                  {"D_per_step", m.d_per_step()},
-                  {"collisions", m.collisions},
-                  {"obstacle_contacts", m.obstacle_contacts},
-                  {"landmarks_occupied", m.landmarks_occupied},
-                  {"captures", m.captures},
-                  {"first_capture_step", m.first_capture_step},
-                  {"returns", m.returns}};
+  if (!result.error.empty()) {
+    // Nothing was flown: no metrics, which would read as a flown mission's zeros.
+    j["outcome"] = "error";
+    j["error"] = result.error;
+  } else {
+    j["outcome"] = link::to_string(result.outcome);
+    // The eval metrics of this one episode, named as in `swarm-trainer eval --json`; only
+    // those of the mission kind.
+    json metrics = {{"R", m.R},
+                    {"D_per_step", m.d_per_step()},
+                    {"collisions", m.collisions},
+                    {"returns", m.returns}};
+    if (run.params().mission == world::Mission::kNavigate) {
+      metrics["landmarks_occupied"] = m.landmarks_occupied;
+    } else {
+      metrics["obstacle_contacts"] = m.obstacle_contacts;
+      metrics["captures"] = m.captures;
+      metrics["first_capture_step"] = m.first_capture_step;
+      metrics["capture_steps"] = run.capture_steps();
+    }
+    j["metrics"] = metrics;
+  }
+  j["aborted_at_step"] = run.aborted_at();
+  json replaces = json::array();
+  for (const ReplaceRecord& r : run.replaces()) {
+    json places = json::array();
+    for (const world::Vec2& q : r.places) places.push_back({q.x, q.y});
+    replaces.push_back({{"step", r.step}, {"revision", r.revision}, {"places", places}});
+  }
+  j["replaces"] = replaces;
   j["missed_deadlines"] = run.total_missed();
   j["rejected_unknown"] = run.rejected_unknown();
   const StepTimes t = step_times(result.step_us);
@@ -86,7 +113,8 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     x["failsafe_steps"] = u.flags.failsafe_steps;
     x["missed_deadlines"] = u.flags.missed_deadlines;
     x["rejected_actions"] = u.flags.rejected_actions;
-    x["state"] = u.seen ? link::to_string(u.last_status.state) : "never seen";
+    // A lost UAV's last report (often "active") is not its state.
+    x["state"] = !u.flags.alive ? "lost" : u.seen ? link::to_string(u.last_status.state) : "never seen";
     x["model_checksum"] = u.last_status.model_checksum;
     x["onboard_failsafe_count"] = u.last_status.failsafe_count;
     x["shield_interventions"] = u.shield_interventions;  // from the actions' flags
@@ -103,14 +131,44 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
 }
 
 void write_trajectory_svg(const std::string& path, const MissionRun& run) {
-  std::vector<std::vector<world::Vec2>> paths(run.num_agents());
+  const int n = run.num_agents();
+  std::vector<std::vector<world::Vec2>> paths(n);
   for (const TrajectoryRow& r : run.trajectory()) paths[r.uav].push_back(r.p);
   std::vector<world::Role> roles;
   for (const UavRecord& u : run.uavs()) roles.push_back(u.role);
-  const std::string title = std::string(world::to_string(run.params().mission)) + ", seed " +
-                            std::to_string(run.seed()) + ", " + std::to_string(run.step()) +
-                            " steps over DDS";
-  plot::write_trajectory_svg(path, run.params(), run.state().fixed, paths, roles, title);
+  std::string title = std::string(world::to_string(run.params().mission)) + ", seed " +
+                      std::to_string(run.seed()) + ", " + std::to_string(run.step()) +
+                      " steps over DDS";
+  if (run.aborted_at() >= 0) title += ", aborted at step " + std::to_string(run.aborted_at());
+  // Events: captures at the targets' positions, the abort at each UAV's last position, and
+  // the places of every replace (with the step it took effect).
+  std::vector<plot::Mark> marks;
+  const std::vector<TrajectoryRow>& rows = run.trajectory();
+  auto at = [&](int step, int uav) {
+    const std::size_t k = static_cast<std::size_t>(step) * n + uav;
+    return k < rows.size() ? rows[k].p : world::Vec2{};
+  };
+  for (int step : run.capture_steps()) {
+    for (int i = 0; i < n; ++i) {
+      if (run.uavs()[i].role == world::Role::kTarget) {
+        marks.push_back({plot::Mark::kCapture, at(step, i), "capture @" + std::to_string(step)});
+      }
+    }
+  }
+  if (run.aborted_at() >= 0) {
+    for (int i = 0; i < n; ++i) {
+      marks.push_back({plot::Mark::kAbort, at(run.aborted_at(), i),
+                       i == 0 ? "abort @" + std::to_string(run.aborted_at()) : ""});
+    }
+  }
+  for (const ReplaceRecord& r : run.replaces()) {
+    for (std::size_t k = 0; k < r.places.size(); ++k) {
+      marks.push_back({plot::Mark::kPlace, r.places[k],
+                       k == 0 ? "rev " + std::to_string(r.revision) + " @" + std::to_string(r.step)
+                              : ""});
+    }
+  }
+  plot::write_trajectory_svg(path, run.params(), run.initial_fixed(), paths, roles, title, marks);
 }
 
 }  // namespace swarm::groundstation

@@ -130,6 +130,14 @@ void OnboardNode::answer_if_due() {
   dds::to_msg(a, action_sample_);
   action_writer_->write(&action_sample_);
   answered_step_ = k;
+  // A status after the first step carries a measured inference time on every mission, even
+  // one shorter than the status period; the last step ends the mission on board.
+  const int last = agent_->mission().step_limit - 1;
+  if (k == 0 || k == last) publish_status(state_, k == last ? "mission flown" : "");
+  if (k == last && flying) {
+    std::fprintf(stderr, "swarm-onboard[%d]: mission %u ended (%d steps, failsafe %u)\n", uav_id_,
+                 agent_->mission().mission_id, k + 1, agent_->failsafe_count());
+  }
 }
 
 void OnboardNode::stop() {
@@ -171,8 +179,11 @@ bool OnboardNode::handle_missions() {
     if (!agent_->assigned(m)) continue;
     const bool same = agent_->has_mission() && agent_->mission().mission_id == m.mission_id;
     if (m.command == link::Command::kAbort) {
-      if (same) {
+      if (same && state_ != link::Lifecycle::kFailsafe) {
         publish_status(link::Lifecycle::kFailsafe, "mission aborted by the operator");
+        std::fprintf(stderr, "swarm-onboard[%d]: mission %u aborted by the operator after step "
+                             "%d; failsafe (zero acceleration)\n",
+                     uav_id_, m.mission_id, answered_step_);
       }
       continue;
     }

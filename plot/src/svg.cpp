@@ -113,7 +113,8 @@ std::string tick_label(double v) {
 std::string trajectory_svg(const world::MissionParams& params,
                            const std::vector<world::Vec2>& fixed,
                            const std::vector<std::vector<world::Vec2>>& paths,
-                           const std::vector<world::Role>& roles, const std::string& title) {
+                           const std::vector<world::Role>& roles, const std::string& title,
+                           const std::vector<Mark>& marks) {
   const double scale = kArenaPx / (2.0 * kArenaHalf);  // px per m
   const double top = title.empty() ? kMargin : kMargin + 10.0;
   auto px = [&](world::Vec2 p) { return kMargin + (p.x + kArenaHalf) * scale; };
@@ -181,6 +182,32 @@ std::string trajectory_svg(const world::MissionParams& params,
        << " stroke=\"" << c << "\"/>\n";
   }
 
+  bool kinds[3] = {false, false, false};
+  auto draw_mark = [&os](Mark::Kind kind, double x, double y) {
+    switch (kind) {
+      case Mark::kCapture:
+        os << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y)
+           << "\" r=\"9\" fill=\"none\" stroke=\"#C00\" stroke-width=\"2\"/>\n";
+        break;
+      case Mark::kAbort:
+        os << "<path d=\"M" << num(x - 7) << "," << num(y - 7) << "L" << num(x + 7) << ","
+           << num(y + 7) << "M" << num(x - 7) << "," << num(y + 7) << "L" << num(x + 7) << ","
+           << num(y - 7) << "\" stroke=\"#C00\" stroke-width=\"3\"/>\n";
+        break;
+      case Mark::kPlace:
+        os << "<path d=\"M" << num(x) << "," << num(y - 8) << "L" << num(x + 8) << "," << num(y)
+           << "L" << num(x) << "," << num(y + 8) << "L" << num(x - 8) << "," << num(y)
+           << "Z\" fill=\"none\" stroke=\"#7B3294\" stroke-width=\"2\"/>\n";
+        break;
+    }
+  };
+  for (const Mark& m : marks) {
+    if (!world::finite(m.at)) continue;
+    kinds[m.kind] = true;
+    draw_mark(m.kind, px(m.at), py(m.at));
+    if (!m.label.empty()) text(os, px(m.at) + 10, py(m.at) - 8, m.label, "start", " font-size=\"11\"");
+  }
+
   // Legend.
   double lx = 2 * kMargin + kArenaPx - 10;
   double ly = top + 10;
@@ -210,6 +237,13 @@ std::string trajectory_svg(const world::MissionParams& params,
     text(os, lx + 30, ly + 4, "obstacle");
   }
   ly += 20;
+  const char* mark_names[3] = {"capture", "operator abort", "replaced place"};
+  for (int k = 0; k < 3; ++k) {
+    if (!kinds[k]) continue;
+    draw_mark(static_cast<Mark::Kind>(k), lx + 12, ly);
+    text(os, lx + 30, ly + 4, mark_names[k]);
+    ly += 20;
+  }
   text(os, lx, ly + 4, "grid 0.5 m; dashed: spawn", "start", " font-size=\"11\"");
   os << "</svg>\n";
   return os.str();
@@ -218,8 +252,9 @@ std::string trajectory_svg(const world::MissionParams& params,
 void write_trajectory_svg(const std::string& path, const world::MissionParams& params,
                           const std::vector<world::Vec2>& fixed,
                           const std::vector<std::vector<world::Vec2>>& paths,
-                          const std::vector<world::Role>& roles, const std::string& title) {
-  write_file(path, trajectory_svg(params, fixed, paths, roles, title));
+                          const std::vector<world::Role>& roles, const std::string& title,
+                          const std::vector<Mark>& marks) {
+  write_file(path, trajectory_svg(params, fixed, paths, roles, title, marks));
 }
 
 std::string line_plot_svg(const std::string& title, const std::string& xlabel,

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <string>
+#include <thread>
+#include <utility>
 
 #include "alloc_counter.hpp"
 #include "swarm/groundstation/controller.hpp"
@@ -40,6 +42,10 @@ class FakeLink : public gs::GsLink {
   }
   void publish_status(const link::MissionStatusMsg& s) override {
     last_status_step_ = s.step;
+    last_commands_handled_ = s.commands_handled;
+    last_command_ok_ = s.last_command_ok;
+    if (s.commands_handled > 0 && replies_.size() < 8) replies_.push_back(s.last_command_reply);
+    last_outcome_ = s.outcome;
     if (s.outcome != link::Outcome::kRunning && s.outcome != link::Outcome::kWaiting) {
       allocations_ = swarm::test::stop_counting_allocations();
     }
@@ -86,7 +92,104 @@ class FakeLink : public gs::GsLink {
   std::vector<std::uint32_t> state_revisions_;  // of every step sample sent, in order
   int incomplete_samples_ = 0;                  // samples without every UAV's state once
   int replaced_before_step_ = -1;
+  std::uint32_t last_commands_handled_ = 0;
+  bool last_command_ok_ = true;
+  std::vector<std::string> replies_;  // last_command_reply of statuses after a command
+  link::Outcome last_outcome_ = link::Outcome::kWaiting;
 };
+
+// Sends `command` once, while step `at`'s actions are awaited.
+class Commanding : public FakeLink {
+ public:
+  Commanding(int n, int at, link::MissionInfo command)
+      : FakeLink(n), at_(at), command_(std::move(command)) {
+    replies_.reserve(8);
+  }
+  void poll(Clock::time_point until, gs::Inbox& inbox) override {
+    if (step_ == at_ && pending_ && !sent_) {
+      inbox.commands.push_back(command_);
+      sent_ = true;
+    }
+    FakeLink::poll(until, inbox);
+  }
+  int at_;
+  link::MissionInfo command_;
+  bool sent_ = false;
+};
+
+TEST(Controller, ARefusedReplaceIsAnsweredAtOnceWithTheReason) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 14, 6);
+  link::MissionInfo c;
+  c.command = link::Command::kReplace;
+  c.fixed = {{0.4, 0.4}, {-0.4, 0.4}};  // the mission has 3 landmarks
+  Commanding fake(run.num_agents(), 2, c);
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  gs::run_mission(run, fake, config, stop);
+  EXPECT_EQ(run.revision(), 0u);
+  EXPECT_EQ(run.commands_handled(), 1u);
+  ASSERT_FALSE(fake.replies_.empty());
+  EXPECT_EQ(fake.replies_.front(), "replace refused: 2 places given, the mission has 3 landmarks");
+  EXPECT_EQ(fake.last_commands_handled_, 1u);
+  EXPECT_FALSE(fake.last_command_ok_);
+  EXPECT_EQ(run.step(), 6);  // the mission goes on
+}
+
+TEST(Controller, AnAcceptedReplaceIsAnsweredWithItsStepAndRevision) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 15, 6);
+  link::MissionInfo c;
+  c.command = link::Command::kReplace;
+  c.fixed = {{0.4, 0.4}, {-0.4, 0.4}, {0.0, -0.4}};
+  Commanding fake(run.num_agents(), 2, c);
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  gs::run_mission(run, fake, config, stop);
+  ASSERT_EQ(run.replaces().size(), 1u);
+  EXPECT_EQ(run.replaces()[0].step, 3);
+  EXPECT_EQ(run.replaces()[0].revision, 1u);
+  EXPECT_TRUE(fake.last_command_ok_);
+  ASSERT_FALSE(fake.replies_.empty());
+  EXPECT_EQ(fake.replies_.front(), "places replaced from step 3 (revision 1)");
+}
+
+TEST(Controller, AbortEndsTheMissionAndIsRecorded) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 16, 10);
+  link::MissionInfo c;
+  c.command = link::Command::kAbort;
+  Commanding fake(run.num_agents(), 4, c);
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  EXPECT_EQ(r.outcome, link::Outcome::kAborted);
+  EXPECT_EQ(run.aborted_at(), 4);
+  EXPECT_EQ(fake.last_outcome_, link::Outcome::kAborted);
+  EXPECT_EQ(fake.last_commands_handled_, 1u);
+  EXPECT_EQ(fake.replies_.back(), "aborted at step 4");
+}
+
+TEST(Controller, SaysWhichUavsItWaitsFor) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 17, 5);
+  class Silent : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox&) override { std::this_thread::sleep_until(until); }
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  config.ready_timeout = 3.3;  // one note (every 3 s), then the error
+  std::atomic<bool> stop{false};
+  std::vector<int> missing;
+  int notes = 0;
+  gs::Hooks hooks;
+  hooks.waiting = [&](const std::vector<int>& m, double waited) {
+    missing = m;
+    ++notes;
+    EXPECT_GE(waited, 2.9);
+  };
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop, hooks);
+  EXPECT_EQ(notes, 1);
+  EXPECT_EQ(missing, (std::vector<int>{0, 1, 2}));
+  EXPECT_NE(r.error.find("UAVs not ready"), std::string::npos) << r.error;
+}
 
 TEST(Controller, LockstepFliesEveryStepWithoutAllocating) {
   constexpr int kSteps = 20;

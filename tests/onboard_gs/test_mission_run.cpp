@@ -3,6 +3,8 @@
 // accounting, the status message and summary.json.
 #include <gtest/gtest.h>
 
+#include <iterator>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -206,7 +208,68 @@ TEST(Outputs, SummaryJsonHasTheEpisodeAndPerUavFields) {
   EXPECT_EQ(j.at("uavs")[0].at("failsafe_steps"), 1);
   EXPECT_EQ(j.at("uavs")[2].at("alive"), false);
   EXPECT_EQ(j.at("uavs")[2].at("lost_at_step"), 1);
-  EXPECT_EQ(j.at("uavs")[2].at("state"), "never seen");
+  EXPECT_EQ(j.at("uavs")[2].at("state"), "lost");  // not its last report
+  EXPECT_EQ(j.at("metrics").count("captures"), 0u);  // navigate: no roundup metrics
+  EXPECT_EQ(j.at("replaces").size(), 0u);
+  EXPECT_EQ(j.at("aborted_at_step"), -1);
+}
+
+TEST(MissionRun, CheckPlacesGivesTheReason) {
+  gs::MissionRun run = navigate_run();
+  EXPECT_NE(run.check_places({{0.0, 0.0}}).find("1 places given, the mission has 3 landmarks"),
+            std::string::npos);
+  EXPECT_NE(run.check_places({{0.0, 0.0}, {NAN, 0.0}, {0.0, 0.0}}).find("place 2 is not finite"),
+            std::string::npos);
+  EXPECT_NE(run.check_places({{0.0, 0.0}, {0.0, 0.0}, {0.0, 1.6}}).find("outside the arena"),
+            std::string::npos);
+  EXPECT_EQ(run.check_places({{0.0, 0.0}, {1.5, -1.5}, {0.0, 0.0}}), "");
+}
+
+TEST(Outputs, SummaryAndSvgRecordEveryReplaceAndTheAbort) {
+  gs::MissionRun run = navigate_run(3);
+  run.advance();
+  run.replace_fixed({{0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}});
+  run.advance();
+  run.replace_fixed({{-0.1, 0.1}, {-0.2, 0.2}, {-0.3, 0.3}});
+  run.mark_aborted();
+  gs::RunConfig config;
+  gs::RunResult result;
+  result.outcome = swarm::link::Outcome::kAborted;
+  const std::string path = ::testing::TempDir() + "unit_replaces.json";
+  gs::write_summary_json(path, run, config, result);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.at("replaces").size(), 2u);
+  EXPECT_EQ(j.at("replaces")[0].at("step"), 1);
+  EXPECT_EQ(j.at("replaces")[0].at("revision"), 1);
+  EXPECT_EQ(j.at("replaces")[1].at("step"), 2);
+  EXPECT_EQ(j.at("replaces")[1].at("places")[2][0], -0.3);
+  EXPECT_EQ(j.at("aborted_at_step"), 2);
+  EXPECT_EQ(j.at("outcome"), "aborted");
+  const std::string svg_path = ::testing::TempDir() + "unit_replaces.svg";
+  gs::write_trajectory_svg(svg_path, run);
+  std::ifstream svg_in(svg_path);
+  const std::string svg((std::istreambuf_iterator<char>(svg_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find("rev 1 @1"), std::string::npos);
+  EXPECT_NE(svg.find("rev 2 @2"), std::string::npos);
+  EXPECT_NE(svg.find("abort @2"), std::string::npos);
+  EXPECT_NE(svg.find("aborted at step 2"), std::string::npos);
+  EXPECT_NE(svg.find("replaced place"), std::string::npos);  // legend
+}
+
+TEST(Outputs, AnErrorHasNoMetrics) {
+  gs::MissionRun run = navigate_run();
+  gs::RunConfig config;
+  gs::RunResult result;
+  result.error = "UAVs not ready after 1 s: 0 (never seen)";
+  const std::string path = ::testing::TempDir() + "unit_error.json";
+  gs::write_summary_json(path, run, config, result);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("outcome"), "error");
+  EXPECT_EQ(j.at("success"), false);
+  EXPECT_EQ(j.count("metrics"), 0u);
+  EXPECT_EQ(j.at("error"), result.error);
 }
 
 TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {

@@ -94,11 +94,16 @@ struct RunResult {
   std::uint64_t rejected = 0;   // actions rejected (unknown uav or invalid), all UAVs
 };
 
-// Optional hooks: `progress` is called after each step; `health` while waiting for the
-// UAVs, returning a non-empty error when waiting is pointless (a child process died).
+// Optional hooks: `progress` is called after each step and after each answered operator
+// command; `health` while waiting for the UAVs, returning a non-empty error when waiting
+// is pointless (a child process died); `waiting` every few seconds while UAVs are awaited,
+// with the ids not ready yet and the seconds waited; `commands` appends operator commands
+// that came another way (the live map) to those from DDS, before they are handled.
 struct Hooks {
   std::function<void(const MissionRun&)> progress;
   std::function<std::string()> health;
+  std::function<void(const std::vector<int>& missing, double waited_s)> waiting;
+  std::function<void(std::vector<link::MissionInfo>& commands)> commands;
 };
 
 // Runs one mission to its end: publish, wait for ready, fly, report. `stop` (set by a

@@ -41,6 +41,17 @@ struct TrajectoryRow {
   world::Vec2 p, v, u;
 };
 
+// A replace of the landmarks/obstacles: flown from `step` on with `revision`'s places.
+struct ReplaceRecord {
+  int step = 0;
+  std::uint32_t revision = 0;
+  std::vector<world::Vec2> places;  // m
+};
+
+// Places a replace may use: within this many m of the origin on each axis (the arena the
+// SVG and the live map draw).
+constexpr double kPlaceLimit = 1.5;
+
 class MissionRun {
  public:
   // Configure: resets the world and preallocates everything the loop needs.
@@ -78,11 +89,32 @@ class MissionRun {
   bool alive(int uav) const { return uavs_[uav].flags.alive; }
   int alive_count() const;
 
-  // Replaces the landmarks/obstacles from the current step on (count must match; throws
-  // std::invalid_argument). Call it between steps (before fill_states), so every state
-  // of a step carries the revision its world step is flown with.
+  // Why `places` cannot replace this mission's landmarks/obstacles ("" = they can): the
+  // count must match, every coordinate be finite and within kPlaceLimit.
+  std::string check_places(const std::vector<world::Vec2>& places) const;
+  // Replaces the landmarks/obstacles from the current step on (check_places must pass;
+  // throws std::invalid_argument with its reason). Call it between steps (before
+  // fill_states), so every state of a step carries the revision its world step is flown
+  // with. Recorded in replaces().
   void replace_fixed(const std::vector<world::Vec2>& fixed);
   std::uint32_t revision() const { return revision_; }
+  const std::vector<ReplaceRecord>& replaces() const { return replaces_; }
+  // Places at the start (revision 0).
+  const std::vector<world::Vec2>& initial_fixed() const { return initial_fixed_; }
+
+  // The answer to an operator command, carried by every mission status from now on.
+  void answer_command(bool ok, const std::string& reply);
+  std::uint32_t commands_handled() const { return commands_handled_; }
+  bool last_command_ok() const { return last_command_ok_; }
+  const std::string& last_command_reply() const { return last_command_reply_; }
+  // The last step's time from states out to every action in, us (-1: not all arrived).
+  void note_step_us(double us) { last_step_us_ = us; }
+  double last_step_us() const { return last_step_us_; }
+  // Step at which an operator aborted the mission (-1 = not aborted).
+  void mark_aborted() { aborted_at_ = state_.t; }
+  int aborted_at() const { return aborted_at_; }
+  // Steps (1-based, the step whose world step caught it) with at least one capture.
+  const std::vector<int>& capture_steps() const { return capture_steps_; }
 
   // Steps the world with the recorded actions; a UAV without a valid action for this step
   // gets the failsafe action (zero), which is counted (missed deadline when it is alive
@@ -129,6 +161,14 @@ class MissionRun {
   std::uint32_t rejected_unknown_ = 0;
   world::SuccessRule success_;
   shield::Params shield_;
+  std::vector<ReplaceRecord> replaces_;
+  std::vector<world::Vec2> initial_fixed_;
+  std::uint32_t commands_handled_ = 0;
+  bool last_command_ok_ = true;
+  std::string last_command_reply_;
+  int aborted_at_ = -1;
+  std::vector<int> capture_steps_;
+  double last_step_us_ = -1.0;
 };
 
 }  // namespace swarm::groundstation

@@ -18,6 +18,9 @@ struct StepTimes {
 };
 StepTimes step_times(const std::vector<double>& step_us);
 
+// trajectory.csv's text: episode,step,uav,x,y,vx,vy,ax,ay (ax, ay: the applied action,
+// normalised to [-1, 1]; see docs/runtime.md).
+std::string trajectory_csv(const MissionRun& run);
 // Throws std::runtime_error naming the file it cannot write.
 void write_trajectory_csv(const std::string& path, const MissionRun& run);
 void write_summary_json(const std::string& path, const MissionRun& run, const RunConfig& config,

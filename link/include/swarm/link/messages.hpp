@@ -105,6 +105,10 @@ struct MissionStatusMsg {
   int uav_collisions = 0;
   int captures = 0;
   std::uint32_t rejected_unknown = 0;
+  std::uint32_t revision = 0;          // mission revision in force
+  std::uint32_t commands_handled = 0;  // operator commands answered so far
+  bool last_command_ok = true;
+  std::string last_command_reply;      // what the last command did, or why it was refused
   std::vector<UavFlags> uavs;
 };
 

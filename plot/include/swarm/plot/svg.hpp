@@ -10,20 +10,33 @@
 
 namespace swarm::plot {
 
+// An event drawn on a trajectory: a capture (a ring at the target), an operator abort
+// (a cross at a UAV) or a replaced place (a diamond at the new landmark/obstacle), with an
+// optional label beside it.
+struct Mark {
+  enum Kind { kCapture, kAbort, kPlace };
+  Kind kind = kCapture;
+  world::Vec2 at;  // m
+  std::string label;
+};
+
 // The arena [-1.5, 1.5]^2 m. paths[i] is agent i's positions, m, in step order, and
 // roles[i] its role (UAVs and pursuers from a palette, targets green); non-finite points
 // are skipped. Drawn: landmarks (navigate; with their occupy radius dashed) or
 // obstacles (roundup, at true size), each agent's path as a coloured polyline with a
-// hollow start marker and a filled end disc at the agent's true size, and a legend.
+// hollow start marker and a filled end disc at the agent's true size, the marks, and a
+// legend (naming each kind of mark present).
 std::string trajectory_svg(const world::MissionParams& params,
                            const std::vector<world::Vec2>& fixed,
                            const std::vector<std::vector<world::Vec2>>& paths,
-                           const std::vector<world::Role>& roles, const std::string& title = "");
+                           const std::vector<world::Role>& roles, const std::string& title = "",
+                           const std::vector<Mark>& marks = {});
 // Writes trajectory_svg(...) to `path`; throws std::runtime_error naming the file on failure.
 void write_trajectory_svg(const std::string& path, const world::MissionParams& params,
                           const std::vector<world::Vec2>& fixed,
                           const std::vector<std::vector<world::Vec2>>& paths,
-                          const std::vector<world::Role>& roles, const std::string& title = "");
+                          const std::vector<world::Role>& roles, const std::string& title = "",
+                          const std::vector<Mark>& marks = {});
 
 // One curve: mean over seeds at each x, and an optional band [lo, hi] (e.g. min/max or a
 // confidence interval; leave lo and hi empty for no band). All vectors as long as x.
