@@ -11,6 +11,7 @@ SWARM_PACKAGES=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   googletest libgtest-dev
   clang-14 libclang-rt-14-dev  # scripts/check.sh: sanitizer and libFuzzer builds (runtimes)
+  libcpp-httplib-dev pkg-config chromium chromium-driver python3-selenium
 )
 
 swarm_log() { printf '[swarm] %s\n' "$*" >&2; }

@@ -10,11 +10,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
+#include "swarm/cli/parse.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/groundstation/controller.hpp"
 #include "swarm/groundstation/gs_node.hpp"
 #include "swarm/groundstation/launcher.hpp"
+#include "swarm/groundstation/live_map.hpp"
+#include "swarm/groundstation/map_server.hpp"
 #include "swarm/groundstation/mission_run.hpp"
 #include "swarm/groundstation/outputs.hpp"
 #include "swarm/groundstation/run_config.hpp"
@@ -33,6 +37,30 @@ int exit_code(swarm::link::Outcome o) {
     case swarm::link::Outcome::kSucceeded: return 0;
     case swarm::link::Outcome::kAborted: return 3;
     default: return 1;
+  }
+}
+
+// The key=value result lines on stdout: only what the mission kind has.
+[[maybe_unused]] void print_result(const sg::MissionRun& run, const sg::RunResult& result,
+                  unsigned long long refused) {
+  const bool navigate = run.params().mission == swarm::world::Mission::kNavigate;
+  const sg::StepTimes t = sg::step_times(result.step_us);
+  std::printf("outcome=%s\nsteps=%d\nR=%.6f\n", swarm::link::to_string(result.outcome),
+              run.step(), run.metrics().R);
+  if (navigate) {
+    std::printf("landmarks_occupied=%d\n", run.metrics().landmarks_occupied);
+  } else {
+    std::printf("captures=%d\n", run.metrics().captures);
+  }
+  std::printf("collisions=%d\nmissed_deadlines=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
+              "dropped_messages=%llu\nstep_median_us=%.1f\nstep_p99_us=%.1f\nreplaces=%zu\n",
+              run.metrics().collisions, run.total_missed(), run.rejected_unknown(), refused,
+              static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us,
+              run.replaces().size());
+  for (const sg::UavRecord& u : run.uavs()) {
+    std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u\n", u.flags.uav_id,
+                u.flags.alive ? "alive" : "lost", u.seen ? "" : " (never seen)",
+                u.flags.failsafe_steps, u.flags.missed_deadlines, u.flags.rejected_actions);
   }
 }
 
@@ -70,7 +98,18 @@ int main(int argc, char** argv) {
   app.add_option("--identity", options.identity,
                  "identity in the keystore (default: groundstation)");
   app.add_flag("--insecure", options.insecure, "allow the multihost profile without security");
-  CLI11_PARSE(app, argc, argv);
+  std::string http;
+  bool http_any = false;
+  double linger = -1.0;
+  app.add_option("--http", http,
+                 "serve the live map on HOST:PORT (e.g. 127.0.0.1:8080; off by default)");
+  app.add_flag("--http-any-address", http_any,
+               "allow a --http address other than loopback (the map is then reachable from "
+               "the network; commands still need the token)");
+  app.add_option("--http-linger", linger,
+                 "s the map stays up after the mission (default: until Ctrl-C)")
+      ->check(CLI::Range(0.0, 86400.0));
+  SWARM_CLI_PARSE(app, argc, argv);
 
   // One shutdown path: a signal sets the stop request (read by the mission loop) and
   // wakes the node once it is attached; the attachment ends before the node goes.
@@ -85,6 +124,14 @@ int main(int argc, char** argv) {
     if (rate > 0.0) config.rate_hz = rate;
     if (timeout > 0.0) config.ready_timeout = timeout;
     if (launch && models_dir.empty()) throw std::runtime_error("--launch-onboard needs --models DIR");
+    if (!launch && !models_dir.empty()) {
+      std::fprintf(stderr, "swarm-groundstation: warning: --models does nothing without "
+                           "--launch-onboard (the onboard processes load their own models)\n");
+    }
+    if (rate > 0.0 && config.mode == sg::Mode::kLockstep) {
+      std::fprintf(stderr, "swarm-groundstation: warning: --rate does nothing in lockstep mode "
+                           "(add --mode realtime)\n");
+    }
 
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-groundstation";
@@ -99,6 +146,23 @@ int main(int argc, char** argv) {
     swarm::shield::Params shield = swarm::shield::parse_params(mf.shield, mission_file);
     if (!shield_mode.empty()) shield.enabled = shield_mode == "on";
     run.set_rules(mf.success, shield);
+    std::unique_ptr<sg::LiveMap> map;
+    std::unique_ptr<sg::MapServer> server;
+    if (!http.empty()) {
+      const sg::HttpAddress address = sg::parse_http_address(http);
+      if (!sg::is_loopback(address.host) && !http_any) {
+        throw std::runtime_error("--http " + http + " is not a loopback address; add "
+                                 "--http-any-address to serve the map beyond this host");
+      }
+      map = std::make_unique<sg::LiveMap>(run, sg::to_string(config.mode), config.rate_hz);
+      map->wake = [&node] { node.wake(); };
+      const std::string token = sg::make_token();
+      server = std::make_unique<sg::MapServer>(*map, address, token);
+      std::fprintf(stderr, "swarm-groundstation: live map at %s#token=%s\n", server->url().c_str(),
+                   token.c_str());
+      std::fprintf(stderr, "swarm-groundstation: operator token %s (the page asks for it to "
+                           "abort or replace)\n", token.c_str());
+    }
 
     std::unique_ptr<sg::OnboardLauncher> launcher;
     if (launch) {
@@ -130,12 +194,31 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(config.seed), options.domain,
                  shield.enabled ? "on" : "off");
     const int every = std::max(1, run.steps() / 5);
+    const bool navigate = run.params().mission == swarm::world::Mission::kNavigate;
     sg::Hooks hooks;
-    hooks.progress = [every](const sg::MissionRun& r) {
-      if (r.step() % every == 0 || r.finished()) {
-        std::fprintf(stderr, "swarm-groundstation: step %d/%d  R %.3f  occupied %d  captures %d\n",
-                     r.step(), r.steps(), r.metrics().R, r.metrics().landmarks_occupied,
-                     r.metrics().captures);
+    int printed = 0;
+    hooks.progress = [every, navigate, &printed, &map](const sg::MissionRun& r) {
+      if (map) map->publish(r, swarm::link::Outcome::kRunning);
+      if (r.step() == printed || (r.step() % every != 0 && !r.finished())) return;
+      printed = r.step();
+      std::fprintf(stderr, "swarm-groundstation: step %d/%d  R %.3f  %s %d\n", r.step(),
+                   r.steps(), r.metrics().R, navigate ? "occupied" : "captures",
+                   navigate ? r.metrics().landmarks_occupied : r.metrics().captures);
+    };
+    const int domain = options.domain;
+    if (map) {
+      hooks.commands = [&map](std::vector<swarm::link::MissionInfo>& c) { map->take_commands(c); };
+    }
+    hooks.waiting = [domain, launch, &map, &run](const std::vector<int>& missing, double waited) {
+      if (map) map->publish(run, swarm::link::Outcome::kWaiting);
+      std::string ids;
+      for (int id : missing) ids += (ids.empty() ? "" : ",") + std::to_string(id);
+      std::fprintf(stderr, "swarm-groundstation: waiting for UAVs %s on domain %d (%.0f s)...\n",
+                   ids.c_str(), domain, waited);
+      if (!launch) {
+        std::fprintf(stderr, "swarm-groundstation:   hint: start swarm-onboard --uav ID --model "
+                             "FILE --domain %d for each, or use --launch-onboard --models DIR\n",
+                     domain);
       }
     };
     if (launcher) {
@@ -153,6 +236,10 @@ int main(int argc, char** argv) {
     if (launcher) launcher->stop_all(std::chrono::milliseconds(3000));
     if (!result.error.empty()) std::fprintf(stderr, "swarm-groundstation: error: %s\n", result.error.c_str());
 
+    if (!result.error.empty()) {
+      // Nothing was flown: no metrics, which would read as a flown mission's zeros.
+      std::printf("outcome=error\nerror=%s\n", result.error.c_str());
+    } else {
     const sg::StepTimes t = sg::step_times(result.step_us);
     std::printf("outcome=%s\nverdict=%s\nsteps=%d\nR=%.6f\nlandmarks_occupied=%d\ncaptures=%d\n"
                 "collisions=%d\nobstacle_contacts=%d\nshield_interventions=%u\n"
@@ -171,6 +258,7 @@ int main(int argc, char** argv) {
                   u.flags.alive ? "alive" : "lost",
                   u.seen ? "" : " (never seen)", u.flags.failsafe_steps,
                   u.flags.missed_deadlines, u.flags.rejected_actions);
+      }
     }
     if (!out_dir.empty()) {
       fs::create_directories(out_dir);
@@ -180,10 +268,30 @@ int main(int argc, char** argv) {
       std::printf("out=%s\n", out_dir.c_str());
     }
     std::fflush(stdout);
+    if (map) {
+      map->finish(run, result.outcome, result.error, sg::trajectory_csv(run));
+      // The finished mission stays viewable (the page replays trajectory.csv), unless a
+      // Ctrl-C already ended it.
+      if (!stop.requested()) {
+        std::fprintf(stderr, "swarm-groundstation: mission over; the map stays at %s %s\n",
+                     server->url().c_str(),
+                     linger >= 0.0
+                         ? ("for " + std::to_string(static_cast<int>(linger)) + " s").c_str()
+                         : "until Ctrl-C");
+      }
+      const auto until = std::chrono::steady_clock::now() +
+                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(linger >= 0.0 ? linger : 1e9));
+      while (!stop.requested() && std::chrono::steady_clock::now() < until) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));  // polls the stop flag
+      }
+      server.reset();
+    }
     if (!result.error.empty()) return 2;
     return exit_code(result.outcome);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarm-groundstation: error: %s\n", e.what());
+    std::printf("outcome=error\n");
     return 2;
   }
 }

@@ -8,7 +8,7 @@ add_executable(loopback_fault_gs fault_gs.cpp)
 target_link_libraries(loopback_fault_gs PRIVATE swarm::dds CLI11::CLI11 swarm::warnings)
 
 foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_actions replace
-    interrupt bad_mission)
+    interrupt bad_mission ctl_answers no_onboard)
   add_test(NAME loopback_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/loopback_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
@@ -37,3 +37,15 @@ foreach(name lockstep)
   set_tests_properties(secure_${name} PROPERTIES TIMEOUT 200 LABELS dds
     FIXTURES_REQUIRED secure_keys FAIL_REGULAR_EXPRESSION "FAIL ")
 endforeach()
+
+# The live map in headless Chromium (skipped, exit 77, only where Chromium is missing).
+# Debian's python3-selenium is on the system interpreter's path, not a virtualenv's.
+find_program(SWARM_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SWARM_SYSTEM_PYTHON3)
+  set(SWARM_SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
+endif()
+add_test(NAME browser_live_map
+  COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser_map_test.py
+          ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(browser_live_map PROPERTIES TIMEOUT 150 LABELS "dds;browser"
+  SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAIL ")

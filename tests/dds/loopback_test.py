@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Loopback DDS tests of swarm-onboard and swarm-groundstation (functional: fresh processes).
 
-Each test gets its own DDS domain (from the PID and a per-test offset) and its own topic
+Each test gets its own DDS domain (SWARM_TEST_DOMAIN_BASE, default 0, plus a slot from the
+PID and a per-test offset; set the base to keep the tests off domains in use) and its own topic
 prefix, generates small random-weight models with `swarm-model random` (valid files with
 the right dims; no dependence on shipped models), and bounds every wait with a timeout.
 Usage: loopback_test.py BIN_DIR SOURCE_DIR TEST_NAME
@@ -21,8 +22,9 @@ BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
            "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
-           "bad_mission": 8}
-DOMAIN = (os.getpid() % 25) * 9 + OFFSETS[NAME]  # 0..224, distinct per test for one PID
+           "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10}  # browser_map_test.py: 11
+DOMAIN_BASE = int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0"))
+DOMAIN = (DOMAIN_BASE + (os.getpid() % 19) * 12 + OFFSETS[NAME]) % 233  # distinct per PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
 CHILDREN = []
@@ -267,6 +269,8 @@ def test_replace():
                          str(places)], capture_output=True, text=True, timeout=20)
     if ctl.returncode != 0:
         fail(f"swarm-ctl replace failed: {ctl.stderr}")
+    if "done=places replaced from step" not in ctl.stdout or "revision=1" not in ctl.stdout:
+        fail(f"swarm-ctl did not confirm the new revision: {ctl.stdout}")
     finish(gs, 40)
     s = summary()
     check_completed(s, 500)
@@ -341,6 +345,56 @@ def test_bad_mission():
         gs.wait(timeout=10)
 
 
+def ctl(args, timeout=15):
+    return subprocess.run([str(BIN / "swarm-ctl")] + dds_args() + ["--timeout", str(timeout)] +
+                          args, capture_output=True, text=True, timeout=timeout + 10)
+
+
+def test_ctl_answers():
+    """swarm-ctl waits for the ground station's answer: a refused replace exits 1 with the
+    reason, an abort exits 0 once the mission has ended."""
+    models = make_models("navigate")
+    mf = mission_copy("navigate", "  mode: realtime\n  rate_hz: 50\n  steps: 2000\n")
+    gs = groundstation(mf, ["--seed", "10", "--timeout", "20"])
+    for i in range(3):
+        onboard(i, models)
+    if not wait_for_line("gs.log", "step 400/2000", 30):
+        fail("mission did not start")
+    places = TMP / "two.yaml"
+    places.write_text("places: [[0.5, 0.5], [-0.5, 0.5]]\n")
+    r = ctl(["replace", str(places)])
+    if r.returncode != 1 or "2 places given, the mission has 3 landmarks" not in r.stderr:
+        fail(f"refused replace: exit {r.returncode}, stderr {r.stderr!r}")
+    r = ctl(["abort"])
+    if r.returncode != 0 or "done=aborted at step" not in r.stdout or "outcome=aborted" not in r.stdout:
+        fail(f"abort: exit {r.returncode}, stdout {r.stdout!r}, stderr {r.stderr!r}")
+    rc = finish(gs, 30)
+    s = summary()
+    if rc != 3 or s["outcome"] != "aborted" or s["aborted_at_step"] < 400 or s["replaces"]:
+        fail(f"after the abort: exit {rc}, outcome {s['outcome']}, at {s['aborted_at_step']}")
+    if not all(wait_for_line(f"onboard{i}.log", "aborted by the operator", 5) for i in range(3)):
+        fail("an onboard process did not log the abort")
+    print(f"refused replace and abort answered; aborted at step {s['aborted_at_step']}")
+
+
+def test_no_onboard():
+    """No UAV answers: the ground station says what it waits for, with a hint, then an
+    error with no metrics."""
+    mf = SRC / "config" / "missions" / "navigate.yaml"
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mf), "--timeout", "4",
+                "--rate", "5"] + dds_args(), "gs.log")
+    rc = finish(gs, 30)
+    log = (TMP / "gs.log").read_text()
+    if rc != 2:
+        fail(f"exit status {rc}, expected 2")
+    for want in [f"waiting for UAVs 0,1,2 on domain {DOMAIN}", "hint: start swarm-onboard",
+                 "--launch-onboard", "warning: --rate does nothing in lockstep", "outcome=error"]:
+        if want not in log:
+            fail(f"missing {want!r} in:\n{log}")
+    if "R=" in log or "collisions=" in log:
+        fail("an error printed metrics:\n" + log)
+
+
 def main():
     passed = False
     try:
@@ -352,7 +406,9 @@ def main():
          "bad_actions": test_bad_actions,
          "replace": test_replace,
          "interrupt": test_interrupt,
-         "bad_mission": test_bad_mission}[NAME]()
+         "bad_mission": test_bad_mission,
+         "ctl_answers": test_ctl_answers,
+         "no_onboard": test_no_onboard}[NAME]()
         print(f"PASS {NAME} (domain {DOMAIN})")
         passed = True
     finally:

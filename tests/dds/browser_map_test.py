@@ -1,0 +1,213 @@
+#!/usr/bin/env python3
+"""The live map in a real browser: a realtime mission with `--http`, headless Chromium
+(Debian `chromium` + `chromium-driver`, driven by python3-selenium) asserts on what the
+page shows: one marker per UAV, the step counter advancing, a killed UAV turning "lost",
+a refused and an accepted replace from the page, and an abort from the page ending the
+mission; the finished mission's replay. Screenshots are saved in the build tree.
+
+Skipped (exit 77) only when Chromium or its driver is not installed; scripts/test.sh
+installs them. Usage: browser_map_test.py BIN_DIR SOURCE_DIR ARTEFACT_DIR
+"""
+import json
+import os
+import pathlib
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.error
+import urllib.request
+
+BIN, SRC, ART = (pathlib.Path(a) for a in sys.argv[1:4])
+CHROMIUM = shutil.which("chromium")
+DRIVER = shutil.which("chromedriver")
+if not CHROMIUM or not DRIVER:
+    print("SKIP browser_live_map: Chromium is not installed (apt-get install chromium "
+          "chromium-driver python3-selenium; scripts/test.sh installs them)")
+    sys.exit(77)
+
+from selenium import webdriver  # noqa: E402  (python3-selenium; needed only with Chromium)
+from selenium.webdriver.chrome.service import Service  # noqa: E402
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
+
+QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
+# The loopback tests' domains: SWARM_TEST_DOMAIN_BASE (default 0) + a per-PID slot.
+DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + (os.getpid() % 19) * 12 + 11) % 233
+PREFIX = f"browser_map_{os.getpid()}"
+TMP = pathlib.Path(tempfile.mkdtemp(prefix="swarm_browser_"))
+CHILDREN = []
+
+
+def fail(msg):
+    print(f"FAIL browser_live_map: {msg}")
+    sys.exit(1)
+
+
+def dds_args():
+    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+
+
+def spawn(args, log):
+    f = open(TMP / log, "w")
+    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT)
+    CHILDREN.append(p)
+    return p
+
+
+def wait_for(predicate, timeout, what):
+    until = time.monotonic() + timeout
+    while time.monotonic() < until:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.05)
+    fail(f"timed out after {timeout} s waiting for {what}; gs log:\n" + (TMP / "gs.log").read_text())
+
+
+def make_models():
+    d = TMP / "models"
+    d.mkdir()
+    for i in range(3):
+        subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(d / f"agent{i}.actor"),
+                        "--mission", "navigate", "--role", "uav", "--agent", str(i), "--agents",
+                        "3", "--obs", "18", "--seed", str(200 + i)],
+                       check=True, stdout=subprocess.DEVNULL, timeout=30)
+    return d
+
+
+def browser():
+    o = webdriver.ChromeOptions()
+    o.binary_location = CHROMIUM
+    # As root Chromium needs --no-sandbox; the rest keeps it off the network and quiet.
+    for a in ["--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              "--disable-background-networking", "--disable-component-update", "--disable-sync",
+              "--no-first-run", "--window-size=1200,1000", f"--user-data-dir={TMP / 'chromium'}"]:
+        o.add_argument(a)
+    return webdriver.Chrome(service=Service(executable_path=DRIVER, log_path=str(TMP / "driver.log")),
+                            options=o)
+
+
+def text(d, id_):
+    # Read in one script call: the page rebuilds its tables on every update.
+    return d.execute_script("const e = document.getElementById(arguments[0]);"
+                            "return e ? e.textContent.trim() : null;", id_)
+
+
+def click_and_confirm(d, id_):
+    d.find_element(By.ID, id_).click()
+    WebDriverWait(d, 5).until(lambda x: x.switch_to.alert).accept()
+
+
+def post_without_token(url):
+    req = urllib.request.Request(url + "api/command", data=b'{"command": "abort"}', method="POST")
+    try:
+        urllib.request.urlopen(req, timeout=5)
+    except urllib.error.HTTPError as e:
+        return e.code
+    return 200
+
+
+def run():
+    models = make_models()
+    mission = TMP / "navigate.yaml"
+    text_ = (SRC / "config" / "missions" / "navigate.yaml").read_text()
+    text_ = text_.split("\nrun:")[0].rsplit("\n# `run:`", 1)[0]
+    # Realtime, 10 Hz, 900 steps (90 s at most): the page's abort ends it long before.
+    mission.write_text(text_ + "\nrun:\n  mode: realtime\n  rate_hz: 10\n  steps: 900\n")
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--seed", "3",
+                "--timeout", "30", "--out", str(TMP / "out"), "--http", "127.0.0.1:0",
+                "--http-linger", "60"] + dds_args(), "gs.log")
+    onboard = [spawn([str(BIN / "swarm-onboard"), "--uav", str(i), "--model",
+                      str(models / f"agent{i}.actor")] + dds_args(), f"onboard{i}.log")
+               for i in range(3)]
+    m = wait_for(lambda: re.search(r"live map at (http://\S+/)#token=([0-9a-f]+)",
+                                   (TMP / "gs.log").read_text()), 20, "the map's address")
+    url, token = m.group(1), m.group(2)
+    if post_without_token(url) != 403:
+        fail("a command without the token was not refused with 403")
+
+    d = browser()
+    try:
+        d.get(f"{url}#token={token}")
+        wait = WebDriverWait(d, 30)
+        wait.until(lambda x: len(x.find_elements(By.CSS_SELECTOR, "#arena g.uav")) == 3)
+        wait.until(lambda x: int(text(x, "step")) >= 3)
+        s0 = int(text(d, "step"))
+        wait.until(lambda x: int(text(x, "step")) >= s0 + 5)
+        print(f"page: 3 UAV markers, step {s0} -> {text(d, 'step')}")
+        if text(d, "uav-state-1") != "active":
+            fail(f"uav 1 shows {text(d, 'uav-state-1')!r} before the kill")
+
+        onboard[1].send_signal(signal.SIGKILL)
+        wait.until(lambda x: text(x, "uav-state-1") == "lost")
+        marker_state = d.execute_script(
+            "return document.querySelector('#arena g.uav[data-uav=\"1\"]').dataset.state;")
+        if marker_state != "lost":
+            fail("uav 1's marker is not drawn as lost")
+        if text(d, "uav-state-0") != "active" or text(d, "uav-state-2") != "active":
+            fail("a live UAV is not shown active")
+        print(f"page: uav 1 lost at step {text(d, 'step')}")
+
+        # A replace with the wrong count: the ground station's reason reaches the page.
+        d.find_element(By.ID, "places").send_keys("0.5, 0.5\n-0.5, 0.5")
+        click_and_confirm(d, "replace")
+        wait.until(lambda x: "2 places given, the mission has 3 landmarks" in text(x, "answer"))
+        d.find_element(By.ID, "places").clear()
+        d.find_element(By.ID, "places").send_keys("0.5, 0.5\n-0.5, 0.5\n0.0, -0.6")
+        click_and_confirm(d, "replace")
+        wait.until(lambda x: "places replaced from step" in text(x, "answer"))
+        wait.until(lambda x: text(x, "revision") == "1")
+        if len(d.find_elements(By.CSS_SELECTOR, "#revisions li")) != 2:
+            fail("the revision history does not list the replace")
+        d.save_screenshot(str(ART / "browser_live_map.png"))
+
+        click_and_confirm(d, "abort")
+        wait.until(lambda x: text(x, "outcome") == "aborted")
+        wait.until(lambda x: "aborted at step" in text(x, "answer"))
+        wait.until(lambda x: x.execute_script("return !document.getElementById('replay-box').hidden;"))
+        print(f"page: {text(d, 'answer')}; replay {text(d, 'replay-step')}")
+        d.save_screenshot(str(ART / "browser_live_map_ended.png"))
+    finally:
+        d.quit()
+
+    s = wait_for(lambda: (TMP / "out" / "summary.json").exists() and
+                 json.loads((TMP / "out" / "summary.json").read_text()), 10, "summary.json")
+    if s["outcome"] != "aborted" or s["aborted_at_step"] < 8 or len(s["replaces"]) != 1:
+        fail(f"summary does not record the page's replace and abort: {s['outcome']}, "
+             f"aborted at {s['aborted_at_step']}, replaces {s['replaces']}")
+    if s["uavs"][1]["state"] != "lost":
+        fail(f"summary: killed uav state {s['uavs'][1]['state']}")
+    gs.send_signal(signal.SIGINT)  # ends the linger
+    rc = gs.wait(timeout=20)
+    if rc != 3:
+        fail(f"exit status {rc} after an abort, expected 3")
+    print(f"screenshots in {ART}")
+
+
+def main():
+    passed = False
+    try:
+        run()
+        print(f"PASS browser_live_map (domain {DOMAIN})")
+        passed = True
+    finally:
+        for p in CHILDREN:
+            if p.poll() is None:
+                p.terminate()
+                try:
+                    p.wait(timeout=5)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+                    p.wait()
+        if passed:
+            shutil.rmtree(TMP, ignore_errors=True)
+        else:
+            print(f"files kept in {TMP}")
+
+
+if __name__ == "__main__":
+    main()
