@@ -40,30 +40,6 @@ int exit_code(swarm::link::Outcome o) {
   }
 }
 
-// The key=value result lines on stdout: only what the mission kind has.
-[[maybe_unused]] void print_result(const sg::MissionRun& run, const sg::RunResult& result,
-                  unsigned long long refused) {
-  const bool navigate = run.params().mission == swarm::world::Mission::kNavigate;
-  const sg::StepTimes t = sg::step_times(result.step_us);
-  std::printf("outcome=%s\nsteps=%d\nR=%.6f\n", swarm::link::to_string(result.outcome),
-              run.step(), run.metrics().R);
-  if (navigate) {
-    std::printf("landmarks_occupied=%d\n", run.metrics().landmarks_occupied);
-  } else {
-    std::printf("captures=%d\n", run.metrics().captures);
-  }
-  std::printf("collisions=%d\nmissed_deadlines=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
-              "dropped_messages=%llu\nstep_median_us=%.1f\nstep_p99_us=%.1f\nreplaces=%zu\n",
-              run.metrics().collisions, run.total_missed(), run.rejected_unknown(), refused,
-              static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us,
-              run.replaces().size());
-  for (const sg::UavRecord& u : run.uavs()) {
-    std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u\n", u.flags.uav_id,
-                u.flags.alive ? "alive" : "lost", u.seen ? "" : " (never seen)",
-                u.flags.failsafe_steps, u.flags.missed_deadlines, u.flags.rejected_actions);
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
