@@ -54,7 +54,7 @@ void LiveMap::publish(const MissionRun& run, link::Outcome outcome) {
     ++snap_.seq;
     snap_.step = run.step();
     snap_.outcome = link::to_string(outcome);
-    const EpisodeMetrics& m = run.metrics();
+    const world::EpisodeMetrics& m = run.metrics();
     snap_.R = m.R;
     snap_.collisions = m.collisions;
     snap_.captures = m.captures;

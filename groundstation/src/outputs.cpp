@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "swarm/plot/svg.hpp"
-#include "swarm/world/file.hpp"
+#include "swarm/world/episode.hpp"
 
 namespace swarm::groundstation {
 
