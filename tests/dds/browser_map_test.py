@@ -18,6 +18,8 @@ import subprocess
 import sys
 import tempfile
 import time
+
+from case_runner import run_case  # noqa: E402  (tests/dds/case_runner.py)
 import urllib.error
 import urllib.request
 
@@ -189,24 +191,7 @@ def run():
 
 
 def main():
-    passed = False
-    try:
-        run()
-        print(f"PASS browser_live_map (domain {DOMAIN})")
-        passed = True
-    finally:
-        for p in CHILDREN:
-            if p.poll() is None:
-                p.terminate()
-                try:
-                    p.wait(timeout=5)
-                except subprocess.TimeoutExpired:
-                    p.kill()
-                    p.wait()
-        if passed:
-            shutil.rmtree(TMP, ignore_errors=True)
-        else:
-            print(f"files kept in {TMP}")
+    run_case(f"browser_live_map (domain {DOMAIN})", run, CHILDREN, TMP)
 
 
 if __name__ == "__main__":

@@ -11,12 +11,13 @@ import csv
 import json
 import os
 import pathlib
-import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+
+from case_runner import run_case  # noqa: E402  (tests/dds/case_runner.py)
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
@@ -396,9 +397,7 @@ def test_no_onboard():
 
 
 def main():
-    passed = False
-    try:
-        {"navigate3": lambda: test_full("navigate", 6),  # a seed where the shield acts
+    cases = {"navigate3": lambda: test_full("navigate", 6),  # a seed where the shield acts
          "roundup4": lambda: test_full("roundup", 8),
          "late_onboard": test_late_onboard,
          "killed_onboard": test_killed_onboard,
@@ -408,22 +407,8 @@ def main():
          "interrupt": test_interrupt,
          "bad_mission": test_bad_mission,
          "ctl_answers": test_ctl_answers,
-         "no_onboard": test_no_onboard}[NAME]()
-        print(f"PASS {NAME} (domain {DOMAIN})")
-        passed = True
-    finally:
-        for p in CHILDREN:
-            if p.poll() is None:
-                p.terminate()
-                try:
-                    p.wait(timeout=5)
-                except subprocess.TimeoutExpired:
-                    p.kill()
-                    p.wait()
-        if passed:
-            shutil.rmtree(TMP, ignore_errors=True)  # kept on failure, for the logs
-        else:
-            print(f"files kept in {TMP}")
+         "no_onboard": test_no_onboard}
+    run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
 
 
 if __name__ == "__main__":

@@ -9,11 +9,12 @@ Usage: secure_test.py BIN_DIR SOURCE_DIR KEYSTORE TEST_NAME
 import json
 import os
 import pathlib
-import shutil
 import subprocess
 import sys
 import tempfile
 import time
+
+from case_runner import run_case  # noqa: E402  (tests/dds/case_runner.py)
 
 BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
                         pathlib.Path(sys.argv[3]), sys.argv[4])
@@ -201,25 +202,9 @@ def test_deploy_refused():
 
 
 def main():
-    passed = False
-    try:
-        {"lockstep": test_lockstep, "deploy_fly": test_deploy_fly,
-         "deploy_refused": test_deploy_refused}[NAME]()
-        print(f"PASS {NAME} (domain {DOMAIN})")
-        passed = True
-    finally:
-        for p in CHILDREN:
-            if p.poll() is None:
-                p.terminate()
-                try:
-                    p.wait(timeout=5)
-                except subprocess.TimeoutExpired:
-                    p.kill()
-                    p.wait()
-        if passed:
-            shutil.rmtree(TMP, ignore_errors=True)  # kept on failure, for the logs
-        else:
-            print(f"files kept in {TMP}")
+    cases = {"lockstep": test_lockstep, "deploy_fly": test_deploy_fly,
+         "deploy_refused": test_deploy_refused}
+    run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
 
 
 if __name__ == "__main__":
