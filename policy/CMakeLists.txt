@@ -13,4 +13,4 @@ target_link_libraries(swarm_policy
 # swarm-model: inspect, verify and make model files.
 add_executable(swarm_model tools/swarm_model_main.cpp)
 set_target_properties(swarm_model PROPERTIES OUTPUT_NAME swarm-model)
-target_link_libraries(swarm_model PRIVATE swarm::policy swarm::warnings)
+target_link_libraries(swarm_model PRIVATE swarm::policy swarm::cli swarm::warnings)

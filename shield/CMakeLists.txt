@@ -12,5 +12,5 @@ target_compile_options(swarm_shield PRIVATE -O3)
 # swarm-shield bench: time per filter() call for navigate N = 3, 10, 30 and roundup.
 add_executable(swarm_shield_tool tools/swarm_shield.cpp)
 set_target_properties(swarm_shield_tool PROPERTIES OUTPUT_NAME swarm-shield)
-target_link_libraries(swarm_shield_tool PRIVATE swarm::shield swarm::warnings CLI11::CLI11)
+target_link_libraries(swarm_shield_tool PRIVATE swarm::shield swarm::warnings swarm::cli)
 target_compile_options(swarm_shield_tool PRIVATE -O3)

@@ -2,33 +2,15 @@
 // randomly initialised one for testing the runtime before any training.
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "swarm/cli/parse.hpp"
 #include "swarm/policy/actor.hpp"
 
 namespace {
-
-constexpr const char* kUsage = R"(usage:
-  swarm-model info FILE [--config]   print a model's metadata and verify it
-                                     (--config also prints the embedded config texts
-                                     and every example)
-  swarm-model verify FILE...         verify model files; prints one line per file
-  swarm-model random --out FILE --mission navigate|roundup --role uav|pursuer|target
-                     --agent I --agents N --obs D [--hidden 64,64] [--seed S]
-                                     write a randomly initialised actor (for tests)
-  swarm-model --help
-
-Exit status: 0 when every file is valid, 1 when one is not, 2 on a usage error.
-)";
-
-int usage_error(const std::string& msg) {
-  std::cerr << "swarm-model: " << msg << "\n\n" << kUsage;
-  return 2;
-}
 
 void print_floats(const char* name, const std::vector<float>& v) {
   std::printf("%-15s [", name);
@@ -78,90 +60,92 @@ int info(const std::string& path, bool show_config) {
   return 0;
 }
 
-int random_model(int argc, char** argv) {
-  using namespace swarm::policy;
-  ActorMeta meta;
+// `swarm-model random`: a randomly initialised actor, validated like any model file.
+struct RandomArgs {
   std::string out;
-  std::string hidden_text = "64,64";
+  std::string hidden = "64,64";
   std::uint64_t seed = 1;
-  meta.algorithm = "random";
-  meta.git_commit = "unknown";
-  for (int i = 2; i < argc; ++i) {
-    const std::string key = argv[i];
-    if (i + 1 >= argc) return usage_error("missing value for " + key);
-    const std::string val = argv[++i];
-    if (key == "--out")
-      out = val;
-    else if (key == "--mission")
-      meta.mission = val;
-    else if (key == "--role")
-      meta.role = val;
-    else if (key == "--agent")
-      meta.agent_index = std::atoi(val.c_str());
-    else if (key == "--agents")
-      meta.num_agents = std::atoi(val.c_str());
-    else if (key == "--obs")
-      meta.obs_dim = std::atoi(val.c_str());
-    else if (key == "--hidden")
-      hidden_text = val;
-    else if (key == "--seed")
-      seed = std::strtoull(val.c_str(), nullptr, 10);
-    else
-      return usage_error("unknown option " + key);
-  }
-  if (out.empty()) return usage_error("random needs --out FILE");
+  swarm::policy::ActorMeta meta;
+};
+
+int random_model(RandomArgs a) {
+  using namespace swarm::policy;
+  a.meta.algorithm = "random";
+  a.meta.git_commit = "unknown";
   std::vector<int> hidden;
-  std::stringstream ss(hidden_text);
-  for (std::string tok; std::getline(ss, tok, ',');) hidden.push_back(std::atoi(tok.c_str()));
-  save_actor(out, make_actor(meta, hidden, seed));
-  std::printf("wrote %s\n", out.c_str());
+  std::stringstream ss(a.hidden);
+  for (std::string tok; std::getline(ss, tok, ',');) {
+    char* end = nullptr;
+    const long n = std::strtol(tok.c_str(), &end, 10);
+    if (tok.empty() || *end != '\0' || n < 1 || n > 4096) {
+      std::fprintf(stderr, "swarm-model: --hidden: '%s' is not a layer width in [1, 4096]\n", tok.c_str());
+      return 2;
+    }
+    hidden.push_back(static_cast<int>(n));
+  }
+  save_actor(a.out, make_actor(a.meta, hidden, a.seed));
+  std::printf("wrote %s\n", a.out.c_str());
   return 0;
+}
+
+int verify(const std::vector<std::string>& files) {
+  int rc = 0;
+  for (const std::string& f : files) {
+    try {
+      const std::vector<std::uint8_t> bytes = swarm::policy::read_model_file(f);
+      swarm::policy::decode_actor(bytes, f);
+      std::printf("%s: ok (checksum %s)\n", f.c_str(), swarm::policy::actor_checksum(bytes).c_str());
+    } catch (const swarm::policy::ModelError& e) {
+      std::printf("%s\n", e.what());
+      rc = 1;
+    }
+  }
+  return rc;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage_error("missing command");
-  const std::string cmd = argv[1];
-  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::cout << kUsage;
-    return 0;
-  }
+  CLI::App app{"swarm-model: print and verify actor model files (docs/model-format.md), or write a "
+               "randomly initialised one for tests.\n"
+               "Exit status: 0 when every file is valid, 1 when one is not, 2 on a usage error."};
+  app.require_subcommand(1);
+
+  std::string info_file;
+  bool show_config = false;
+  CLI::App* info_cmd = app.add_subcommand("info", "print a model's metadata and verify it");
+  info_cmd->add_option("FILE", info_file, "model file (agent<i>.actor)")->required();
+  info_cmd->add_flag("--config", show_config, "also print the embedded config texts and every example");
+
+  std::vector<std::string> verify_files;
+  CLI::App* verify_cmd = app.add_subcommand("verify", "verify model files; one line per file");
+  verify_cmd->add_option("FILE", verify_files, "model files")->required();
+
+  RandomArgs ra;
+  CLI::App* random_cmd = app.add_subcommand("random", "write a randomly initialised actor (for tests)");
+  random_cmd->add_option("--out", ra.out, "model file to write")->required();
+  random_cmd->add_option("--mission", ra.meta.mission, "navigate | roundup")
+      ->required()->check(CLI::IsMember({"navigate", "roundup"}));
+  random_cmd->add_option("--role", ra.meta.role, "uav | pursuer | target")
+      ->required()->check(CLI::IsMember({"uav", "pursuer", "target"}));
+  random_cmd->add_option("--agent", ra.meta.agent_index, "agent index in [0, agents)")
+      ->required()->check(CLI::Range(0, 127));
+  random_cmd->add_option("--agents", ra.meta.num_agents, "agents in the mission")
+      ->required()->check(CLI::Range(1, 128));
+  random_cmd->add_option("--obs", ra.meta.obs_dim, "observation size, floats")
+      ->required()->check(CLI::Range(1, 100000));
+  random_cmd->add_option("--hidden", ra.hidden, "hidden layer widths, comma-separated")
+      ->capture_default_str();
+  random_cmd->add_option("--seed", ra.seed, "weight seed")->capture_default_str();
+
+  SWARM_CLI_PARSE(app, argc, argv);
   try {
-    if (cmd == "info") {
-      std::string path;
-      bool show_config = false;
-      for (int i = 2; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--config") == 0)
-          show_config = true;
-        else if (path.empty())
-          path = argv[i];
-        else
-          return usage_error("info takes one FILE");
-      }
-      if (path.empty()) return usage_error("info needs a FILE");
-      return info(path, show_config);
-    }
-    if (cmd == "verify") {
-      if (argc < 3) return usage_error("verify needs at least one FILE");
-      int rc = 0;
-      for (int i = 2; i < argc; ++i) {
-        try {
-          const std::vector<std::uint8_t> bytes = swarm::policy::read_model_file(argv[i]);
-          swarm::policy::decode_actor(bytes, argv[i]);
-          std::printf("%s: ok (checksum %s)\n", argv[i],
-                      swarm::policy::actor_checksum(bytes).c_str());
-        } catch (const swarm::policy::ModelError& e) {
-          std::printf("%s\n", e.what());
-          rc = 1;
-        }
-      }
-      return rc;
-    }
-    if (cmd == "random") return random_model(argc, argv);
+    if (*info_cmd) return info(info_file, show_config);
+    if (*verify_cmd) return verify(verify_files);
+    if (*random_cmd) return random_model(ra);
   } catch (const swarm::policy::ModelError& e) {
     std::cerr << "swarm-model: " << e.what() << "\n";
     return 1;
   }
-  return usage_error("unknown command '" + cmd + "'");
+  return 0;
 }

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "swarm/cli/parse.hpp"
 #include "swarm/shield/shield.hpp"
 #include "swarm/world/rng.hpp"
 
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
   bench->add_option("--seed", seed, "scene seed");
   bench->add_option("--margin", sp.margin, "shield margin, m")->check(CLI::Range(0.0, 10.0));
   bench->add_option("--horizon", sp.horizon, "shield horizon, steps")->check(CLI::Range(1, sh::kMaxHorizon));
-  CLI11_PARSE(app, argc, argv);
+  SWARM_CLI_PARSE(app, argc, argv);
 
   std::printf("shield margin %.3f m, horizon %d steps, %d scenes per case (seed %llu)\n", sp.margin,
               sp.horizon, scenes, static_cast<unsigned long long>(seed));

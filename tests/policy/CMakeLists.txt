@@ -27,7 +27,8 @@ target_link_libraries(plot_tests PRIVATE swarm::plot swarm::warnings GTest::gtes
 gtest_discover_tests(plot_tests TEST_PREFIX "unit_")
 
 # swarm-model in a fresh process: write a random model, inspect it, then a truncated copy
-# must be rejected with a non-zero exit and a message naming the problem.
+# must be rejected with a non-zero exit and a message naming the problem; --help on every
+# subcommand; a mistyped subcommand or a bad value is a usage error (2) naming the valid ones.
 add_dependencies(policy_tests swarm_model)
 add_test(NAME functional_swarm_model_cli
   COMMAND sh -c "set -e; m=\"$1\"; f=\"$2/functional_swarm_model.model\"; \
@@ -35,5 +36,11 @@ add_test(NAME functional_swarm_model_cli
     \"$m\" info \"$f\" | grep -q 'status          valid'; \
     head -c 100 \"$f\" > \"$f.cut\"; \
     if \"$m\" info \"$f.cut\" 2> \"$f.err\"; then exit 1; fi; grep -q truncated \"$f.err\"; \
-    \"$m\" --help | grep -q usage; rm -f \"$f\" \"$f.cut\" \"$f.err\""
+    \"$m\" --help | grep -q Usage; \"$m\" random --help | grep -q -- --agents; \
+    \"$m\" info --help | grep -q -- --config; \"$m\" verify --help | grep -q FILE; \
+    rc=0; \"$m\" infoo \"$f\" 2> \"$f.err\" || rc=$?; test $rc -eq 2; \
+    grep -q 'valid subcommands: info, verify, random' \"$f.err\"; \
+    rc=0; \"$m\" random --out \"$f\" --mission nav --role uav --agent 0 --agents 3 --obs 18 \
+      2> /dev/null || rc=$?; test $rc -eq 2; \
+    rm -f \"$f\" \"$f.cut\" \"$f.err\""
     sh $<TARGET_FILE:swarm_model> ${CMAKE_CURRENT_BINARY_DIR})
