@@ -217,12 +217,17 @@ int main(int argc, char** argv) {
       std::printf("outcome=error\nerror=%s\n", result.error.c_str());
     } else {
     const sg::StepTimes t = sg::step_times(result.step_us);
-    std::printf("outcome=%s\nverdict=%s\nsteps=%d\nR=%.6f\nlandmarks_occupied=%d\ncaptures=%d\n"
-                "collisions=%d\nobstacle_contacts=%d\nshield_interventions=%u\n"
+    std::printf("outcome=%s\nverdict=%s\nsteps=%d\nR=%.6f\n", swarm::link::to_string(result.outcome),
+                run.verdict().c_str(), run.step(), run.metrics().R);
+    // Only the mission kind's figures: landmarks for navigate, captures for roundup.
+    if (navigate) {
+      std::printf("landmarks_occupied=%d\n", run.metrics().landmarks_occupied);
+    } else {
+      std::printf("captures=%d\n", run.metrics().captures);
+    }
+    std::printf("collisions=%d\nobstacle_contacts=%d\nshield_interventions=%u\n"
                 "missed_deadlines=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
                 "dropped_messages=%llu\nstep_median_us=%.1f\nstep_p99_us=%.1f\n",
-                swarm::link::to_string(result.outcome), run.verdict().c_str(), run.step(),
-                run.metrics().R, run.metrics().landmarks_occupied, run.metrics().captures,
                 run.metrics().collisions, run.metrics().obstacle_contacts,
                 run.total_shield_interventions(), run.total_missed(), run.rejected_unknown(),
                 static_cast<unsigned long long>(node.refused()),

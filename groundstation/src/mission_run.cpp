@@ -221,8 +221,7 @@ void MissionRun::fill_status(link::Outcome outcome, std::uint64_t stamp_ns,
 bool MissionRun::goal_met() const { return world::episode_success(params_, metrics_); }
 
 bool MissionRun::succeeded() const {
-  return goal_met() && metrics_.collisions <= success_.max_collisions &&
-         metrics_.obstacle_contacts <= success_.max_obstacle_contacts;
+  return world::mission_success(params_, metrics_, success_);
 }
 
 std::string MissionRun::verdict() const {

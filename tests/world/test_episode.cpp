@@ -10,6 +10,7 @@
 #include <regex>
 #include <string>
 
+#include "swarm/world/config.hpp"
 #include "swarm/world/episode.hpp"
 #include "swarm/world/file.hpp"
 #include "swarm/world/rng.hpp"
@@ -135,6 +136,29 @@ TEST(EpisodeContract, RoundupSucceedsWithAnyCapture) {
   m.add(2, step_metrics(0, 1, 0, 0.0, 0.0), r.data());
   m.add(3, step_metrics(0, 0, 0, 0.0, 0.0), r.data());
   EXPECT_TRUE(sw::episode_success(p, m)) << "a capture at any step";
+}
+
+TEST(EpisodeContract, MissionSuccessIsTheGoalWithinTheCollisionLimits) {
+  const sw::MissionParams p = sw::default_params(sw::Mission::kRoundup);
+  const int n = sw::num_agents(p);
+  const std::vector<double> r(n, 0.0);
+  sw::SuccessRule rule;  // at most 0 collisions, 0 obstacle contacts
+  sw::EpisodeMetrics m;
+  m.start(n);
+  m.add(1, step_metrics(0, 1, 0, 0.0, 0.0), r.data());  // a capture, 1 obstacle contact
+  EXPECT_TRUE(sw::episode_success(p, m));
+  EXPECT_FALSE(sw::mission_success(p, m, rule)) << "an obstacle contact beyond the rule";
+  rule.max_obstacle_contacts = 1;
+  EXPECT_TRUE(sw::mission_success(p, m, rule));
+  m.add(2, step_metrics(0, 0, 1, 0.0, 0.0), r.data());  // a collision, 2 more contacts
+  rule.max_obstacle_contacts = 3;
+  EXPECT_FALSE(sw::mission_success(p, m, rule)) << "a collision beyond the rule";
+  rule.max_collisions = 1;
+  EXPECT_TRUE(sw::mission_success(p, m, rule));
+  sw::EpisodeMetrics none;
+  none.start(n);
+  none.add(1, step_metrics(0, 0, 0, 0.0, 0.0), r.data());
+  EXPECT_FALSE(sw::mission_success(p, none, sw::SuccessRule{})) << "no capture: goal not met";
 }
 
 TEST(EpisodeContract, TrajectoryRowIsTheDumpFormat) {

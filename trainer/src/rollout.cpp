@@ -203,7 +203,7 @@ Stat stat_of(const std::vector<double>& xs) {
 void write_dump_header(std::FILE* f) { std::fputs(world::kTrajectoryCsvHeader, f); }
 
 bool safe_success(const world::MissionParams& p, const EpisodeStats& st, const world::SuccessRule& rule) {
-  return world::episode_success(p, st) && st.collisions <= rule.max_collisions && st.obstacle_contacts <= rule.max_obstacle_contacts;
+  return world::mission_success(p, st, rule);  // the ground station's rule (world/episode.hpp)
 }
 
 EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed, int n,
@@ -333,18 +333,30 @@ std::string summary_table(const EvalSummary& s) {
   row("  of which spawn overlaps", s.spawn_overlaps);
   row("  avoidable", s.avoidable_collisions);
   row("  beyond the spawn contact", s.collisions_beyond_spawn_contact);
-  row("obstacle contacts / ep", s.obstacle_contacts);
-  row("  of which spawn overlaps", s.spawn_obstacle_overlaps);
-  row("  avoidable", s.avoidable_obstacle_contacts);
-  row("  beyond the spawn contact", s.obstacle_contacts_beyond_spawn_contact);
+  // Only the mission kind's figures: landmarks for navigate; obstacles and captures for roundup.
+  const bool navigate = s.mission == "navigate";
+  if (!navigate) {
+    row("obstacle contacts / ep", s.obstacle_contacts);
+    row("  of which spawn overlaps", s.spawn_obstacle_overlaps);
+    row("  avoidable", s.avoidable_obstacle_contacts);
+    row("  beyond the spawn contact", s.obstacle_contacts_beyond_spawn_contact);
+  }
   row("shield interventions / ep", s.shield_interventions);
-  row("landmarks occupied (last)", s.landmarks_occupied);
+  if (navigate) row("landmarks occupied (last)", s.landmarks_occupied);
   std::snprintf(line, sizeof line, "  %-28s %12.4f\n", "success rate (goal)", s.success_rate);
   os << line;
-  std::snprintf(line, sizeof line, "  %-28s %12.4f  (at most %d collisions, %d obstacle contacts)\n",
-                "success rate (goal + safe)", s.safe_success_rate, s.success.max_collisions,
-                s.success.max_obstacle_contacts);
+  // The ground station's rule (world::mission_success): a mission's outcome over DDS.
+  if (navigate) {
+    std::snprintf(line, sizeof line, "  %-28s %12.4f  (the ground station's rule: at most %d collisions)\n",
+                  "success rate (goal + safe)", s.safe_success_rate, s.success.max_collisions);
+  } else {
+    std::snprintf(line, sizeof line,
+                  "  %-28s %12.4f  (the ground station's rule: at most %d collisions, %d obstacle contacts)\n",
+                  "success rate (goal + safe)", s.safe_success_rate, s.success.max_collisions,
+                  s.success.max_obstacle_contacts);
+  }
   os << line;
+  if (navigate) return os.str();
   row("captures / ep", s.captures);
   std::snprintf(line, sizeof line, "  %-28s %12.4f +- %.4f  (%d episodes with a capture)\n", "first capture step",
                 s.first_capture_step.mean, s.first_capture_step.ci95, s.episodes_with_capture);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "swarm/world/config.hpp"
+
 namespace swarm::world {
 
 void EpisodeMetrics::start(int num_agents) {
@@ -36,6 +38,11 @@ bool episode_success(const MissionParams& p, const EpisodeMetrics& m) {
     return m.steps > 0 && m.landmarks_occupied == p.num_landmarks;
   }
   return m.captures > 0;
+}
+
+bool mission_success(const MissionParams& p, const EpisodeMetrics& m, const SuccessRule& rule) {
+  return episode_success(p, m) && m.collisions <= rule.max_collisions &&
+         m.obstacle_contacts <= rule.max_obstacle_contacts;
 }
 
 std::string trajectory_row(int episode, int step, int uav, Vec2 p, Vec2 v, Vec2 u) {

@@ -248,10 +248,14 @@ int run_rollout(const std::string& path, std::uint64_t seed) {
     sw::rewards(p, s, rew.data());
     const sw::StepMetrics m = sw::metrics(p, s);
     total_r += m.literature_reward;
-    std::printf("step %2d  D=%.3f  uav_collisions=%d  obstacle_contacts=%d  captures=%d  "
-                "occupied=%d  r0=%.3f\n",
-                s.t, m.nearest_sum, m.uav_collisions, m.obstacle_contacts, m.captures,
-                m.landmarks_occupied, rew[0]);
+    // Only the mission kind's figures: landmarks for navigate, obstacles and captures for roundup.
+    if (p.mission == sw::Mission::kNavigate) {
+      std::printf("step %2d  D=%.3f  uav_collisions=%d  occupied=%d  r0=%.3f\n", s.t, m.nearest_sum,
+                  m.uav_collisions, m.landmarks_occupied, rew[0]);
+    } else {
+      std::printf("step %2d  D=%.3f  uav_collisions=%d  obstacle_contacts=%d  captures=%d  r0=%.3f\n",
+                  s.t, m.nearest_sum, m.uav_collisions, m.obstacle_contacts, m.captures, rew[0]);
+    }
   }
   std::printf("episode return R (literature scale) = %.3f\n", total_r);
   return 0;

@@ -3,7 +3,7 @@
 // record an episode the same way, bit for bit.
 //   - the seed rule: episode e of a run with seed S resets with Rng(episode_seed(S, e));
 //   - the metric accumulator: what an episode's steps add up to;
-//   - the success rule;
+//   - the success rule (the goal, and the goal within the mission's collision limits);
 //   - one row of a trajectory CSV (`swarm-trainer eval --dump`, the ground station's
 //     trajectory.csv).
 #pragma once
@@ -16,6 +16,8 @@
 #include "swarm/world/world.hpp"
 
 namespace swarm::world {
+
+struct SuccessRule;  // config.hpp: the mission file's `success:` limits
 
 // The seed of episode e: S in the high 32 bits, e in the low 32, so no two (S, e) pairs
 // with S, e < 2^32 share a stream.
@@ -47,6 +49,10 @@ struct EpisodeMetrics {
 // The success rule. Navigate: at least one step and every landmark occupied at the last
 // step; roundup: at least one capture in the episode.
 bool episode_success(const MissionParams& p, const EpisodeMetrics& m);
+// The mission succeeded: the goal met (episode_success) and the collisions and obstacle
+// contacts within the mission file's `success:` rule. The ground station's outcome and
+// `swarm-trainer eval`'s "success rate (goal + safe)" both use this.
+bool mission_success(const MissionParams& p, const EpisodeMetrics& m, const SuccessRule& rule);
 
 // Trajectory CSV: this header, then one row per agent and step: the state after `step`
 // (step 0: the reset state) and the u applied in that step (0 at step 0), every double
