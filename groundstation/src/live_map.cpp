@@ -87,6 +87,10 @@ void LiveMap::publish(const MissionRun& run, link::Outcome outcome) {
       v.failsafe_steps = u.flags.failsafe_steps;
       v.missed = u.flags.missed_deadlines;
       v.rejected = u.flags.rejected_actions;
+      v.shield_interventions = u.shield_interventions;
+      v.shield_last_step = u.last_shielded_step;
+      v.shield_active = u.flags.alive && u.last_shielded_step >= 0 &&
+                        run.step() - u.last_shielded_step < kShieldRecentSteps;
       std::vector<world::Vec2>& t = trails_[i];
       // One point per step (a repeated publish of the same step replaces it).
       if (static_cast<int>(t.size()) > run.step()) t.resize(static_cast<std::size_t>(run.step()));
@@ -227,7 +231,10 @@ std::string LiveMap::to_json(const MapSnapshot& s,
               {"state", u.state},
               {"failsafe_steps", u.failsafe_steps},
               {"missed", u.missed},
-              {"rejected", u.rejected}};
+              {"rejected", u.rejected},
+              {"shield_interventions", u.shield_interventions},
+              {"shield_last_step", u.shield_last_step},
+              {"shield_active", u.shield_active}};
     if (trails && static_cast<std::size_t>(u.id) < trails->size()) {
       json t = json::array();
       for (const world::Vec2& q : (*trails)[u.id]) t.push_back(xy(q));

@@ -101,7 +101,10 @@ Verdict MissionRun::submit(const link::ActionMsg& a) {
   }
   u_[a.uav_id] = {static_cast<double>(a.ax), static_cast<double>(a.ay)};
   if (a.failsafe) ++r.flags.failsafe_steps;
-  if (a.shielded) ++r.shield_interventions;
+  if (a.shielded) {
+    ++r.shield_interventions;
+    r.last_shielded_step = state_.t;
+  }
   answered_[a.uav_id] = true;
   valid_[a.uav_id] = true;
   return Verdict::kAccepted;

@@ -109,8 +109,16 @@ function drawUavs(uavs, positions) {
     if (!p) return;
     const [x, y] = pt(p);
     const size = u.role === "target" ? last.sizes.target : last.sizes.uav;
-    const g = el("g", {class: `uav state-${u.state}`, "data-uav": u.id, "data-state": u.state,
+    // The replay has no shield record: only the live view marks it.
+    const shield = !positions && u.shield_active;
+    const g = el("g", {class: `uav state-${u.state}` + (shield ? " shield-active" : ""),
+                       "data-uav": u.id, "data-state": u.state, "data-shield": shield ? "active" : "",
                        transform: `translate(${x},${y})`}, layers.uavs);
+    if (shield) {
+      // The shield changed this UAV's action in the last steps: an amber ring.
+      el("circle", {r: Math.max(size, 0.03 * k) + 0.035 * k, fill: "none", stroke: "#E69F00",
+                    "stroke-width": 0.012 * k, class: "shield-ring"}, g);
+    }
     el("circle", {r: Math.max(size, 0.03 * k), fill: c, "fill-opacity": u.state === "lost" ? 0.15 : 0.6,
                   stroke: u.state === "lost" ? "#c33" : c, "stroke-width": 0.01 * k,
                   "stroke-dasharray": u.state === "lost" ? `${0.02 * k} ${0.02 * k}` : "none"}, g);
@@ -120,7 +128,7 @@ function drawUavs(uavs, positions) {
                   stroke: "#000", "stroke-width": 0.01 * k}, g);
     }
     const label = el("text", {x: 0.05 * k, y: -0.05 * k, "font-size": 0.07 * k, fill: "#222"}, g);
-    label.textContent = u.state === "active" ? `${u.id}` : `${u.id} ${u.state}`;
+    label.textContent = (u.state === "active" ? `${u.id}` : `${u.id} ${u.state}`) + (shield ? " shield" : "");
   });
 }
 
@@ -156,6 +164,12 @@ function showFigures(s) {
     st.id = `uav-state-${u.id}`;
     row.insertCell().textContent = u.failsafe_steps;
     row.insertCell().textContent = u.missed;
+    // "active" while the shield changed its action within the last steps; then the count.
+    const sh = row.insertCell();
+    sh.id = `uav-shield-${u.id}`;
+    sh.textContent = u.shield_active ? `active (${u.shield_interventions})` : `${u.shield_interventions}`;
+    sh.className = u.shield_active ? "shield-active" : "";
+    sh.title = u.shield_last_step >= 0 ? `last changed an action at step ${u.shield_last_step}` : "never acted";
   }
   const rev = $("revisions");
   rev.textContent = "";

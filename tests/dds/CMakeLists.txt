@@ -47,5 +47,5 @@ endif()
 add_test(NAME browser_live_map
   COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser_map_test.py
           ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(browser_live_map PROPERTIES TIMEOUT 150 LABELS "dds;browser"
+set_tests_properties(browser_live_map PROPERTIES TIMEOUT 200 LABELS "dds;browser"
   SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAIL ")

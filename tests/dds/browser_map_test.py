@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The live map in a real browser: a realtime mission with `--http`, headless Chromium
 (Debian `chromium` + `chromium-driver`, driven by python3-selenium) asserts on what the
-page shows: one marker per UAV, the step counter advancing, a killed UAV turning "lost",
+page shows: one marker per UAV, the step counter advancing, a UAV marked "shield active"
+while the collision shield changes its actions, a killed UAV turning "lost",
 a refused and an accepted replace from the page, and an abort from the page ending the
 mission; the finished mission's replay. Screenshots are saved in the build tree.
 
@@ -118,14 +119,18 @@ def run():
     mission = TMP / "navigate.yaml"
     text_ = (SRC / "config" / "missions" / "navigate.yaml").read_text()
     text_ = text_.split("\nrun:")[0].rsplit("\n# `run:`", 1)[0]
+    # A shield margin so wide (3 m) that it keeps changing the random actors' actions while
+    # they fly near each other: the page must mark those UAVs "shield active".
+    text_ = re.sub(r"\n  margin: [^\n]*", "\n  margin: 3.0", text_, count=1)
+    text_ = re.sub(r"\n  horizon: [^\n]*", "\n  horizon: 10", text_, count=1)
+    if "\n  margin: 3.0" not in text_ or "enabled: true" not in text_:
+        fail("navigate.yaml has no shield section with enabled: true and margin to widen")
     # Realtime, 10 Hz, 900 steps (90 s at most): the page's abort ends it long before.
     mission.write_text(text_ + "\nrun:\n  mode: realtime\n  rate_hz: 10\n  steps: 900\n")
+    # --timeout 90: the UAVs start only once Chromium shows the page (slow on a loaded host).
     gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--seed", "3",
-                "--timeout", "30", "--out", str(TMP / "out"), "--http", "127.0.0.1:0",
+                "--timeout", "90", "--out", str(TMP / "out"), "--http", "127.0.0.1:0",
                 "--http-linger", "60"] + dds_args(), "gs.log")
-    onboard = [spawn([str(BIN / "swarm-onboard"), "--uav", str(i), "--model",
-                      str(models / f"agent{i}.actor")] + dds_args(), f"onboard{i}.log")
-               for i in range(3)]
     m = wait_for(lambda: re.search(r"live map at (http://\S+/)#token=([0-9a-f]+)",
                                    (TMP / "gs.log").read_text()), 20, "the map's address")
     url, token = m.group(1), m.group(2)
@@ -137,10 +142,23 @@ def run():
         d.get(f"{url}#token={token}")
         wait = WebDriverWait(d, 30)
         wait.until(lambda x: len(x.find_elements(By.CSS_SELECTOR, "#arena g.uav")) == 3)
+        # The UAVs start once the page shows the waiting mission (Chromium can take many
+        # seconds to start on a loaded machine), so the page sees the mission's first steps.
+        onboard = [spawn([str(BIN / "swarm-onboard"), "--uav", str(i), "--model",
+                          str(models / f"agent{i}.actor")] + dds_args(), f"onboard{i}.log")
+                   for i in range(3)]
         wait.until(lambda x: int(text(x, "step")) >= 3)
         s0 = int(text(d, "step"))
         wait.until(lambda x: int(text(x, "step")) >= s0 + 5)
         print(f"page: 3 UAV markers, step {s0} -> {text(d, 'step')}")
+        # "shield active": a ringed marker and "active (N)" in the same UAV's table row.
+        shielded = wait.until(lambda x: x.execute_script(
+            "const g = document.querySelector('#arena g.uav[data-shield=\"active\"]');"
+            "if (!g || !g.querySelector('circle.shield-ring')) return null;"
+            "const c = document.getElementById('uav-shield-' + g.dataset.uav);"
+            "return c && /^active \\([1-9][0-9]*\\)$/.test(c.textContent) ? [g.dataset.uav, c.textContent] : null;"))
+        print(f"page: uav {shielded[0]} shield {shielded[1]} at step {text(d, 'step')}")
+        d.save_screenshot(str(ART / "browser_live_map_shield.png"))
         if text(d, "uav-state-1") != "active":
             fail(f"uav 1 shows {text(d, 'uav-state-1')!r} before the kill")
 
@@ -181,6 +199,8 @@ def run():
     if s["outcome"] != "aborted" or s["aborted_at_step"] < 8 or len(s["replaces"]) != 1:
         fail(f"summary does not record the page's replace and abort: {s['outcome']}, "
              f"aborted at {s['aborted_at_step']}, replaces {s['replaces']}")
+    if s["shield_interventions"] < 1 or not s["shield"]["enabled"]:
+        fail(f"summary: shield {s['shield']}, {s['shield_interventions']} interventions")
     if s["uavs"][1]["state"] != "lost":
         fail(f"summary: killed uav state {s['uavs'][1]['state']}")
     gs.send_signal(signal.SIGINT)  # ends the linger

@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "alloc_counter.hpp"
+#include "swarm/groundstation/live_map.hpp"
 #include "swarm/groundstation/mission_run.hpp"
 #include "swarm/groundstation/outputs.hpp"
 
@@ -328,3 +329,39 @@ TEST(Outputs, StepTimesSkipUnansweredSteps) {
 }
 
 }  // namespace
+
+TEST(MissionRun, LiveMapShowsShieldActiveWhileTheShieldActedRecently) {
+  gs::MissionRun run = navigate_run(gs::kShieldRecentSteps + 5);
+  gs::LiveMap map(run, "realtime", 10.0);
+  ActionMsg a = action(1, 0, 0.2f, 0.0f);
+  a.shielded = true;
+  ASSERT_EQ(run.submit(a), gs::Verdict::kAccepted);
+  run.advance();
+  map.publish(run, swarm::link::Outcome::kRunning);
+  gs::MapSnapshot s = map.snapshot();
+  EXPECT_TRUE(s.uavs[1].shield_active);
+  EXPECT_EQ(s.uavs[1].shield_interventions, 1u);
+  EXPECT_EQ(s.uavs[1].shield_last_step, 0);
+  EXPECT_FALSE(s.uavs[0].shield_active) << "the shield never changed uav 0's action";
+  const nlohmann::json j = nlohmann::json::parse(gs::LiveMap::to_json(s));
+  EXPECT_EQ(j.at("uavs").at(1).at("shield_active"), true);
+  EXPECT_EQ(j.at("uavs").at(1).at("shield_interventions"), 1);
+  EXPECT_EQ(j.at("uavs").at(0).at("shield_active"), false);
+  // Unshielded steps after it: active until kShieldRecentSteps steps have passed since.
+  for (int k = 2; k < gs::kShieldRecentSteps; ++k) run.advance();
+  map.publish(run, swarm::link::Outcome::kRunning);
+  EXPECT_TRUE(map.snapshot().uavs[1].shield_active) << "step " << run.step();
+  run.advance();
+  map.publish(run, swarm::link::Outcome::kRunning);
+  s = map.snapshot();
+  EXPECT_FALSE(s.uavs[1].shield_active) << "step " << run.step();
+  EXPECT_EQ(s.uavs[1].shield_interventions, 1u);
+  // A lost UAV is never shown shield active.
+  a = action(2, run.step(), 0.0f, 0.2f);
+  a.shielded = true;
+  ASSERT_EQ(run.submit(a), gs::Verdict::kAccepted);
+  run.mark_lost(2);
+  map.publish(run, swarm::link::Outcome::kRunning);
+  EXPECT_FALSE(map.snapshot().uavs[2].shield_active);
+  EXPECT_EQ(map.snapshot().uavs[2].state, "lost");
+}

@@ -27,7 +27,13 @@ struct MapUav {
   std::uint32_t failsafe_steps = 0;
   std::uint32_t missed = 0;
   std::uint32_t rejected = 0;
+  std::uint32_t shield_interventions = 0;  // the UAV's actions the shield changed so far
+  int shield_last_step = -1;               // the last step it changed one (-1: never)
+  bool shield_active = false;              // it changed one within kShieldRecentSteps
 };
+
+// "shield active" on the map: the shield changed the UAV's action within this many steps.
+constexpr int kShieldRecentSteps = 10;
 
 struct MapSnapshot {
   std::uint64_t seq = 0;  // +1 per publish

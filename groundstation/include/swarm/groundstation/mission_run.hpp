@@ -32,6 +32,7 @@ struct UavRecord {
   link::AgentStatusMsg last_status;
   bool seen = false;               // any status received
   std::uint32_t shield_interventions = 0;  // accepted actions flagged `shielded`
+  int last_shielded_step = -1;     // the last step whose accepted action was shielded
 };
 
 // One row of trajectory.csv: the state after `step` and the u applied in it (0 at step 0).
