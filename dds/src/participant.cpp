@@ -174,7 +174,8 @@ int Participant::writer_uav(const eprosima::fastrtps::rtps::InstanceHandle_t& pu
 Participant::Participant(const Options& options) : uav_id_(options.uav_id) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
-    throw DdsError("cannot load QoS profiles from " + options.qos_file);
+    throw DdsError("cannot load QoS profiles from " + options.qos_file +
+                   " (not a valid Fast DDS profiles XML; the XMLPARSER lines above say why)");
   }
   std::string profile = kParticipantProfile;
   if (const char* env = std::getenv("SWARM_DDS_PARTICIPANT_PROFILE"); env && *env) profile = env;
