@@ -86,7 +86,9 @@ function drawFixed(s) {
 function fitView(points) {
   let half = 1.6;
   for (const p of points) {
-    if (p) half = Math.max(half, Math.abs(p[0]) + 0.15, Math.abs(p[1]) + 0.15);
+    // Room for the marker, its shield ring and its label beyond the point (they grow with
+    // the view, by half / 1.6).
+    if (p) half = Math.max(half, (Math.abs(p[0]) + 0.05) * 1.1, (Math.abs(p[1]) + 0.05) * 1.1);
   }
   half = Math.min(half, 50);
   $("arena").setAttribute("viewBox", `${-half} ${-half} ${2 * half} ${2 * half}`);
