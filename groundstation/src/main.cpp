@@ -2,15 +2,22 @@
 // the results. Exit status: 0 mission succeeded (goal met within the mission's collision
 // limits), 1 flown but not succeeded (goal not met, or too many collisions), 2 error (bad
 // input, UAVs not ready), 3 aborted (operator or Ctrl-C).
+//
+// main() runs the steps in order, one function each: parse the options, build the
+// mission, start the live map, launch the onboard processes, run, report.
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "swarm/cli/parse.hpp"
 #include "swarm/dds/participant.hpp"
@@ -32,6 +39,28 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The command line, as given.
+struct Options {
+  std::string mission_file, models_dir, out_dir, mode, shield_mode, http;
+  std::int64_t seed = -1;
+  double rate = 0.0, timeout = 0.0, linger = -1.0;
+  bool launch = false, http_any = false;
+  swarm::dds::Options dds;
+};
+
+// The mission file with the command line's overrides applied.
+struct Mission {
+  swarm::world::MissionFile file;
+  sg::RunConfig config;
+  swarm::shield::Params shield;
+};
+
+// The live map (--http): the map and the server that shows it; both empty without --http.
+struct Map {
+  std::unique_ptr<sg::LiveMap> map;
+  std::unique_ptr<sg::MapServer> server;
+};
+
 int exit_code(swarm::link::Outcome o) {
   switch (o) {
     case swarm::link::Outcome::kSucceeded: return 0;
@@ -40,183 +69,184 @@ int exit_code(swarm::link::Outcome o) {
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// Fills `o` from argv. Returns -1 to go on, else the exit status (0 after --help, 2 on a
+// usage error).
+int parse_options(int argc, char** argv, Options& o) {
   CLI::App app{"swarm-groundstation: runs a mission with onboard UAV processes over DDS"};
-  std::string mission_file, models_dir, out_dir, mode, shield_mode;
-  std::int64_t seed = -1;
-  double rate = 0.0, timeout = 0.0;
-  bool launch = false;
-  swarm::dds::Options options;
-  app.add_option("--mission", mission_file, "mission YAML (config/missions/*.yaml)")
+  app.add_option("--mission", o.mission_file, "mission YAML (config/missions/*.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--seed", seed, "episode seed (overrides run.seed)")
+  app.add_option("--seed", o.seed, "episode seed (overrides run.seed)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{2147483647}));
-  app.add_option("--mode", mode, "lockstep | realtime (overrides run.mode)")
+  app.add_option("--mode", o.mode, "lockstep | realtime (overrides run.mode)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_option("--rate", rate, "realtime step rate, Hz (overrides run.rate_hz)")
+  app.add_option("--rate", o.rate, "realtime step rate, Hz (overrides run.rate_hz)")
       ->check(CLI::Range(0.1, 10000.0));
-  app.add_option("--shield", shield_mode, "on | off: the collision shield (overrides shield.enabled)")
+  app.add_option("--shield", o.shield_mode,
+                 "on | off: the collision shield (overrides shield.enabled)")
       ->check(CLI::IsMember({"on", "off"}));
-  app.add_flag("--launch-onboard", launch, "start one swarm-onboard per UAV as a child");
-  app.add_option("--models", models_dir, "model directory (agent<i>.actor) for --launch-onboard");
-  app.add_option("--out", out_dir, "write trajectory.csv, summary.json, trajectory.svg here");
-  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--timeout", timeout, "s to wait for every UAV to be ready (run.ready_timeout)")
+  app.add_flag("--launch-onboard", o.launch, "start one swarm-onboard per UAV as a child");
+  app.add_option("--models", o.models_dir, "model directory (agent<i>.actor) for --launch-onboard");
+  app.add_option("--out", o.out_dir, "write trajectory.csv, summary.json, trajectory.svg here");
+  app.add_option("--domain", o.dds.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--timeout", o.timeout, "s to wait for every UAV to be ready (run.ready_timeout)")
       ->check(CLI::Range(0.1, 3600.0));
-  app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
-  app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
-  app.add_option("--security", options.keystore,
+  app.add_option("--qos", o.dds.qos_file, "QoS profile XML (default: see config/qos)");
+  app.add_option("--topic-prefix", o.dds.topic_prefix, "topic name prefix (tests)");
+  app.add_option("--security", o.dds.keystore,
                  "DDS Security keystore (scripts/swarm-keys; docs/security.md); also given to "
                  "--launch-onboard's UAVs");
-  app.add_option("--identity", options.identity,
+  app.add_option("--identity", o.dds.identity,
                  "identity in the keystore (default: groundstation)");
-  app.add_flag("--insecure", options.insecure, "allow the multihost profile without security");
-  std::string http;
-  bool http_any = false;
-  double linger = -1.0;
-  app.add_option("--http", http,
+  app.add_flag("--insecure", o.dds.insecure, "allow the multihost profile without security");
+  app.add_option("--http", o.http,
                  "serve the live map on HOST:PORT (e.g. 127.0.0.1:8080; off by default)");
-  app.add_flag("--http-any-address", http_any,
+  app.add_flag("--http-any-address", o.http_any,
                "allow a --http address other than loopback (the map is then reachable from "
                "the network; commands still need the token)");
-  app.add_option("--http-linger", linger,
+  app.add_option("--http-linger", o.linger,
                  "s the map stays up after the mission (default: until Ctrl-C)")
       ->check(CLI::Range(0.0, 86400.0));
-  SWARM_CLI_PARSE(app, argc, argv);
+  return swarm::cli::parse(app, argc, argv);
+}
 
-  // One shutdown path: a signal sets the stop request (read by the mission loop) and
-  // wakes the node once it is attached; the attachment ends before the node goes.
-  swarm::process::StopRequest stop;
-  swarm::process::SignalWatcher signals([&stop] { stop.request(); });
-  try {
-    const swarm::world::MissionFile mf = swarm::world::load_mission_file(mission_file);
-    sg::RunConfig config =
-        sg::parse_run(mf.run, mission_file, swarm::world::num_agents(mf.params));
-    if (seed >= 0) config.seed = static_cast<std::uint64_t>(seed);
-    if (!mode.empty()) config.mode = mode == "lockstep" ? sg::Mode::kLockstep : sg::Mode::kRealtime;
-    if (rate > 0.0) config.rate_hz = rate;
-    if (timeout > 0.0) config.ready_timeout = timeout;
-    if (launch && models_dir.empty()) throw std::runtime_error("--launch-onboard needs --models DIR");
-    if (!launch && !models_dir.empty()) {
-      std::fprintf(stderr, "swarm-groundstation: warning: --models does nothing without "
-                           "--launch-onboard (the onboard processes load their own models)\n");
-    }
-    if (rate > 0.0 && config.mode == sg::Mode::kLockstep) {
-      std::fprintf(stderr, "swarm-groundstation: warning: --rate does nothing in lockstep mode "
-                           "(add --mode realtime)\n");
-    }
+// Reads the mission file and applies the command line to it; warns about options that do
+// nothing. Throws on bad input, naming the file and key.
+Mission build_mission(const Options& o) {
+  Mission m{swarm::world::load_mission_file(o.mission_file), {}, {}};
+  m.config = sg::parse_run(m.file.run, o.mission_file, swarm::world::num_agents(m.file.params));
+  sg::RunConfig& config = m.config;
+  if (o.seed >= 0) config.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.mode.empty()) {
+    config.mode = o.mode == "lockstep" ? sg::Mode::kLockstep : sg::Mode::kRealtime;
+  }
+  if (o.rate > 0.0) config.rate_hz = o.rate;
+  if (o.timeout > 0.0) config.ready_timeout = o.timeout;
+  if (o.launch && o.models_dir.empty()) {
+    throw std::runtime_error("--launch-onboard needs --models DIR");
+  }
+  if (!o.launch && !o.models_dir.empty()) {
+    std::fprintf(stderr, "swarm-groundstation: warning: --models does nothing without "
+                         "--launch-onboard (the onboard processes load their own models)\n");
+  }
+  if (o.rate > 0.0 && config.mode == sg::Mode::kLockstep) {
+    std::fprintf(stderr, "swarm-groundstation: warning: --rate does nothing in lockstep mode "
+                         "(add --mode realtime)\n");
+  }
+  m.shield = swarm::shield::parse_params(m.file.shield, o.mission_file);
+  if (!o.shield_mode.empty()) m.shield.enabled = o.shield_mode == "on";
+  return m;
+}
 
-    options.qos_file = swarm::dds::find_qos_file(options.qos_file);
-    options.name = "swarm-groundstation";
-    if (options.identity.empty()) options.identity = "groundstation";
-    sg::GsNode node(options);
-    const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.wake(); });
-    // Unique per run, so UAVs and tools never mix up two runs' samples.
-    const auto mission_id = static_cast<std::uint32_t>(
-        (static_cast<std::uint32_t>(getpid()) << 12) ^
-        static_cast<std::uint32_t>(std::chrono::system_clock::now().time_since_epoch().count()));
-    sg::MissionRun run(mf.params, config.seed, mission_id == 0 ? 1 : mission_id, config.steps);
-    swarm::shield::Params shield = swarm::shield::parse_params(mf.shield, mission_file);
-    if (!shield_mode.empty()) shield.enabled = shield_mode == "on";
-    run.set_rules(mf.success, shield);
-    std::unique_ptr<sg::LiveMap> map;
-    std::unique_ptr<sg::MapServer> server;
-    if (!http.empty()) {
-      const sg::HttpAddress address = sg::parse_http_address(http);
-      if (!sg::is_loopback(address.host) && !http_any) {
-        throw std::runtime_error("--http " + http + " is not a loopback address; add "
-                                 "--http-any-address to serve the map beyond this host");
+// Unique per run, so UAVs and tools never mix up two runs' samples.
+std::uint32_t new_mission_id() {
+  const auto id = static_cast<std::uint32_t>(
+      (static_cast<std::uint32_t>(getpid()) << 12) ^
+      static_cast<std::uint32_t>(std::chrono::system_clock::now().time_since_epoch().count()));
+  return id == 0 ? 1 : id;
+}
+
+// --http: serves the live map of `run`; nothing without the option.
+Map start_live_map(const Options& o, const sg::RunConfig& config, const sg::MissionRun& run,
+                   sg::GsNode& node) {
+  Map m;
+  if (o.http.empty()) return m;
+  const sg::HttpAddress address = sg::parse_http_address(o.http);
+  if (!sg::is_loopback(address.host) && !o.http_any) {
+    throw std::runtime_error("--http " + o.http + " is not a loopback address; add "
+                             "--http-any-address to serve the map beyond this host");
+  }
+  m.map = std::make_unique<sg::LiveMap>(run, sg::to_string(config.mode), config.rate_hz);
+  m.map->wake = [&node] { node.wake(); };
+  const std::string token = sg::make_token();
+  m.server = std::make_unique<sg::MapServer>(*m.map, address, token);
+  std::fprintf(stderr, "swarm-groundstation: live map at %s#token=%s\n", m.server->url().c_str(),
+               token.c_str());
+  std::fprintf(stderr, "swarm-groundstation: operator token %s (the page asks for it to "
+                       "abort or replace)\n", token.c_str());
+  return m;
+}
+
+// --launch-onboard: one swarm-onboard child per UAV with its model; nothing without it.
+std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::RunConfig& config,
+                                                    int n) {
+  if (!o.launch) return nullptr;
+  if (!config.models.empty() && static_cast<int>(config.models.size()) != n) {
+    throw std::runtime_error(o.mission_file + ": run.models lists " +
+                             std::to_string(config.models.size()) + " files for " +
+                             std::to_string(n) + " UAVs");
+  }
+  std::vector<std::string> common{"--domain", std::to_string(o.dds.domain), "--qos",
+                                  o.dds.qos_file, "--topic-prefix", o.dds.topic_prefix};
+  if (!o.dds.keystore.empty()) common.insert(common.end(), {"--security", o.dds.keystore});
+  if (o.dds.insecure) common.push_back("--insecure");
+  auto launcher = std::make_unique<sg::OnboardLauncher>(
+      sg::OnboardLauncher::beside_self("swarm-onboard"), common);
+  for (int i = 0; i < n; ++i) {
+    const std::string model = config.models.empty()
+                                  ? swarm::policy::model_path(o.models_dir, i)
+                                  : (fs::path(o.models_dir) / config.models[i]).string();
+    launcher->launch(i, model);
+  }
+  return launcher;
+}
+
+// What the mission loop reports while it runs: progress lines (about five per mission),
+// the live map, who is still awaited, and children that died before the start.
+sg::Hooks make_hooks(const Options& o, const sg::MissionRun& run, const Map& m,
+                     sg::OnboardLauncher* launcher) {
+  sg::Hooks hooks;
+  const int every = std::max(1, run.steps() / 5);
+  const bool navigate = run.params().mission == swarm::world::Mission::kNavigate;
+  sg::LiveMap* map = m.map.get();
+  hooks.progress = [every, navigate, printed = 0, map](const sg::MissionRun& r) mutable {
+    if (map) map->publish(r, swarm::link::Outcome::kRunning);
+    if (r.step() == printed || (r.step() % every != 0 && !r.finished())) return;
+    printed = r.step();
+    std::fprintf(stderr, "swarm-groundstation: step %d/%d  R %.3f  %s %d\n", r.step(),
+                 r.steps(), r.metrics().R, navigate ? "occupied" : "captures",
+                 navigate ? r.metrics().landmarks_occupied : r.metrics().captures);
+  };
+  if (map) {
+    hooks.commands = [map](std::vector<swarm::link::MissionInfo>& c) { map->take_commands(c); };
+  }
+  hooks.waiting = [domain = o.dds.domain, launch = o.launch, map, &run](
+                      const std::vector<int>& missing, double waited) {
+    if (map) map->publish(run, swarm::link::Outcome::kWaiting);
+    std::string ids;
+    for (int id : missing) ids += (ids.empty() ? "" : ",") + std::to_string(id);
+    std::fprintf(stderr, "swarm-groundstation: waiting for UAVs %s on domain %d (%.0f s)...\n",
+                 ids.c_str(), domain, waited);
+    if (!launch) {
+      std::fprintf(stderr, "swarm-groundstation:   hint: start swarm-onboard --uav ID --model "
+                           "FILE --domain %d for each, or use --launch-onboard --models DIR\n",
+                   domain);
+    }
+  };
+  if (launcher) {
+    hooks.health = [launcher]() -> std::string {
+      std::string error;
+      for (const auto& [uav, status] : launcher->exited()) {
+        error += (error.empty() ? "" : "; ") + std::string("swarm-onboard for uav ") +
+                 std::to_string(uav) + " exited with status " + std::to_string(status) +
+                 " before the mission started";
       }
-      map = std::make_unique<sg::LiveMap>(run, sg::to_string(config.mode), config.rate_hz);
-      map->wake = [&node] { node.wake(); };
-      const std::string token = sg::make_token();
-      server = std::make_unique<sg::MapServer>(*map, address, token);
-      std::fprintf(stderr, "swarm-groundstation: live map at %s#token=%s\n", server->url().c_str(),
-                   token.c_str());
-      std::fprintf(stderr, "swarm-groundstation: operator token %s (the page asks for it to "
-                           "abort or replace)\n", token.c_str());
-    }
-
-    std::unique_ptr<sg::OnboardLauncher> launcher;
-    if (launch) {
-      const int n = run.num_agents();
-      if (!config.models.empty() && static_cast<int>(config.models.size()) != n) {
-        throw std::runtime_error(mission_file + ": run.models lists " +
-                                 std::to_string(config.models.size()) + " files for " +
-                                 std::to_string(n) + " UAVs");
-      }
-      std::vector<std::string> common{"--domain", std::to_string(options.domain), "--qos",
-                                      options.qos_file, "--topic-prefix", options.topic_prefix};
-      if (!options.keystore.empty()) common.insert(common.end(), {"--security", options.keystore});
-      if (options.insecure) common.push_back("--insecure");
-      launcher = std::make_unique<sg::OnboardLauncher>(
-          sg::OnboardLauncher::beside_self("swarm-onboard"), common);
-      for (int i = 0; i < n; ++i) {
-        const std::string model = config.models.empty()
-                                      ? swarm::policy::model_path(models_dir, i)
-                                      : (fs::path(models_dir) / config.models[i]).string();
-        launcher->launch(i, model);
-      }
-    }
-
-    std::fprintf(stderr,
-                 "swarm-groundstation: mission %s (id %u), %d UAVs, %d steps, %s, seed %llu, "
-                 "domain %d, shield %s\n",
-                 swarm::world::to_string(run.params().mission), run.mission_id(), run.num_agents(),
-                 run.steps(), sg::to_string(config.mode),
-                 static_cast<unsigned long long>(config.seed), options.domain,
-                 shield.enabled ? "on" : "off");
-    const int every = std::max(1, run.steps() / 5);
-    const bool navigate = run.params().mission == swarm::world::Mission::kNavigate;
-    sg::Hooks hooks;
-    int printed = 0;
-    hooks.progress = [every, navigate, &printed, &map](const sg::MissionRun& r) {
-      if (map) map->publish(r, swarm::link::Outcome::kRunning);
-      if (r.step() == printed || (r.step() % every != 0 && !r.finished())) return;
-      printed = r.step();
-      std::fprintf(stderr, "swarm-groundstation: step %d/%d  R %.3f  %s %d\n", r.step(),
-                   r.steps(), r.metrics().R, navigate ? "occupied" : "captures",
-                   navigate ? r.metrics().landmarks_occupied : r.metrics().captures);
+      return error;
     };
-    const int domain = options.domain;
-    if (map) {
-      hooks.commands = [&map](std::vector<swarm::link::MissionInfo>& c) { map->take_commands(c); };
-    }
-    hooks.waiting = [domain, launch, &map, &run](const std::vector<int>& missing, double waited) {
-      if (map) map->publish(run, swarm::link::Outcome::kWaiting);
-      std::string ids;
-      for (int id : missing) ids += (ids.empty() ? "" : ",") + std::to_string(id);
-      std::fprintf(stderr, "swarm-groundstation: waiting for UAVs %s on domain %d (%.0f s)...\n",
-                   ids.c_str(), domain, waited);
-      if (!launch) {
-        std::fprintf(stderr, "swarm-groundstation:   hint: start swarm-onboard --uav ID --model "
-                             "FILE --domain %d for each, or use --launch-onboard --models DIR\n",
-                     domain);
-      }
-    };
-    if (launcher) {
-      hooks.health = [&launcher]() -> std::string {
-        std::string error;
-        for (const auto& [uav, status] : launcher->exited()) {
-          error += (error.empty() ? "" : "; ") + std::string("swarm-onboard for uav ") +
-                   std::to_string(uav) + " exited with status " + std::to_string(status) +
-                   " before the mission started";
-        }
-        return error;
-      };
-    }
-    const sg::RunResult result = sg::run_mission(run, node, config, stop.flag(), hooks);
-    if (launcher) launcher->stop_all(std::chrono::milliseconds(3000));
-    if (!result.error.empty()) std::fprintf(stderr, "swarm-groundstation: error: %s\n", result.error.c_str());
+  }
+  return hooks;
+}
 
-    if (!result.error.empty()) {
-      // Nothing was flown: no metrics, which would read as a flown mission's zeros.
-      std::printf("outcome=error\nerror=%s\n", result.error.c_str());
-    } else {
+// The result on stdout (key=value lines, docs/runtime.md) and the files in --out.
+void report(const Options& o, const Mission& m, const sg::MissionRun& run,
+            const sg::GsNode& node, const sg::RunResult& result) {
+  if (!result.error.empty()) {
+    std::fprintf(stderr, "swarm-groundstation: error: %s\n", result.error.c_str());
+    // Nothing was flown: no metrics, which would read as a flown mission's zeros.
+    std::printf("outcome=error\nerror=%s\n", result.error.c_str());
+  } else {
     const sg::StepTimes t = sg::step_times(result.step_us);
+    const bool navigate = run.params().mission == swarm::world::Mission::kNavigate;
     std::printf("outcome=%s\nverdict=%s\nsteps=%d\nR=%.6f\n", swarm::link::to_string(result.outcome),
                 run.verdict().c_str(), run.step(), run.metrics().R);
     // Only the mission kind's figures: landmarks for navigate, captures for roundup.
@@ -236,38 +266,78 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(node.rejected_unauthorised()));
     for (const sg::UavRecord& u : run.uavs()) {
       std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u\n", u.flags.uav_id,
-                  u.flags.alive ? "alive" : "lost",
-                  u.seen ? "" : " (never seen)", u.flags.failsafe_steps,
-                  u.flags.missed_deadlines, u.flags.rejected_actions);
-      }
+                  u.flags.alive ? "alive" : "lost", u.seen ? "" : " (never seen)",
+                  u.flags.failsafe_steps, u.flags.missed_deadlines, u.flags.rejected_actions);
     }
-    if (!out_dir.empty()) {
-      fs::create_directories(out_dir);
-      sg::write_trajectory_csv((fs::path(out_dir) / "trajectory.csv").string(), run);
-      sg::write_summary_json((fs::path(out_dir) / "summary.json").string(), run, config, result);
-      sg::write_trajectory_svg((fs::path(out_dir) / "trajectory.svg").string(), run);
-      std::printf("out=%s\n", out_dir.c_str());
-    }
-    std::fflush(stdout);
-    if (map) {
-      map->finish(run, result.outcome, result.error, sg::trajectory_csv(run));
-      // The finished mission stays viewable (the page replays trajectory.csv), unless a
-      // Ctrl-C already ended it.
-      if (!stop.requested()) {
-        std::fprintf(stderr, "swarm-groundstation: mission over; the map stays at %s %s\n",
-                     server->url().c_str(),
-                     linger >= 0.0
-                         ? ("for " + std::to_string(static_cast<int>(linger)) + " s").c_str()
-                         : "until Ctrl-C");
-      }
-      const auto until = std::chrono::steady_clock::now() +
-                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(linger >= 0.0 ? linger : 1e9));
-      while (!stop.requested() && std::chrono::steady_clock::now() < until) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));  // polls the stop flag
-      }
-      server.reset();
-    }
+  }
+  if (!o.out_dir.empty()) {
+    fs::create_directories(o.out_dir);
+    sg::write_trajectory_csv((fs::path(o.out_dir) / "trajectory.csv").string(), run);
+    sg::write_summary_json((fs::path(o.out_dir) / "summary.json").string(), run, m.config, result);
+    sg::write_trajectory_svg((fs::path(o.out_dir) / "trajectory.svg").string(), run);
+    std::printf("out=%s\n", o.out_dir.c_str());
+  }
+  std::fflush(stdout);
+}
+
+// With the live map: shows the finished mission (the page replays trajectory.csv) for
+// --http-linger s or until Ctrl-C, unless a Ctrl-C already ended it; then stops the server.
+void linger_live_map(const Options& o, Map& m, const sg::MissionRun& run,
+                     const sg::RunResult& result, const swarm::process::StopRequest& stop) {
+  if (!m.map) return;
+  m.map->finish(run, result.outcome, result.error, sg::trajectory_csv(run));
+  if (!stop.requested()) {
+    std::fprintf(stderr, "swarm-groundstation: mission over; the map stays at %s %s\n",
+                 m.server->url().c_str(),
+                 o.linger >= 0.0
+                     ? ("for " + std::to_string(static_cast<int>(o.linger)) + " s").c_str()
+                     : "until Ctrl-C");
+  }
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(o.linger >= 0.0 ? o.linger : 1e9));
+  while (!stop.requested() && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // polls the stop flag
+  }
+  m.server.reset();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const int rc = parse_options(argc, argv, o); rc >= 0) return rc;
+
+  // One shutdown path: a signal sets the stop request (read by the mission loop) and
+  // wakes the node once it is attached; the attachment ends before the node goes.
+  swarm::process::StopRequest stop;
+  swarm::process::SignalWatcher signals([&stop] { stop.request(); });
+  try {
+    const Mission mission = build_mission(o);
+    o.dds.qos_file = swarm::dds::find_qos_file(o.dds.qos_file);
+    o.dds.name = "swarm-groundstation";
+    if (o.dds.identity.empty()) o.dds.identity = "groundstation";
+    sg::GsNode node(o.dds);
+    const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.wake(); });
+    sg::MissionRun run(mission.file.params, mission.config.seed, new_mission_id(),
+                       mission.config.steps);
+    run.set_rules(mission.file.success, mission.shield);
+    Map map = start_live_map(o, mission.config, run, node);
+    const std::unique_ptr<sg::OnboardLauncher> launcher =
+        launch_onboard(o, mission.config, run.num_agents());
+
+    std::fprintf(stderr,
+                 "swarm-groundstation: mission %s (id %u), %d UAVs, %d steps, %s, seed %llu, "
+                 "domain %d, shield %s\n",
+                 swarm::world::to_string(run.params().mission), run.mission_id(), run.num_agents(),
+                 run.steps(), sg::to_string(mission.config.mode),
+                 static_cast<unsigned long long>(mission.config.seed), o.dds.domain,
+                 mission.shield.enabled ? "on" : "off");
+    const sg::RunResult result = sg::run_mission(run, node, mission.config, stop.flag(),
+                                                 make_hooks(o, run, map, launcher.get()));
+    if (launcher) launcher->stop_all(std::chrono::milliseconds(3000));
+    report(o, mission, run, node, result);
+    linger_live_map(o, map, run, result, stop);
     if (!result.error.empty()) return 2;
     return exit_code(result.outcome);
   } catch (const std::exception& e) {
