@@ -47,6 +47,6 @@ swarm_build() {
   cmake --build "$SWARM_BUILD" -j"$(nproc)"
 }
 
-# Keep every Fast DDS participant on this host (the QoS profile restricts UDP to
-# 127.0.0.1 and adds shared memory).
+# Keep every Fast DDS participant on this host (the QoS profile's only transport is UDP
+# on 127.0.0.1).
 export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$SWARM_ROOT/config/qos/swarm_profiles.xml}"

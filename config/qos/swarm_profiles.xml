@@ -4,10 +4,20 @@
   explicitly: from its option, dash-dash qos FILE, else from $FASTRTPS_DEFAULT_PROFILES_FILE,
   else from config/qos/swarm_profiles.xml relative to build/bin.
 
-  Network rule: the default participant profile keeps ALL traffic on this host. UDP is
-  restricted to the loopback interface (interface whitelist 127.0.0.1, so discovery
-  multicast never leaves through a real interface) and shared memory carries the data
-  between local processes. Built-in transports are off, so nothing else is opened.
+  Network rule: the default participant profile keeps ALL traffic on this host. Its only
+  transport is UDP restricted to the loopback interface (interface whitelist 127.0.0.1, so
+  discovery multicast never leaves through a real interface). Built-in transports are off,
+  so nothing else is opened.
+
+  No shared-memory transport: in Debian's Fast DDS 2.9.1 a process killed (SIGKILL) while
+  it holds the lock of a shared-memory port can make the other processes' next lock on that
+  port throw boost::interprocess_exception "Interprocess mutex timeout" on a Fast DDS
+  thread, which ends them (std::terminate): a UAV killed mid-mission took the ground
+  station down (loopback_killed_onboard, about 1 run in 10). Fixed upstream after 2.9
+  (eProsima/Fast-DDS#3759, "some mutex locks could throw an unhandled timeout exception";
+  backported to 2.6, 2.10, 2.11, not to 2.9). Nothing can catch an exception thrown on the
+  library's own threads, so the transport is not used. UDP on 127.0.0.1 carries a step's
+  states (at most about 5 KiB) and a model (about 80 KB, in fragments) well.
   A multi-host profile is below; it is never the default and must be chosen on purpose
   (SWARM_DDS_PARTICIPANT_PROFILE=swarm_participant_multihost).
 -->
@@ -22,21 +32,13 @@
           <address>127.0.0.1</address>
         </interfaceWhiteList>
       </transport_descriptor>
-      <transport_descriptor>
-        <transport_id>swarm_shm</transport_id>
-        <type>SHM</type>
-        <!-- 1 MiB segment: plenty for a step's states (StepStates, at most about 5 KiB
-             with 128 UAVs) and the other, smaller samples. -->
-        <segment_size>1048576</segment_size>
-      </transport_descriptor>
     </transport_descriptors>
 
     <participant profile_name="swarm_participant" is_default_profile="true">
       <rtps>
-        <!-- No built-in transports: only the two above, both local to this host. -->
+        <!-- No built-in transports: only UDP on 127.0.0.1 (above), local to this host. -->
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>swarm_shm</transport_id>
           <transport_id>swarm_udp_loopback</transport_id>
         </userTransports>
         <builtin>
@@ -77,7 +79,7 @@
          RELIABLE + KEEP_LAST 1: in lockstep mode a lost step would stall it until the
          timeout, so losses are repaired; with keep-last the writer never blocks (a newer
          step replaces an unacknowledged one), so the realtime loop is never held up by a
-         slow reader, and on loopback/shared memory repairs are rare. A best-effort stream
+         slow reader, and on loopback repairs are rare. A best-effort stream
          would also do on this host; reliable keeps lockstep runs bit-exact under load.
          VOLATILE: an old step is of no use to a UAV that joins later. -->
     <data_writer profile_name="state_writer">
