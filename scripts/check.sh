@@ -41,18 +41,28 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="suppressions=$SWARM_ROOT/tests/sanitizers/tsan.supp:halt_on_error=0:exitcode=66:second_deadlock_stack=1:report_signal_unsafe=0"
 export LSAN_OPTIONS="suppressions=$SWARM_ROOT/tests/sanitizers/lsan.supp:print_suppressions=0"
 
+# Stage times: wall clock, and the CPU time (user + system) of everything the stage ran,
+# which does not depend on what else the machine is doing: on an idle machine a build
+# stage takes about its CPU time divided by the cores.
 times=()
 stage_start=0
-begin() { stage_start=$SECONDS; swarm_log "== $1"; }
+stage_cpu=0
+cpu_file="$(mktemp)"
+cpu_seconds() {  # CPU seconds of this shell's finished children so far (bash's `times`)
+  times >"$cpu_file"
+  awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%d", u[1] * 60 + u[2] + s[1] * 60 + s[2] }' "$cpu_file"
+}
+begin() { stage_start=$SECONDS; stage_cpu=$(cpu_seconds); swarm_log "== $1"; }
 finish() {
-  local t=$((SECONDS - stage_start))
-  times+=("$(printf '%-26s %4d s' "$1" "$t")")
-  swarm_log "== $1: $t s"
+  local t=$((SECONDS - stage_start)) c=$(($(cpu_seconds) - stage_cpu))
+  times+=("$(printf '%-30s %5d s wall %6d s CPU' "$1" "$t" "$c")")
+  swarm_log "== $1: $t s wall, $c s CPU"
 }
 print_times() {
-  swarm_log "stage times (wall clock, $JOBS cores):"
+  swarm_log "stage times ($JOBS cores; load average now: $(cut -d' ' -f1-3 /proc/loadavg)):"
   local line
   for line in "${times[@]}"; do swarm_log "  $line"; done
+  rm -f "$cpu_file"
 }
 trap print_times EXIT
 
