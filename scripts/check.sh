@@ -48,13 +48,17 @@ times=()
 stage_start=0
 stage_cpu=0
 cpu_file="$(mktemp)"
-cpu_seconds() {  # CPU seconds of this shell's finished children so far (bash's `times`)
+# Sets `cpu` to the CPU seconds of this shell's finished children so far. `times` must run
+# in this shell, not in a $(...) subshell (a subshell starts with its children's times at 0).
+cpu=0
+cpu_now() {
   times >"$cpu_file"
-  awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%d", u[1] * 60 + u[2] + s[1] * 60 + s[2] }' "$cpu_file"
+  cpu=$(awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%d", u[1] * 60 + u[2] + s[1] * 60 + s[2] }' "$cpu_file")
 }
-begin() { stage_start=$SECONDS; stage_cpu=$(cpu_seconds); swarm_log "== $1"; }
+begin() { stage_start=$SECONDS; cpu_now; stage_cpu=$cpu; swarm_log "== $1"; }
 finish() {
-  local t=$((SECONDS - stage_start)) c=$(($(cpu_seconds) - stage_cpu))
+  cpu_now
+  local t=$((SECONDS - stage_start)) c=$((cpu - stage_cpu))
   times+=("$(printf '%-30s %5d s wall %6d s CPU' "$1" "$t" "$c")")
   swarm_log "== $1: $t s wall, $c s CPU"
 }
