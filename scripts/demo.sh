@@ -3,7 +3,9 @@
 # the ground station simulates the world and starts one swarm-onboard process per UAV; they
 # talk over Fast DDS on this host only (config/qos/swarm_profiles.xml). The UAVs fly with
 # the collision shield on (the mission file's shield: section), and the result says how
-# many collisions there were: a mission with more than its success rule allows has failed.
+# many collisions there were and how many of them no controller could avoid (UAVs that
+# spawned overlapping): a mission with more avoidable ones than its success rule allows
+# (success: count: avoidable, at most 0) has failed.
 #
 #   scripts/demo.sh [--mission navigate|roundup] [--seed S] [--mode realtime|lockstep]
 #                   [--domain D] [--http HOST:PORT]
@@ -27,7 +29,7 @@ while [ $# -gt 0 ]; do
         { swarm_log "error: --domain needs an id 0-232"; exit 2; }
       domain=$2; shift 2 ;;
     --http) http=(--http "$2"); shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
   esac
 done

@@ -22,6 +22,8 @@ world:
 success:
   max_collisions: 0          # UAV-UAV overlapping pairs (pursuer pairs)
   max_obstacle_contacts: 0   # (pursuer, obstacle) overlapping pairs
+  count: avoidable           # all | avoidable: the limits apply to collisions beyond the spawn floor
+                             # (pairs overlapping at reset must overlap a few steps, whatever anyone does)
 # `shield:` the collision shield between each UAV's actor and its motors (docs/shield.md);
 # swarm-trainer eval --shield on|off overrides `enabled`.
 shield:

@@ -20,6 +20,7 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
   // The seed rule for episode 0, so a lockstep run equals `eval --seed S`.
   world::Rng rng(world::episode_seed(seed, 0));
   state_ = world::reset(params_, rng);
+  spawn_floor_ = world::spawn_floor(params_, state_);
   u_.assign(n_, {});
   answered_.assign(n_, false);
   valid_.assign(n_, false);
@@ -224,18 +225,31 @@ void MissionRun::fill_status(link::Outcome outcome, std::uint64_t stamp_ns,
 bool MissionRun::goal_met() const { return world::episode_success(params_, metrics_); }
 
 bool MissionRun::succeeded() const {
-  return world::mission_success(params_, metrics_, success_);
+  return world::mission_success(params_, metrics_, spawn_floor_, success_);
 }
+
+namespace {
+
+// "3 collisions (1 unavoidable: overlapping at spawn; at most 0 avoidable)"
+std::string count_phrase(int n, int unavoidable, int limit, bool avoidable_only, const char* what) {
+  std::string s = std::to_string(n) + " " + what + (n == 1 ? "" : "s") + " (";
+  if (unavoidable > 0) s += std::to_string(unavoidable) + " unavoidable: overlapping at spawn; ";
+  s += "at most " + std::to_string(limit) + (avoidable_only ? " avoidable)" : ")");
+  return s;
+}
+
+}  // namespace
 
 std::string MissionRun::verdict() const {
   std::string s = goal_met() ? "goal met" : "goal not met";
-  s += ", " + std::to_string(metrics_.collisions) + " collision" +
-       (metrics_.collisions == 1 ? "" : "s") + " (at most " +
-       std::to_string(success_.max_collisions) + ")";
+  const int unavoidable = std::min(metrics_.collisions, spawn_floor_.uav_steps);
+  s += ", " + count_phrase(metrics_.collisions, unavoidable, success_.max_collisions,
+                           success_.avoidable_only, "collision");
   if (params_.mission == world::Mission::kRoundup) {
-    s += ", " + std::to_string(metrics_.obstacle_contacts) + " obstacle contact" +
-         (metrics_.obstacle_contacts == 1 ? "" : "s") + " (at most " +
-         std::to_string(success_.max_obstacle_contacts) + ")";
+    const int unavoidable_obstacle = std::min(metrics_.obstacle_contacts, spawn_floor_.obstacle_steps);
+    s += ", " + count_phrase(metrics_.obstacle_contacts, unavoidable_obstacle,
+                             success_.max_obstacle_contacts, success_.avoidable_only,
+                             "obstacle contact");
   }
   return s;
 }

@@ -63,7 +63,19 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
   j["collisions"] = m.collisions;
   j["obstacle_contacts"] = m.obstacle_contacts;
   j["success_rule"] = {{"max_collisions", run.success_rule().max_collisions},
-                       {"max_obstacle_contacts", run.success_rule().max_obstacle_contacts}};
+                       {"max_obstacle_contacts", run.success_rule().max_obstacle_contacts},
+                       {"count", run.success_rule().avoidable_only ? "avoidable" : "all"}};
+  // The pairs overlapping at reset and the overlap steps no controller can avoid
+  // (world::spawn_floor); `count: avoidable` applies the limits to the rest.
+  j["spawn_overlaps"] = run.spawn_floor().uav_pairs;
+  j["spawn_floor_steps"] = run.spawn_floor().uav_steps;
+  j["avoidable_collisions"] = world::counted_collisions(m, run.spawn_floor(), world::SuccessRule{0, 0, true});
+  if (run.params().mission == world::Mission::kRoundup) {
+    j["spawn_obstacle_overlaps"] = run.spawn_floor().obstacle_pairs;
+    j["spawn_obstacle_floor_steps"] = run.spawn_floor().obstacle_steps;
+    j["avoidable_obstacle_contacts"] =
+        world::counted_obstacle_contacts(m, run.spawn_floor(), world::SuccessRule{0, 0, true});
+  }
   j["shield"] = {{"enabled", run.shield_params().enabled},
                  {"margin", run.shield_params().margin},
                  {"horizon", run.shield_params().horizon}};

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "swarm/world/config.hpp"
 #include "swarm/world/world.hpp"
 
 namespace sw = swarm::world;
@@ -103,6 +104,30 @@ TEST(unit_alloc_reward, the_margin_penalises_near_misses_but_voids_nothing) {
   EXPECT_DOUBLE_EQ(r[1], 0.0);
   EXPECT_DOUBLE_EQ(r[2], 10.0);
   EXPECT_EQ(sw::metrics(p, s).uav_collisions, 0);  // the metric stays strict overlap
+}
+
+TEST(unit_alloc_reward, the_ramped_margin_grows_linearly_to_the_overlap_penalty) {
+  sw::MissionParams p = navigate();
+  p.reward_margin = 0.2;
+  p.reward_margin_ramp = true;
+  // 0.35 apart: a quarter of the way into the 0.2 m margin (0.5 -> 0.3), so -2.5 each.
+  const sw::State near = state({{0, 0}, {0.35, 0}, {0.9, 0.9}}, {{0, 0}, {0.35, 0}, {0.9, 0.9}});
+  auto r = alloc(p, near);
+  EXPECT_NEAR(r[0], 10.0 - 7.5, 1e-12);
+  EXPECT_NEAR(r[1], 10.0 - 7.5, 1e-12);
+  EXPECT_DOUBLE_EQ(r[2], 10.0);
+  p.reward_margin_ramp = false;  // the step: the full -10 anywhere in the margin
+  r = alloc(p, near);
+  EXPECT_DOUBLE_EQ(r[0], 0.0);
+  p.reward_margin_ramp = true;
+  // Overlapping (0.2 < 0.3): -10 and the bonus voided, as without the ramp.
+  const sw::State hit = state({{0, 0}, {0.2, 0}, {0.9, 0.9}}, {{0, 0}, {0.2, 0}, {0.9, 0.9}});
+  r = alloc(p, hit);
+  EXPECT_DOUBLE_EQ(r[0], -10.0);
+  EXPECT_DOUBLE_EQ(r[1], -10.0);
+  // The key reads back from a mission file's text.
+  const sw::MissionFile mf = sw::parse_mission(YAML::Load(sw::mission_yaml(p, "ramp")), "ramp");
+  EXPECT_TRUE(mf.params.reward_margin_ramp);
 }
 
 TEST(unit_alloc_reward, more_uavs_than_landmarks_and_more_landmarks_than_uavs) {

@@ -124,6 +124,7 @@ TrainConfig load_train_config(const std::string& path) {
   const std::string reward = t.get_choice("reward", improved ? "paper" : world::to_string(c.params.reward), {"standard", "paper", "alloc"});
   c.params.reward = world::reward_scheme_from_string(reward);
   c.params.reward_margin = t.get_double("reward_margin", c.params.reward_margin, 0.0, 1.0);
+  c.params.reward_margin_ramp = t.get_bool("reward_margin_ramp", c.params.reward_margin_ramp);
   if (c.params.reward == world::RewardScheme::kAlloc &&
       c.params.mission != world::Mission::kNavigate) {
     t.fail("reward", "alloc is a navigate reading (roundup: standard or paper)");

@@ -172,6 +172,7 @@ EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy,
   out.spawn_overlaps = spawn.uav_collisions;
   out.spawn_obstacle_overlaps = spawn.obstacle_contacts;
   SpawnContacts spawn_contacts(p, s);
+  out.floor = world::spawn_floor(p, s);
   if (shield != nullptr) shield->reset();
   for (int t = 1; t <= p.episode_length; ++t) {
     policy.act(p, s, rng, u.data());
@@ -203,7 +204,7 @@ Stat stat_of(const std::vector<double>& xs) {
 void write_dump_header(std::FILE* f) { std::fputs(world::kTrajectoryCsvHeader, f); }
 
 bool safe_success(const world::MissionParams& p, const EpisodeStats& st, const world::SuccessRule& rule) {
-  return world::mission_success(p, st, rule);  // the ground station's rule (world/episode.hpp)
+  return world::mission_success(p, st, st.floor, rule);  // the ground station's rule (world/episode.hpp)
 }
 
 EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed, int n,
@@ -224,6 +225,7 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
   if (shield_params.enabled) shield = std::make_unique<shield::TeamShield>(p, shield_params);
   std::vector<double> R, d, col, obs, lm, cap, first, spawn, spawn_obs, avoid, avoid_obs, interventions;
   std::vector<double> spawn_steps, spawn_obs_steps, beyond, beyond_obs;
+  std::vector<double> floor_steps, floor_obs_steps, beyond_floor, beyond_floor_obs;
   int successes = 0;
   int safe_successes = 0;
   for (int e = 0; e < n; ++e) {
@@ -255,7 +257,15 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
     spawn_obs_steps.push_back(st.spawn_obstacle_contact_steps);
     beyond.push_back(st.collisions - st.spawn_contact_steps);
     beyond_obs.push_back(st.obstacle_contacts - st.spawn_obstacle_contact_steps);
+    floor_steps.push_back(st.floor.uav_steps);
+    floor_obs_steps.push_back(st.floor.obstacle_steps);
+    beyond_floor.push_back(st.collisions - st.floor.uav_steps);
+    beyond_floor_obs.push_back(st.obstacle_contacts - st.floor.obstacle_steps);
   }
+  sum.spawn_floor_steps = stat_of(floor_steps);
+  sum.spawn_obstacle_floor_steps = stat_of(floor_obs_steps);
+  sum.collisions_beyond_floor = stat_of(beyond_floor);
+  sum.obstacle_contacts_beyond_floor = stat_of(beyond_floor_obs);
   sum.spawn_overlaps = stat_of(spawn);
   sum.spawn_obstacle_overlaps = stat_of(spawn_obs);
   sum.avoidable_collisions = stat_of(avoid);
@@ -302,13 +312,18 @@ std::string summary_json(const EvalSummary& s) {
   j["spawn_obstacle_contact_steps"] = stat(s.spawn_obstacle_contact_steps);
   j["collisions_beyond_spawn_contact"] = stat(s.collisions_beyond_spawn_contact);
   j["obstacle_contacts_beyond_spawn_contact"] = stat(s.obstacle_contacts_beyond_spawn_contact);
+  j["spawn_floor_steps"] = stat(s.spawn_floor_steps);
+  j["spawn_obstacle_floor_steps"] = stat(s.spawn_obstacle_floor_steps);
+  j["collisions_beyond_floor"] = stat(s.collisions_beyond_floor);
+  j["obstacle_contacts_beyond_floor"] = stat(s.obstacle_contacts_beyond_floor);
   j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon}};
   j["shield_interventions"] = stat(s.shield_interventions);
   j["landmarks_occupied"] = stat(s.landmarks_occupied);
   j["success_rate"] = s.success_rate;
   j["safe_success_rate"] = s.safe_success_rate;
   j["success_rule"] = {{"max_collisions", s.success.max_collisions},
-                       {"max_obstacle_contacts", s.success.max_obstacle_contacts}};
+                       {"max_obstacle_contacts", s.success.max_obstacle_contacts},
+                       {"count", s.success.avoidable_only ? "avoidable" : "all"}};
   j["captures"] = stat(s.captures);
   j["first_capture_step"] = stat(s.first_capture_step);
   j["first_capture_step"]["episodes_with_capture"] = s.episodes_with_capture;
@@ -334,12 +349,14 @@ std::string summary_table(const EvalSummary& s) {
   row("  avoidable", s.avoidable_collisions);
   row("  beyond the spawn contact", s.collisions_beyond_spawn_contact);
   // Only the mission kind's figures: landmarks for navigate; obstacles and captures for roundup.
+  row("  beyond the spawn floor", s.collisions_beyond_floor);
   const bool navigate = s.mission == "navigate";
   if (!navigate) {
     row("obstacle contacts / ep", s.obstacle_contacts);
     row("  of which spawn overlaps", s.spawn_obstacle_overlaps);
     row("  avoidable", s.avoidable_obstacle_contacts);
     row("  beyond the spawn contact", s.obstacle_contacts_beyond_spawn_contact);
+    row("  beyond the spawn floor", s.obstacle_contacts_beyond_floor);
   }
   row("shield interventions / ep", s.shield_interventions);
   if (navigate) row("landmarks occupied (last)", s.landmarks_occupied);
@@ -347,13 +364,14 @@ std::string summary_table(const EvalSummary& s) {
   os << line;
   // The ground station's rule (world::mission_success): a mission's outcome over DDS.
   if (navigate) {
-    std::snprintf(line, sizeof line, "  %-28s %12.4f  (the ground station's rule: at most %d collisions)\n",
-                  "success rate (goal + safe)", s.safe_success_rate, s.success.max_collisions);
+    std::snprintf(line, sizeof line, "  %-28s %12.4f  (the ground station's rule: at most %d %scollisions)\n",
+                  "success rate (goal + safe)", s.safe_success_rate, s.success.max_collisions,
+                  s.success.avoidable_only ? "avoidable " : "");
   } else {
     std::snprintf(line, sizeof line,
-                  "  %-28s %12.4f  (the ground station's rule: at most %d collisions, %d obstacle contacts)\n",
+                  "  %-28s %12.4f  (the ground station's rule: at most %d %scollisions, %d obstacle contacts)\n",
                   "success rate (goal + safe)", s.safe_success_rate, s.success.max_collisions,
-                  s.success.max_obstacle_contacts);
+                  s.success.avoidable_only ? "avoidable " : "", s.success.max_obstacle_contacts);
   }
   os << line;
   if (navigate) return os.str();
@@ -388,6 +406,7 @@ void apply_v1_overrides(const policy::ActorMeta& meta, const std::string& what,
       "reward", algorithm == "improved" ? "paper" : world::to_string(p.reward),
       {"standard", "paper", "alloc"}));
   p.reward_margin = t.get_double("reward_margin", p.reward_margin, 0.0, 1.0);
+  p.reward_margin_ramp = t.get_bool("reward_margin_ramp", p.reward_margin_ramp);
   p.episode_length = t.get_int("episode_length", p.episode_length, 1, 100000);
   world::validate(p);
 }

@@ -263,6 +263,7 @@ MissionParams parse_world(MapReader& w, Mission mission) {
   p.reward = reward_scheme_from_string(
       w.get_choice("reward", to_string(p.reward), {"standard", "paper", "alloc"}));
   p.reward_margin = w.get_double("reward_margin", p.reward_margin, 0.0, 1.0);
+  p.reward_margin_ramp = w.get_bool("reward_margin_ramp", p.reward_margin_ramp);
   w.finish();
   try {
     validate(p);
@@ -277,6 +278,7 @@ SuccessRule parse_success(MapReader& r) {
   s.max_collisions = r.get_int("max_collisions", s.max_collisions, 0, 1000000000);
   s.max_obstacle_contacts =
       r.get_int("max_obstacle_contacts", s.max_obstacle_contacts, 0, 1000000000);
+  s.avoidable_only = r.get_choice("count", "all", {"all", "avoidable"}) == "avoidable";
   r.finish();
   return s;
 }
@@ -342,6 +344,7 @@ std::string mission_yaml(const MissionParams& p, const std::string& comment) {
      << "\n  contact_margin: " << num(p.contact_margin)
      << "\n  episode_length: " << p.episode_length << "\n  reward: " << to_string(p.reward)
      << "\n  reward_margin: " << num(p.reward_margin) << "\n";
+  if (p.reward_margin_ramp) os << "  reward_margin_ramp: true\n";  // absent in older model files
   return os.str();
 }
 

@@ -298,7 +298,8 @@ namespace {
 // 2. the UAVs that cover nothing are matched greedily with the uncovered landmarks, the
 //    closest free pair first ("the second nearest landmark"); a matched UAV gets -0.1 d;
 //    a UAV left without a landmark gets 0;
-// 3. -10 for every other UAV closer than 2 * uav.size + reward_margin.
+// 3. -10 for every other UAV closer than 2 * uav.size + reward_margin (reward_margin_ramp:
+//    -10 only when overlapping, falling linearly to 0 across the margin).
 void alloc_rewards(const MissionParams& p, const State& s, double* out) {
   const int n = p.num_uavs;
   const int nl = static_cast<int>(s.fixed.size());
@@ -330,7 +331,11 @@ void alloc_rewards(const MissionParams& p, const State& s, double* out) {
       if (j == i) continue;
       const double d = norm(s.p[j] - s.p[i]);
       collides = collides || d < dmin;
-      if (d < dwarn) out[i] -= 10.0;
+      if (d < dmin || (d < dwarn && !p.reward_margin_ramp)) {
+        out[i] -= 10.0;
+      } else if (d < dwarn) {
+        out[i] -= 10.0 * (dwarn - d) / p.reward_margin;
+      }
     }
     if (collides) continue;
     for (int l = 0; l < nl; ++l) {

@@ -139,6 +139,8 @@ class MissionRun {
   const std::vector<UavRecord>& uavs() const { return uavs_; }
   const std::vector<TrajectoryRow>& trajectory() const { return rows_; }
   const world::EpisodeMetrics& metrics() const { return metrics_; }
+  // The spawn pairs of the reset state and the overlap steps no controller can avoid.
+  const world::SpawnFloor& spawn_floor() const { return spawn_floor_; }
   std::uint32_t rejected_unknown() const { return rejected_unknown_; }
   std::uint32_t total_missed() const;
 
@@ -161,6 +163,7 @@ class MissionRun {
   world::EpisodeMetrics metrics_;
   std::uint32_t rejected_unknown_ = 0;
   world::SuccessRule success_;
+  world::SpawnFloor spawn_floor_;
   shield::Params shield_;
   std::vector<ReplaceRecord> replaces_;
   std::vector<world::Vec2> initial_fixed_;

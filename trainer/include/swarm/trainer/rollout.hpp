@@ -75,6 +75,8 @@ struct EpisodeStats : world::EpisodeMetrics {
   // the speed cap, whatever anyone does.
   int spawn_contact_steps = 0;
   int spawn_obstacle_contact_steps = 0;
+  // The floor of those steps: the fewest any controller can fly (world::spawn_floor).
+  world::SpawnFloor floor;
 };
 
 // Called with step 0 and the reset state (u = nullptr), then after each step t = 1..T with
@@ -110,6 +112,9 @@ struct EvalSummary {
   // spawn_contact_steps).
   Stat spawn_contact_steps, spawn_obstacle_contact_steps, collisions_beyond_spawn_contact,
       obstacle_contacts_beyond_spawn_contact;
+  // And with the spawn floor taken out (collisions minus world::spawn_floor's steps): what
+  // a controller could have avoided; `success: count: avoidable` counts these.
+  Stat spawn_floor_steps, spawn_obstacle_floor_steps, collisions_beyond_floor, obstacle_contacts_beyond_floor;
   double success_rate = 0.0;       // the goal met (collisions not considered)
   double safe_success_rate = 0.0;  // the goal met within the success rule's collision limits
   int episodes_with_capture = 0;

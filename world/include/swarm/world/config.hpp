@@ -70,9 +70,13 @@ MissionParams parse_world(MapReader& world, Mission mission);
 // The `success:` section: when a flown mission counts as succeeded. The goal (navigate:
 // every landmark occupied at the last step; roundup: a capture) must be met AND the
 // collisions stay within these limits, counted over the whole episode.
+// `count: avoidable` applies the limits to the collisions beyond the spawn floor
+// (world::spawn_floor: the steps that pairs overlapping at reset must still overlap,
+// whatever anyone does); `count: all` (the default) to every collision.
 struct SuccessRule {
   int max_collisions = 0;         // UAV-UAV overlapping pairs summed over steps
   int max_obstacle_contacts = 0;  // roundup: (pursuer, obstacle) overlapping pairs, summed
+  bool avoidable_only = false;    // count: avoidable
 };
 SuccessRule parse_success(MapReader& success);
 

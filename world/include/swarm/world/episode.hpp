@@ -51,8 +51,34 @@ struct EpisodeMetrics {
 bool episode_success(const MissionParams& p, const EpisodeMetrics& m);
 // The mission succeeded: the goal met (episode_success) and the collisions and obstacle
 // contacts within the mission file's `success:` rule. The ground station's outcome and
-// `swarm-trainer eval`'s "success rate (goal + safe)" both use this.
+// `swarm-trainer eval`'s "success rate (goal + safe)" both use the overload below with the
+// spawn floor; this one knows no floor (`count: avoidable` then counts every collision).
 bool mission_success(const MissionParams& p, const EpisodeMetrics& m, const SuccessRule& rule);
+
+// The floor no controller can beat: the pairs that overlap in the reset state `s` (UAV
+// pairs; roundup also (pursuer, obstacle) pairs) and, for each, the fewest steps it still
+// overlaps when it flies out of the contact as fast as the world allows: the pair alone
+// (every other body far away), the UAV(s) holding one full action on the box's edge, away
+// from each other, for 64 directions, under world::step's own dynamics (the first step
+// cannot move them: positions advance with the old, zero velocity; the speed cap then
+// limits how fast a deep overlap clears). An estimate (others' contact forces could in
+// principle push a pair apart sooner), counted the way metrics() counts a step.
+struct SpawnFloor {
+  int uav_pairs = 0;       // UAV pairs overlapping at reset (spawn_overlaps)
+  int obstacle_pairs = 0;  // (pursuer, obstacle) pairs overlapping at reset
+  int uav_steps = 0;       // sum over those pairs of their fewest overlapping steps
+  int obstacle_steps = 0;
+};
+SpawnFloor spawn_floor(const MissionParams& p, const State& reset_state);
+
+// What the success rule counts: every collision (obstacle contact), or with
+// `count: avoidable` those beyond the spawn floor (never below 0).
+int counted_collisions(const EpisodeMetrics& m, const SpawnFloor& floor, const SuccessRule& rule);
+int counted_obstacle_contacts(const EpisodeMetrics& m, const SpawnFloor& floor, const SuccessRule& rule);
+// The same as mission_success(p, m, rule) with the spawn floor known: the goal met and
+// the counted collisions within the rule's limits (what the ground station and eval use).
+bool mission_success(const MissionParams& p, const EpisodeMetrics& m, const SpawnFloor& floor,
+                     const SuccessRule& rule);
 
 // Trajectory CSV: this header, then one row per agent and step: the state after `step`
 // (step 0: the reset state) and the u applied in that step (0 at step 0), every double

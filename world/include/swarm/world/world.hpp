@@ -59,6 +59,9 @@ struct MissionParams {
   // m added to the sum of radii when the `alloc` reward penalises two UAVs for being too
   // close (a safety margin in training; the metrics always count strict overlap).
   double reward_margin = 0.0;
+  // alloc: the penalty grows linearly across the margin (0 at 2 x uav.size + reward_margin,
+  // -10 at 2 x uav.size) instead of a full -10 inside it; overlap is always -10.
+  bool reward_margin_ramp = false;
 };
 
 // Roundup pursuers get these parameters when a mission file does not say otherwise.
