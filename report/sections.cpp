@@ -63,14 +63,22 @@ void Report::common_targets() {
 // Every variant with the shield off (eval.json) and on (eval_shield.json, when measured).
 void Report::safety_table() {
   md_ << "## Safety: each variant with and without the collision shield\n\n"
-      << "Per episode, mean ± sd over seeds. Spawn overlaps are UAV pairs that start overlapping (no controller "
-      << "can avoid them); avoidable collisions are collisions minus spawn overlaps. \"missing\": the evaluation "
-      << "was not run or its JSON has no such figure.\n\n"
-      << "| mission | policy | shield | R | collisions | spawn overlaps | avoidable collisions | obstacle contacts | "
-         "captures | success rate | shield interventions |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << "Per episode, mean ± sd over seeds. Spawn overlaps are UAV pairs that start overlapping; avoidable "
+      << "collisions (contacts) are collisions minus spawn overlaps (issue 10's measure). The spawn floor is the "
+      << "fewest steps those pairs must still overlap whatever anyone does (`world::spawn_floor`: under roundup's "
+      << "speed cap a pursuer spawned deep inside an obstacle needs several steps to get out); \"beyond floor\" "
+      << "is collisions (contacts) minus it, what a controller could have avoided. Safe success: the goal met "
+      << "within the mission file's success rule (`count: avoidable`: at most 0 collisions beyond the floor). "
+      << "Shield rate: the share of actions the shield changed. \"missing\": the evaluation was not run or its "
+      << "JSON has no such figure.\n\n"
+      << "| mission | policy | shield | R | collisions | spawn overlaps | avoidable collisions | beyond floor | "
+         "obstacle contacts | avoidable contacts | contacts beyond floor | captures | success | safe success | "
+         "shield interventions | shield rate |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const std::vector<std::pair<std::string, int>> cols = {
-      {"R", 1}, {"collisions", 2}, {"spawn_overlaps", 2}, {"avoidable_collisions", 2}, {"obstacle_contacts", 2},
-      {"captures", 2}, {"success_rate", 2}, {"shield_interventions", 2}};
+      {"R", 1}, {"collisions", 2}, {"spawn_overlaps", 2}, {"avoidable_collisions", 2},
+      {"collisions_beyond_floor", 3}, {"obstacle_contacts", 2}, {"avoidable_obstacle_contacts", 3},
+      {"obstacle_contacts_beyond_floor", 3}, {"captures", 2}, {"success_rate", 2}, {"safe_success_rate", 2},
+      {"shield_interventions", 2}};
   for (const std::string mission : {"navigate", "roundup"}) {
     for (const auto& v : variants_of(mission)) {
       const auto g = group(mission, v);
@@ -78,16 +86,24 @@ void Report::safety_table() {
         const bool on = ev == "eval_shield";
         const bool any = std::any_of(g.begin(), g.end(), [&](const Run* r) { return r->evals.count(ev) > 0; });
         if (on && !any) {
-          md_ << "| " << mission << " | " << label(v) << " | on | not measured | | | | | | | |\n";
+          md_ << "| " << mission << " | " << label(v) << " | on | not measured | | | | | | | | | | | | |\n";
           continue;
         }
+        const long have = std::count_if(g.begin(), g.end(), [&](const Run* r) { return r->evals.count(ev) > 0; });
         md_ << "| " << mission << " | " << label(v) << " | " << (on ? "on" : "off");
+        if (have < static_cast<long>(g.size()))  // e.g. runs kept without actors cannot be flown again
+          md_ << " (" << have << " of " << g.size() << " seeds)";
         for (const auto& [k, prec] : cols) {
           const Across a = across(g, ev, k);
           record(mission + "." + v + (on ? ".shield." : ".") + k, a.n ? a.mean : NAN, prec);
           md_ << " | " << cell(a, prec);
         }
-        md_ << " |\n";
+        // Interventions per action flown: shielded agents x steps (3 navigate UAVs, 3 roundup pursuers).
+        const Across iv = across(g, ev, "shield_interventions");
+        const Across len = across(g, ev, "episode_length");
+        const double per_ep = on && iv.n && len.n ? len.mean * 3.0 : NAN;
+        record(mission + "." + v + (on ? ".shield." : ".") + "shield_rate", per_ep > 0 ? iv.mean / per_ep : NAN, 3);
+        md_ << " | " << (on ? figures_[mission + "." + v + ".shield.shield_rate"] : "0") << " |\n";
       }
     }
   }

@@ -54,7 +54,12 @@ if "$bin/swarm-trainer" eval --help 2>&1 | grep -q -- '--shield'; then shield=1;
 evaluate() {  # dir json-name [extra eval options...]
   local dir=$1 name=$2
   shift 2
-  "$bin/swarm-trainer" eval --models "$dir" --episodes "$eval_episodes" --seed "$eval_seed" \
+  # The committed mission file, not the one stored in the models (which carries the world
+  # only): its shield settings (roundup's differ from the defaults) and success rule.
+  local mission
+  mission=$(basename "$dir"); mission=${mission%%_*}
+  "$bin/swarm-trainer" eval --models "$dir" --mission "config/missions/$mission.yaml" \
+    --episodes "$eval_episodes" --seed "$eval_seed" \
     --json "$dir/$name.json.tmp" "$@" >>"$dir/eval.log" 2>&1
   mv "$dir/$name.json.tmp" "$dir/$name.json"
 }
@@ -68,14 +73,25 @@ train_one() {  # variant seed
   if [ -f "$dir/eval.json" ] && [ "$(cat "$dir/run.key" 2>/dev/null)" = "$key" ]; then
     swarm_log "done already: $dir"
   else
-    rm -f "$dir"/eval*.json "$dir/run.key" "$dir/eval.log"
+    rm -f "$dir"/eval*.json "$dir/run.key" "$dir/eval.key" "$dir/eval.log"
     mkdir -p "$dir"
     swarm_log "training $1 seed $2 ($episodes episodes) -> $dir"
-    "$bin/swarm-trainer" train --config "config/train/$1.yaml" --seed "$2" \
+    nice -n 19 "$bin/swarm-trainer" train --config "config/train/$1.yaml" --seed "$2" \
       --episodes "$episodes" --out "$dir" >"$dir/train.log" 2>&1
     if [ "$shield" = 1 ]; then evaluate "$dir" eval --shield off; else evaluate "$dir" eval; fi
     printf '%s\n' "$key" >"$dir/run.key"
     swarm_log "finished $1 seed $2"
+  fi
+  # A run kept from before runs kept their actors (docs/results/runs/ without agent*.actor)
+  # keeps its evaluations: nothing to evaluate again.
+  if [ ! -f "$dir/agent0.actor" ]; then swarm_log "no actors in $dir: its evaluations are kept"; return 0; fi
+  # The evaluations again when the mission file or the evaluating binary changed.
+  local ekey
+  ekey="mission $(sha256sum "config/missions/$mission.yaml" | cut -c1-16) trainer $(sha256sum "$bin/swarm-trainer" | cut -c1-16)"
+  if [ "$(cat "$dir/eval.key" 2>/dev/null)" != "$ekey" ]; then
+    rm -f "$dir"/eval_*.json
+    if [ "$shield" = 1 ]; then evaluate "$dir" eval --shield off; else evaluate "$dir" eval; fi
+    printf '%s\n' "$ekey" >"$dir/eval.key"
   fi
   if [ "$shield" = 1 ] && [ ! -f "$dir/eval_shield.json" ]; then evaluate "$dir" eval_shield --shield on; fi
   if [ "$mission" = roundup ] && [ ! -f "$dir/eval_flee.json" ]; then evaluate "$dir" eval_flee --target flee; fi
@@ -91,7 +107,9 @@ printf '%s\n' "${jobs_list[@]}" | xargs -P "$jobs" -L 1 bash -c 'train_one "$0" 
 
 # Cross-play: every roundup run's pursuers against every roundup run's trained target.
 for p in "$runs"/roundup_*_s*/; do
+  [ -f "$p/agent0.actor" ] || continue
   for t in "$runs"/roundup_*_s*/; do
+    [ -f "$t/agent0.actor" ] || continue
     name="eval_vs_$(basename "$t")"
     [ -f "$p/$name.json" ] || evaluate "${p%/}" "$name" --target-models "${t%/}"
   done
@@ -112,7 +130,8 @@ if [ "$report_dir" = docs ]; then  # keep what the report is made of beside it
   for dir in "$runs"/*_s*/; do
     dest="docs/results/runs/$(basename "$dir")"
     mkdir -p "$dest"
-    cp "$dir"/eval*.json "$dir"/train.log "$dir"/agent*.actor "$dest/"
+    cp "$dir"/eval*.json "$dir"/train.log "$dest/"
+    if [ -f "$dir/agent0.actor" ]; then cp "$dir"/agent*.actor "$dest/"; fi
     gzip -9 -c "$dir/train.csv" >"$dest/train.csv.gz"
   done
   cp "$runs"/baseline_*.json docs/results/runs/

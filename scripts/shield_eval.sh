@@ -59,12 +59,12 @@ out, episodes, seed = sys.argv[1], sys.argv[2], sys.argv[3]
 def load(p): return json.load(open(p))
 def m(j, k): return j[k]["mean"]
 head = ("| mission | policy | shield | R | collisions | spawn overlaps | avoidable | obstacle contacts "
-        "| spawn obstacle overlaps | avoidable contacts | avoidable total | beyond spawn contact (total) "
+        "| spawn obstacle overlaps | avoidable contacts | avoidable total | beyond spawn contact (total) | beyond spawn floor (total) "
         "| captures | interventions | goal + safe |")
 lines = [f"# Collision shield figures\n\nWritten by `scripts/shield_eval.sh` ({episodes} episodes, "
          f"seed {seed}, the shipped models in models/ and the scripted oracle; per episode). "
          "Avoidable = collisions minus the pairs that overlapped at spawn; beyond spawn contact = "
-         "collisions minus every step of the spawn pairs' first contact (internal + obstacle).\n",
+         "collisions minus every step of the spawn pairs' first contact; beyond spawn floor = collisions minus the fewest steps those pairs must overlap (world::spawn_floor; internal + obstacle).\n",
          head, "|" + "---|" * (head.count("|") - 1)]
 for mission in ("navigate", "roundup"):
     for policy in ("actor", "oracle"):
@@ -72,22 +72,24 @@ for mission in ("navigate", "roundup"):
             j = load(f"{out}/{mission}_{policy}_shield_{shield}.json")
             tot = m(j, "avoidable_collisions") + m(j, "avoidable_obstacle_contacts")
             beyond = m(j, "collisions_beyond_spawn_contact") + m(j, "obstacle_contacts_beyond_spawn_contact")
+            floor = m(j, "collisions_beyond_floor") + m(j, "obstacle_contacts_beyond_floor")
             lines.append(f"| {mission} | {'shipped models' if policy == 'actor' else 'oracle'} | {shield} "
                          f"| {m(j,'R'):.2f} | {m(j,'collisions'):.3f} | {m(j,'spawn_overlaps'):.3f} "
                          f"| {m(j,'avoidable_collisions'):.3f} | {m(j,'obstacle_contacts'):.3f} "
                          f"| {m(j,'spawn_obstacle_overlaps'):.3f} | {m(j,'avoidable_obstacle_contacts'):.3f} "
-                         f"| {tot:.3f} | {beyond:.3f} | {m(j,'captures'):.3f} | {m(j,'shield_interventions'):.2f} "
+                         f"| {tot:.3f} | {beyond:.3f} | {floor:.3f} | {m(j,'captures'):.3f} | {m(j,'shield_interventions'):.2f} "
                          f"| {j['safe_success_rate']:.3f} |")
 lines.append("\n## Sweep (shipped models, shield on)\n")
-lines.append("| mission | margin m | horizon | R | avoidable total | beyond spawn contact (total) | captures | interventions |")
-lines.append("|---|---|---|---|---|---|---|---|")
+lines.append("| mission | margin m | horizon | R | avoidable total | beyond spawn contact (total) | beyond spawn floor (total) | captures | interventions |")
+lines.append("|---|---|---|---|---|---|---|---|---|")
 for mission in ("navigate", "roundup"):
     for margin in ("0.05", "0.1", "0.15"):
         for horizon in ("4", "6", "8"):
             j = load(f"{out}/sweep/{mission}_m{margin}_h{horizon}.json")
             tot = m(j, "avoidable_collisions") + m(j, "avoidable_obstacle_contacts")
             beyond = m(j, "collisions_beyond_spawn_contact") + m(j, "obstacle_contacts_beyond_spawn_contact")
-            lines.append(f"| {mission} | {margin} | {horizon} | {m(j,'R'):.2f} | {tot:.3f} | {beyond:.3f} "
+            floor = m(j, "collisions_beyond_floor") + m(j, "obstacle_contacts_beyond_floor")
+            lines.append(f"| {mission} | {margin} | {horizon} | {m(j,'R'):.2f} | {tot:.3f} | {beyond:.3f} | {floor:.3f} "
                          f"| {m(j,'captures'):.3f} | {m(j,'shield_interventions'):.2f} |")
 lines.append("\n## Benchmark (`swarm-shield bench`)\n\n```\n" + open(f"{out}/bench.txt").read() + "```\n")
 open(f"{out}/tables.md", "w").write("\n".join(lines) + "\n")
