@@ -1,5 +1,5 @@
 # navigate, improved with the alloc reading: the seed paper's improved MADDPG (2x128 networks) trained on its section 5.1
-# collaborative allocation (world reward scheme 'alloc', docs/world.md) with a 0.05 m safety margin. 3 UAVs learn.
+# collaborative allocation (world reward scheme 'alloc', docs/world.md) with a 0.2 m safety margin (the experiments' best collisions). 3 UAVs learn.
 mission: ../missions/navigate.yaml   # relative to this file
 train:
   algorithm: improved
@@ -20,7 +20,7 @@ train:
   grad_clip: 0.5         # global L2 norm (openai clips at 0.5)
   actor_reg: 0.001       # weight of mean(pre-tanh output^2) (openai's p_reg)
   reward: alloc
-  reward_margin: 0.05      # m added to 2 x uav.size in the alloc collision penalty
+  reward_margin: 0.2       # m added to 2 x uav.size in the alloc collision penalty
   episodes: 60000
   episode_length: 25     # steps
   seed: 1
