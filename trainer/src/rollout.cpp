@@ -348,8 +348,8 @@ std::string summary_table(const EvalSummary& s) {
   row("  of which spawn overlaps", s.spawn_overlaps);
   row("  avoidable", s.avoidable_collisions);
   row("  beyond the spawn contact", s.collisions_beyond_spawn_contact);
-  // Only the mission kind's figures: landmarks for navigate; obstacles and captures for roundup.
   row("  beyond the spawn floor", s.collisions_beyond_floor);
+  // Only the mission kind's figures: landmarks for navigate; obstacles and captures for roundup.
   const bool navigate = s.mission == "navigate";
   if (!navigate) {
     row("obstacle contacts / ep", s.obstacle_contacts);
