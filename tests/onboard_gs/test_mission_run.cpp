@@ -297,9 +297,16 @@ TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {
   EXPECT_TRUE(run.goal_met());
   EXPECT_EQ(run.metrics().collisions, 1);
   EXPECT_FALSE(run.succeeded());
-  EXPECT_EQ(run.verdict(), "goal met, 1 collision (at most 0)");
+  // The spawn overlap is named as unavoidable, and still counts under the default count: all.
+  EXPECT_EQ(run.spawn_floor().uav_pairs, 1);
+  EXPECT_EQ(run.verdict(), "goal met, 1 collision (1 unavoidable: overlapping at spawn; at most 0)");
   EXPECT_EQ(run.uavs()[0].shield_interventions, 1u);
   EXPECT_EQ(run.total_shield_interventions(), 1u);
+  world::SuccessRule avoidable;  // count: avoidable leaves the spawn floor out
+  avoidable.avoidable_only = true;
+  run.set_rules(avoidable, shield);
+  EXPECT_TRUE(run.succeeded());
+  EXPECT_EQ(run.verdict(), "goal met, 1 collision (1 unavoidable: overlapping at spawn; at most 0 avoidable)");
   world::SuccessRule lenient;
   lenient.max_collisions = 1;
   run.set_rules(lenient, shield);
@@ -313,6 +320,9 @@ TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {
   EXPECT_EQ(j.at("collisions"), 1);
   EXPECT_EQ(j.at("goal_met"), true);
   EXPECT_EQ(j.at("success_rule").at("max_collisions"), 1);
+  EXPECT_EQ(j.at("success_rule").at("count"), "all");
+  EXPECT_EQ(j.at("spawn_overlaps"), 1);
+  EXPECT_EQ(j.at("avoidable_collisions"), 1 - j.at("spawn_floor_steps").get<int>());
   EXPECT_EQ(j.at("shield").at("enabled"), true);
   EXPECT_EQ(j.at("shield_interventions"), 1);
   EXPECT_EQ(j.at("uavs")[0].at("shield_interventions"), 1);
