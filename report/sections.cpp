@@ -94,13 +94,23 @@ void Report::safety_table() {
         if (have < static_cast<long>(g.size()))  // e.g. runs kept without actors cannot be flown again
           md_ << " (" << have << " of " << g.size() << " seeds)";
         for (const auto& [k, prec] : cols) {
-          const Across a = across(g, ev, k);
+          // Over the seeds that measured it (runs kept from before a figure existed lack it);
+          // the cell says when that is not every seed.
+          std::vector<const Run*> have_k;
+          for (const Run* r : g) {
+            const auto it = r->evals.find(ev);
+            if (it != r->evals.end() && eval_value(it->second, k)) have_k.push_back(r);
+          }
+          const Across a = across(have_k, ev, k);
           record(mission + "." + v + (on ? ".shield." : ".") + k, a.n ? a.mean : NAN, prec);
           md_ << " | " << cell(a, prec);
+          if (a.n > 0 && have_k.size() < g.size()) md_ << " (" << have_k.size() << " of " << g.size() << ")";
         }
         // Interventions per action flown: shielded agents x steps (3 navigate UAVs, 3 roundup pursuers).
-        const Across iv = across(g, ev, "shield_interventions");
-        const Across len = across(g, ev, "episode_length");
+        std::vector<const Run*> measured;
+        for (const Run* r : g) if (r->evals.count(ev) > 0) measured.push_back(r);
+        const Across iv = across(measured, ev, "shield_interventions");
+        const Across len = across(measured, ev, "episode_length");
         const double per_ep = on && iv.n && len.n ? len.mean * 3.0 : NAN;
         record(mission + "." + v + (on ? ".shield." : ".") + "shield_rate", per_ep > 0 ? iv.mean / per_ep : NAN, 3);
         md_ << " | " << (on ? figures_[mission + "." + v + ".shield.shield_rate"] : "0") << " |\n";

@@ -6,7 +6,10 @@
 # oracle baselines on the same episodes, and writes the report with its plots. Long: run it
 # in the background (about 50 minutes on an idle 2-core machine for the full grid).
 #
-#   scripts/reproduce.sh [--episodes N] [--seeds "1 2 3"] [--eval-episodes N] [--jobs J]
+#   scripts/reproduce.sh [--episodes N] [--seeds "1 2 3"] [--eval-episodes N] [--jobs J] [--no-train]
+#
+# --no-train: train nothing; evaluate and report the runs that are finished (the report
+# lists the missing ones).
 #
 # With the full settings (the defaults) runs go to out/reproduce/, are copied (results,
 # logs, actors) to docs/results/runs/, and the report goes to docs/results.md and
@@ -21,13 +24,15 @@ seeds="1 2 3"
 eval_episodes=1000
 eval_seed=100000  # evaluation episodes differ from every training episode
 jobs=$(nproc)
+no_train=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --episodes) episodes=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
     --eval-episodes) eval_episodes=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --no-train) no_train=1; shift ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
   esac
 done
@@ -72,6 +77,9 @@ train_one() {  # variant seed
   key="config $(sha256sum "config/train/$1.yaml" | cut -c1-16) episodes $episodes eval $eval_episodes seed $eval_seed"
   if [ -f "$dir/eval.json" ] && [ "$(cat "$dir/run.key" 2>/dev/null)" = "$key" ]; then
     swarm_log "done already: $dir"
+  elif [ "$no_train" = 1 ]; then
+    swarm_log "not trained (--no-train): $dir"
+    return 0
   else
     rm -f "$dir"/eval*.json "$dir/run.key" "$dir/eval.key" "$dir/eval.log"
     mkdir -p "$dir"
@@ -97,7 +105,7 @@ train_one() {  # variant seed
   if [ "$mission" = roundup ] && [ ! -f "$dir/eval_flee.json" ]; then evaluate "$dir" eval_flee --target flee; fi
 }
 export -f train_one evaluate swarm_log
-export runs bin episodes eval_episodes eval_seed shield SWARM_ROOT
+export runs bin episodes eval_episodes eval_seed shield no_train SWARM_ROOT
 
 jobs_list=()
 for variant in $variants; do
@@ -106,10 +114,11 @@ done
 printf '%s\n' "${jobs_list[@]}" | xargs -P "$jobs" -L 1 bash -c 'train_one "$0" "$1"'
 
 # Cross-play: every roundup run's pursuers against every roundup run's trained target.
+# Finished runs with actors only (a run in training has checkpoints but no run.key).
 for p in "$runs"/roundup_*_s*/; do
-  [ -f "$p/agent0.actor" ] || continue
+  [ -f "$p/agent0.actor" ] && [ -f "$p/run.key" ] || continue
   for t in "$runs"/roundup_*_s*/; do
-    [ -f "$t/agent0.actor" ] || continue
+    [ -f "$t/agent0.actor" ] && [ -f "$t/run.key" ] || continue
     name="eval_vs_$(basename "$t")"
     [ -f "$p/$name.json" ] || evaluate "${p%/}" "$name" --target-models "${t%/}"
   done
@@ -128,6 +137,7 @@ done
 
 if [ "$report_dir" = docs ]; then  # keep what the report is made of beside it
   for dir in "$runs"/*_s*/; do
+    [ -f "$dir/run.key" ] || continue  # not finished: its committed results stay
     dest="docs/results/runs/$(basename "$dir")"
     mkdir -p "$dest"
     cp "$dir"/eval*.json "$dir"/train.log "$dest/"
@@ -139,6 +149,7 @@ fi
 
 experiments=(--experiment-configs config/train/experiments)
 [ -d docs/results/experiments ] && experiments+=(--experiments docs/results/experiments)
+[ "$no_train" = 1 ] && experiments+=(--allow-missing)
 "$bin/swarm-report" --runs "$runs" --out "$report_dir" --variants "$variants" --seeds "$seeds" \
   "${experiments[@]}" --notes docs/results-notes.md
 swarm_log "report: $report_dir/results.md"
