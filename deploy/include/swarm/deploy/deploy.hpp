@@ -1,0 +1,60 @@
+// Deploying models over the air, without DDS: the operator's Ed25519 key pair, the
+// signature of a model file for one UAV, the check of a received one (size, signature,
+// checksum), and storing it atomically. The DDS adapters (swarm-ctl deploy, swarm-onboard)
+// carry these in a ModelDeploy sample (idl/swarm/msg/ModelDeploy.idl). Ed25519 is
+// libsodium's; nothing here is home-made cryptography.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "swarm/world/limits.hpp"
+
+namespace swarm::deploy {
+
+// The IDL bound of ModelDeploy.data; a shipped model is about 80 KB.
+constexpr std::size_t kMaxModelBytes = world::kMaxModelFileBytes;
+constexpr std::size_t kSignatureBytes = 64;
+constexpr std::size_t kPublicKeyBytes = 32;
+constexpr std::size_t kSecretKeyBytes = 64;
+
+class DeployError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using PublicKey = std::array<std::uint8_t, kPublicKeyBytes>;
+using SecretKey = std::array<std::uint8_t, kSecretKeyBytes>;
+using Signature = std::array<std::uint8_t, kSignatureBytes>;
+
+// Writes a new key pair: PREFIX.key (secret, mode 0600) and PREFIX.pub (public), each one
+// line of lower-case hex. Refuses to overwrite either. Throws DeployError naming the file.
+void make_key_pair(const std::string& prefix);
+// Reads a PREFIX.pub / PREFIX.key file as written above; errors name the file and line.
+PublicKey read_public_key(const std::string& path);
+SecretKey read_secret_key(const std::string& path);
+// The public key's first 8 bytes in hex: names the key in logs.
+std::string key_id(const PublicKey& key);
+
+// The signature of a model for one UAV: over a fixed tag, the uav id, the declared
+// checksum and the file's bytes, so a model signed for UAV 1 is not valid for UAV 0.
+// Throws DeployError when `data` is over kMaxModelBytes.
+Signature sign(const SecretKey& key, int uav_id, const std::string& checksum,
+               const std::vector<std::uint8_t>& data);
+// "" when `data` (at most kMaxModelBytes) is signed by `key` for `uav_id` and its checksum
+// (policy::actor_checksum) is `checksum`; else the reason. Never throws.
+std::string check(const PublicKey& key, int uav_id, const std::string& checksum,
+                  const std::vector<std::uint8_t>& data, const Signature& signature);
+
+// Writes `data` to `path` atomically: a temporary file beside it, fsync, rename over
+// `path`, fsync of the directory. A crash leaves the old file or the new one, never a mix.
+// Throws DeployError naming the file.
+void store_atomically(const std::string& path, const std::vector<std::uint8_t>& data);
+
+// Reads a model file of at most kMaxModelBytes; throws DeployError naming the file.
+std::vector<std::uint8_t> read_model_file(const std::string& path);
+
+}  // namespace swarm::deploy
