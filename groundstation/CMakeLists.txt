@@ -42,6 +42,7 @@ set_target_properties(swarm_groundstation PROPERTIES OUTPUT_NAME swarm-groundsta
 target_link_libraries(swarm_groundstation PRIVATE swarm::gs_dds swarm::gs_map swarm::process
                                           swarm::policy swarm::cli swarm::warnings)
 
-add_executable(swarm_ctl src/ctl_main.cpp)
+add_executable(swarm_ctl src/ctl_main.cpp src/ctl_deploy.cpp)
 set_target_properties(swarm_ctl PROPERTIES OUTPUT_NAME swarm-ctl)
-target_link_libraries(swarm_ctl PRIVATE swarm::dds swarm::world swarm::cli swarm::warnings)
+target_link_libraries(swarm_ctl PRIVATE swarm::dds swarm::world swarm::deploy swarm::cli
+                                        swarm::warnings)

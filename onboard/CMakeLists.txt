@@ -1,9 +1,11 @@
-# The onboard process: swarm_onboard_core (model, observation, actor, failsafe; no DDS),
+# The onboard process: swarm_onboard_core (model, observation, actor, failsafe, deployed
+# models; no DDS),
 # its DDS adapter, and swarm-onboard.
-add_library(swarm_onboard_core STATIC src/agent.cpp)
+add_library(swarm_onboard_core STATIC src/agent.cpp src/model_inbox.cpp)
 add_library(swarm::onboard_core ALIAS swarm_onboard_core)
 target_include_directories(swarm_onboard_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_onboard_core PUBLIC swarm::link swarm::policy swarm::world swarm::shield
+                                                swarm::deploy
                                          PRIVATE swarm::warnings)
 
 add_library(swarm_onboard_dds STATIC src/onboard_node.cpp)

@@ -12,6 +12,8 @@ SWARM_PACKAGES=(
   googletest libgtest-dev
   clang-14 libclang-rt-14-dev  # scripts/check.sh: sanitizer and libFuzzer builds (runtimes)
   libcpp-httplib-dev pkg-config chromium chromium-driver python3-selenium
+  libsodium-dev  # Ed25519 signatures of models deployed over the air (docs/deploy.md)
+  nftables       # packet loss and link cuts in the network-namespace tests (tests/netns)
 )
 
 swarm_log() { printf '[swarm] %s\n' "$*" >&2; }

@@ -271,8 +271,9 @@
          a UAV that starts while swarm-ctl still runs; an older one is of no use.
          Memory: history slots are allocated on demand and reused (DYNAMIC_REUSABLE), so a
          256 KiB bound costs
-         memory only when models arrive (a UAV's reader filters on its own uav_id, so it
-         holds its own model only). ASYNCHRONOUS: a model is larger than one UDP
+         memory only when models arrive (a UAV takes every model as it arrives and
+         ignores the other UAVs': a content filter on uav_id stalled fragmented samples in
+         Fast DDS 2.9). ASYNCHRONOUS: a model is larger than one UDP
          datagram and is sent in fragments by Fast DDS's own thread. -->
     <data_writer profile_name="deploy_writer">
       <topic>

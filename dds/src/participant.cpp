@@ -1,7 +1,6 @@
 #include "swarm/dds/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
 
@@ -288,14 +287,10 @@ fdds::DataWriter* Participant::writer(TopicId id, const char* profile,
 fdds::DataReader* Participant::reader(TopicId id, const char* profile,
                                       fdds::DataReaderListener* l, fdds::StatusMask mask) {
   fdds::Subscriber* sub = uav_topic(id) ? uav_subscriber_ : subscriber_;
+  // Every reader sees the whole topic: a UAV's deploy reader too, which ignores the other
+  // UAVs' models (OnboardNode). A content filter on uav_id (Fast DDS 2.9) stalled the
+  // delivery of models larger than one datagram and the UAVs' statuses with it.
   fdds::TopicDescription* description = topic(id);
-  if (id == TopicId::kDeploy && uav_id_ >= 0) {
-    // A UAV reads only its own model (filtered by the writer when it can).
-    description = participant_->create_contentfilteredtopic(
-        topic(id)->get_name() + "_uav" + std::to_string(uav_id_), topic(id), "uav_id = %0",
-        {std::to_string(uav_id_)});
-    if (!description) throw DdsError("cannot create the content filter of " + topic(id)->get_name());
-  }
   fdds::DataReader* r = sub->create_datareader_with_profile(description, profile, l, mask);
   if (!r) {
     throw DdsError(std::string("cannot create data reader with profile ") + profile + " on " +

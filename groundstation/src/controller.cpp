@@ -179,6 +179,14 @@ class Loop {
       }
       int ready = 0;
       for (const UavRecord& u : run_.uavs()) {
+        if (u.seen && !u.required_checksum.empty() &&
+            u.last_status.model_checksum != u.required_checksum &&
+            u.last_status.state != link::Lifecycle::kConfiguring) {
+          result.error = "uav " + std::to_string(u.flags.uav_id) + " flies model " +
+                         u.last_status.model_checksum + ", the mission requires " +
+                         u.required_checksum + " (deploy it with swarm-ctl deploy)";
+          return false;
+        }
         if (u.seen && u.last_status.state == link::Lifecycle::kError) {
           result.error = "uav " + std::to_string(u.flags.uav_id) +
                          " cannot fly: " + u.last_status.detail;

@@ -1,6 +1,7 @@
 // swarm-ctl: the operator's tool. `abort` and `replace FILE` send a command to the running
 // ground station (which passes it on to the UAVs) and wait for its answer in the mission
-// status; `status` prints the live mission status.
+// status; `status` prints the live mission status; `keygen` makes the operator's Ed25519
+// key pair and `deploy` sends signed models to the UAVs (docs/deploy.md).
 // A replace FILE is YAML with `places: [[x, y], ...]` in m (landmarks for navigate,
 // obstacles for roundup; as many as the mission has).
 #include <CLI/CLI.hpp>
@@ -13,7 +14,9 @@
 #include <cstdio>
 #include <thread>
 
+#include "ctl_deploy.hpp"
 #include "swarm/cli/parse.hpp"
+#include "swarm/deploy/deploy.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/link/validate.hpp"
 #include "swarm/world/config.hpp"
@@ -186,7 +189,8 @@ int print_status(swarm::dds::Participant& p, double timeout) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"swarm-ctl: abort, replace the landmarks of, or show a running mission"};
+  CLI::App app{"swarm-ctl: abort, replace the landmarks of, or show a running mission; deploy "
+               "signed models to the UAVs"};
   app.require_subcommand(1);
   swarm::dds::Options options;
   double timeout = 5.0;
@@ -203,9 +207,31 @@ int main(int argc, char** argv) {
   CLI::App* replace = app.add_subcommand("replace", "new landmarks/obstacles; UAVs continue");
   replace->add_option("FILE", file, "YAML with places: [[x, y], ...]")->required()->check(CLI::ExistingFile);
   CLI::App* status = app.add_subcommand("status", "print the live mission status");
-  for (CLI::App* sub : {abort, replace, status}) sub->fallthrough();
+  swarm::ctl::DeployRequest deploy_request;
+  CLI::App* deploy = app.add_subcommand(
+      "deploy", "sign DIR/agent<i>.actor with the operator key and send it to UAV i; waits "
+                "(--timeout) until each UAV reports it active or staged, or refuses it");
+  deploy->add_option("--models", deploy_request.models_dir, "model directory (agent<i>.actor)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  deploy->add_option("--uav", deploy_request.uav, "only this UAV")->check(CLI::Range(0, 127));
+  deploy->add_option("--key", deploy_request.key_file, "operator secret key (swarm-ctl keygen)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  std::string key_prefix;
+  CLI::App* keygen = app.add_subcommand(
+      "keygen", "make an operator Ed25519 key pair: PREFIX.key (secret, 0600) and PREFIX.pub "
+                "(for swarm-onboard --operator-key); never overwrites");
+  keygen->add_option("--out", key_prefix, "file name prefix")->required();
+  for (CLI::App* sub : {abort, replace, status, deploy, keygen}) sub->fallthrough();
   SWARM_CLI_PARSE(app, argc, argv);
   try {
+    if (*keygen) {
+      swarm::deploy::make_key_pair(key_prefix);
+      std::printf("secret_key=%s.key\npublic_key=%s.pub\n", key_prefix.c_str(),
+                  key_prefix.c_str());
+      return 0;
+    }
     swarm::link::MissionInfo command;
     if (*replace) {
       command.command = swarm::link::Command::kReplace;
@@ -218,6 +244,10 @@ int main(int argc, char** argv) {
     if (options.identity.empty()) options.identity = "operator";
     swarm::dds::Participant p(options);
     if (*status) return print_status(p, timeout);
+    if (*deploy) {
+      deploy_request.timeout = timeout;
+      return swarm::ctl::deploy_models(p, deploy_request);
+    }
     return send_command(p, command, timeout);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarm-ctl: error: %s\n", e.what());

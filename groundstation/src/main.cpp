@@ -41,7 +41,7 @@ namespace {
 
 // The command line, as given.
 struct Options {
-  std::string mission_file, models_dir, out_dir, mode, shield_mode, http;
+  std::string mission_file, models_dir, out_dir, mode, shield_mode, http, require_models;
   std::int64_t seed = -1;
   double rate = 0.0, timeout = 0.0, linger = -1.0;
   bool launch = false, http_any = false;
@@ -87,6 +87,10 @@ int parse_options(int argc, char** argv, Options& o) {
       ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--launch-onboard", o.launch, "start one swarm-onboard per UAV as a child");
   app.add_option("--models", o.models_dir, "model directory (agent<i>.actor) for --launch-onboard");
+  app.add_option("--require-models", o.require_models,
+                 "start only when UAV i flies DIR/agent<i>.actor (its checksum goes into the "
+                 "mission; overrides run.model_checksums; docs/deploy.md)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--out", o.out_dir, "write trajectory.csv, summary.json, trajectory.svg here");
   app.add_option("--domain", o.dds.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--timeout", o.timeout, "s to wait for every UAV to be ready (run.ready_timeout)")
@@ -122,6 +126,13 @@ Mission build_mission(const Options& o) {
   }
   if (o.rate > 0.0) config.rate_hz = o.rate;
   if (o.timeout > 0.0) config.ready_timeout = o.timeout;
+  if (!o.require_models.empty()) {
+    config.model_checksums.clear();
+    for (int i = 0; i < swarm::world::num_agents(m.file.params); ++i) {
+      config.model_checksums.push_back(swarm::policy::actor_checksum(
+          swarm::policy::read_model_file(swarm::policy::model_path(o.require_models, i))));
+    }
+  }
   if (o.launch && o.models_dir.empty()) {
     throw std::runtime_error("--launch-onboard needs --models DIR");
   }
@@ -322,6 +333,9 @@ int main(int argc, char** argv) {
     sg::MissionRun run(mission.file.params, mission.config.seed, new_mission_id(),
                        mission.config.steps);
     run.set_rules(mission.file.success, mission.shield);
+    for (std::size_t i = 0; i < mission.config.model_checksums.size(); ++i) {
+      run.require_checksum(static_cast<int>(i), mission.config.model_checksums[i]);
+    }
     Map map = start_live_map(o, mission.config, run, node);
     const std::unique_ptr<sg::OnboardLauncher> launcher =
         launch_onboard(o, mission.config, run.num_agents());

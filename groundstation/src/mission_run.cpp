@@ -62,6 +62,7 @@ link::MissionInfo MissionRun::mission_info(link::Command command, double state_t
     link::Assignment a;
     a.uav_id = i;
     a.role = uavs_[i].role;
+    a.model_checksum = uavs_[i].required_checksum;
     m.uavs.push_back(a);
   }
   m.dt = params_.dt;

@@ -30,6 +30,25 @@ RunConfig parse_run(const YAML::Node& run, const std::string& file, int agents) 
     if (!models.IsSequence()) r.fail("models", "expected a list of file names");
     for (const YAML::Node& m : models) c.models.push_back(m.as<std::string>());
   }
+  if (r.has("model_checksums")) {
+    const YAML::Node sums = r.raw("model_checksums");
+    if (!sums.IsSequence()) r.fail("model_checksums", "expected a list of checksums, one per UAV");
+    for (const YAML::Node& m : sums) {
+      const std::string s = m.IsScalar() ? m.Scalar() : "?";
+      const bool hex = (s.empty() || s.size() == 16) &&
+                       s.find_first_not_of("0123456789abcdef") == std::string::npos;
+      if (!hex) {
+        throw world::ConfigError(file + ":" + std::to_string(m.Mark().line + 1) +
+                                 ": run.model_checksums: '" + s +
+                                 "' is not 16 lower-case hex digits (or \"\" for any model)");
+      }
+      c.model_checksums.push_back(s);
+    }
+    if (agents > 0 && static_cast<int>(c.model_checksums.size()) > agents) {
+      r.fail("model_checksums", std::to_string(c.model_checksums.size()) + " checksums for " +
+                                    std::to_string(agents) + " UAVs");
+    }
+  }
   r.finish();
   return c;
 }

@@ -6,15 +6,43 @@
 
 namespace swarm::onboard {
 
-Agent::Agent(int uav_id, const std::string& model_path) : uav_id_(uav_id) {
-  const std::vector<std::uint8_t> bytes = policy::read_model_file(model_path);
-  actor_ = policy::decode_actor(bytes, model_path);
+Agent::Agent(int uav_id, const std::string& model_path)
+    : Agent(uav_id, policy::read_model_file(model_path), model_path) {}
+
+Agent::Agent(int uav_id, const std::vector<std::uint8_t>& bytes, const std::string& what)
+    : uav_id_(uav_id) {
+  actor_ = policy::decode_actor(bytes, what);
   checksum_ = policy::actor_checksum(bytes);
   runner_ = std::make_unique<policy::ActorRunner>(actor_);
   if (runner_->act_dim() != world::kActDim) {
-    throw policy::ModelError(model_path + ": act_dim " + std::to_string(runner_->act_dim()) +
+    throw policy::ModelError(what + ": act_dim " + std::to_string(runner_->act_dim()) +
                              ", expected 2");
   }
+}
+
+std::string Agent::fits_like(const Agent& other) const {
+  if (actor_.meta.mission != other.actor_.meta.mission) {
+    return "model is for mission " + actor_.meta.mission + ", this UAV flies " +
+           other.actor_.meta.mission;
+  }
+  if (actor_.meta.role != other.actor_.meta.role) {
+    return "model role " + actor_.meta.role + ", this UAV's role is " + other.actor_.meta.role;
+  }
+  if (runner_->obs_dim() != other.runner_->obs_dim()) {
+    return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", this UAV needs " +
+           std::to_string(other.runner_->obs_dim());
+  }
+  return "";
+}
+
+std::string Agent::checksum_refusal(const link::MissionInfo& m) const {
+  for (const link::Assignment& a : m.uavs) {
+    if (a.uav_id == uav_id_ && !a.model_checksum.empty() && a.model_checksum != checksum_) {
+      return "model checksum " + checksum_ + ", mission " + std::to_string(m.mission_id) +
+             " requires " + a.model_checksum;
+    }
+  }
+  return "";
 }
 
 bool Agent::assigned(const link::MissionInfo& m) const {
@@ -24,7 +52,7 @@ bool Agent::assigned(const link::MissionInfo& m) const {
   return false;
 }
 
-std::string Agent::accept(const link::MissionInfo& m) {
+std::string Agent::fit(const link::MissionInfo& m) const {
   const link::Assignment* mine = nullptr;
   for (const link::Assignment& a : m.uavs) {
     if (a.uav_id == uav_id_) mine = &a;
@@ -52,9 +80,14 @@ std::string Agent::accept(const link::MissionInfo& m) {
     return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", mission needs " +
            std::to_string(dim);
   }
-  if (!mine->model_checksum.empty() && mine->model_checksum != checksum_) {
-    return "model checksum " + checksum_ + ", mission expects " + mine->model_checksum;
-  }
+  return "";
+}
+
+std::string Agent::accept(const link::MissionInfo& m) {
+  if (std::string why = fit(m); !why.empty()) return why;
+  if (std::string why = checksum_refusal(m); !why.empty()) return why;
+  const world::MissionParams params = link::params_of(m);
+  const int dim = world::obs_dim(params, uav_id_);
   shield::Params shield_params;
   shield_params.enabled = m.shield_enabled;
   shield_params.margin = m.shield_margin;

@@ -44,6 +44,9 @@ OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
                                       fdds::StatusMask::data_available());
   mission_reader_ = participant_.reader(TopicId::kMission, dds::kMissionReaderProfile,
                                         &listener_, fdds::StatusMask::data_available());
+  deploy_sample_.data().reserve(deploy::kMaxModelBytes);  // the IDL bound
+  deploy_reader_ = participant_.reader(TopicId::kDeploy, dds::kDeployReaderProfile, &listener_,
+                                       fdds::StatusMask::data_available());
 }
 
 // Readers first lose their listener, then the destructor waits for a callback that is
@@ -52,6 +55,7 @@ OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
 OnboardNode::~OnboardNode() {
   state_reader_->set_listener(nullptr);
   mission_reader_->set_listener(nullptr);
+  deploy_reader_->set_listener(nullptr);
   closing_ = true;
   while (callbacks_.load() > 0) std::this_thread::yield();
 }
@@ -178,6 +182,17 @@ bool OnboardNode::handle_missions() {
     const link::MissionInfo& m = mission_msg_;
     if (!agent_->assigned(m)) continue;
     const bool same = agent_->has_mission() && agent_->mission().mission_id == m.mission_id;
+    if (!same && m.command == link::Command::kStart) {
+      switch_model();  // a deployed model takes over before the next mission
+      // The wrong model is no fault of this process: it stays up (and ready), so a
+      // deployment can still bring the model the mission requires.
+      if (const std::string wrong = agent_->checksum_refusal(m); !wrong.empty()) {
+        std::fprintf(stderr, "swarm-onboard[%d]: mission %u refused: %s\n", uav_id_,
+                     m.mission_id, wrong.c_str());
+        publish_status(link::Lifecycle::kReady, ("refused: " + wrong).c_str());
+        continue;
+      }
+    }
     if (m.command == link::Command::kAbort) {
       if (same && state_ != link::Lifecycle::kFailsafe) {
         publish_status(link::Lifecycle::kFailsafe, "mission aborted by the operator");
@@ -231,6 +246,47 @@ void OnboardNode::handle_states() {
   }
 }
 
+void OnboardNode::handle_deploys() {
+  fdds::SampleInfo info;
+  while (deploy_reader_->take_next_sample(&deploy_sample_, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data || deploy_sample_.uav_id() != uav_id_) continue;
+    deploy::Signature signature;
+    std::copy(deploy_sample_.signature().begin(), deploy_sample_.signature().end(),
+              signature.begin());
+    const ModelInbox::Verdict v =
+        inbox_.offer(deploy_sample_.model_checksum().to_string(), deploy_sample_.data(), signature, *agent_);
+    deploy_note_ = v.note.substr(0, 200);  // AgentStatus.detail's bound
+    if (v.result == ModelInbox::Result::kRefused) {
+      std::fprintf(stderr, "swarm-onboard[%d]: %s; keeping model %s\n", uav_id_, v.note.c_str(),
+                   agent_->checksum().c_str());
+    } else if (v.result == ModelInbox::Result::kStaged) {
+      std::fprintf(stderr, "swarm-onboard[%d]: model %s verified and stored in %s\n", uav_id_,
+                   deploy_sample_.model_checksum().c_str(), inbox_.store_path().c_str());
+    }
+    // Switched only between missions: at once without one (or after its last step), else
+    // staged until the next mission starts.
+    const bool between = !agent_->has_mission() ||
+                         answered_step_ + 1 >= agent_->mission().step_limit;
+    if (inbox_.has_staged() && between) {
+      switch_model();
+    } else {
+      publish_status(state_, deploy_note_.c_str());
+    }
+  }
+}
+
+void OnboardNode::switch_model() {
+  if (!inbox_.has_staged()) return;
+  const std::string old = agent_->checksum();
+  agent_ = inbox_.take_staged();
+  answered_step_ = -1;
+  pending_step_ = -1;
+  deploy_note_ = "deploy of " + agent_->checksum() + " active";
+  std::fprintf(stderr, "swarm-onboard[%d]: flying the deployed model %s (was %s); ready\n",
+               uav_id_, agent_->checksum().c_str(), old.c_str());
+  publish_status(link::Lifecycle::kReady, deploy_note_.c_str());
+}
+
 int OnboardNode::run(const std::string& model_path) {
   publish_status(link::Lifecycle::kConfiguring, (std::string("loading ") + model_path).c_str());
   std::unique_lock<std::mutex> agent_lock(agent_mutex_);
@@ -273,6 +329,7 @@ int OnboardNode::run(const std::string& model_path) {
       status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
       return 2;
     }
+    handle_deploys();
     // States the listener could not take (it never waits for this lock), and the timeout.
     handle_states();
     answer_if_due();
@@ -284,7 +341,7 @@ int OnboardNode::run(const std::string& model_path) {
       wait_until = std::min(wait_until, due);
     }
     if (Clock::now() - last_status >= kStatusPeriod) {
-      publish_status(state_, "");
+      publish_status(state_, deploy_note_.c_str());
       last_status = Clock::now();
     }
     agent_lock.unlock();

@@ -29,8 +29,12 @@ target_compile_definitions(secure_tests PRIVATE SWARM_TEST_KEYS="${SWARM_TEST_KE
 gtest_discover_tests(secure_tests TEST_PREFIX "secure_"
   PROPERTIES FIXTURES_REQUIRED secure_keys LABELS dds TIMEOUT 90)
 
-# Whole missions with DDS Security (tests/dds/secure_test.py).
-foreach(name lockstep)
+# Whole missions with DDS Security (tests/dds/secure_test.py): lockstep equality, and
+# models deployed over the air (docs/deploy.md); loopback_deploy_forge sends the bad ones.
+add_executable(loopback_deploy_forge deploy_forge.cpp)
+target_link_libraries(loopback_deploy_forge PRIVATE swarm::dds swarm::deploy swarm::cli
+                                                    swarm::warnings)
+foreach(name lockstep deploy_fly deploy_refused)
   add_test(NAME secure_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${SWARM_TEST_KEYS}/main ${name})

@@ -20,7 +20,9 @@ BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
                         pathlib.Path(sys.argv[3]), sys.argv[4])
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"lockstep": 0, "deploy_fly": 1, "deploy_refused": 2}
-DOMAIN = 140 + (os.getpid() % 20) * 3 + OFFSETS[NAME]  # 140..199
+# SWARM_TEST_DOMAIN_BASE (default 0) plus a per-PID slot, as in loopback_test.py.
+DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + (os.getpid() % 19) * 12
+          + OFFSETS[NAME]) % 233
 PREFIX = f"secure_{NAME}_{os.getpid()}"
 TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_secure_{NAME}_"))
 CHILDREN = []
@@ -144,8 +146,9 @@ def offline_matches(models, out):
 
 
 def test_deploy_fly():
-    """Deploy new models to 3 UAVs, then a mission requiring them flies them."""
-    old, new = make_models("old", 100), make_models("new", 200)
+    """Deploy new models to 3 UAVs, then a mission requiring them flies them. The new
+    models are the shipped ones (about 80 KB each, the size of a trained actor)."""
+    old, new = make_models("old", 100), SRC / "models" / "navigate"
     key = keygen()
     store = start_onboards(old, key)
     r = ctl(["deploy", "--models", str(new), "--key", f"{key}.key"])

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "swarm/groundstation/run_config.hpp"
 
@@ -20,4 +21,20 @@ TEST(RunConfig, StepsTooLongToRecordAreRefusedNamingTheKey) {
         << what;
   }
   EXPECT_THROW(sg::parse_run(YAML::Load("steps: ~\n"), "m.yaml", 3), swarm::world::ConfigError);
+}
+
+TEST(RunConfig, ModelChecksumsAreHexOnePerUavOrEmpty) {
+  const sg::RunConfig c =
+      sg::parse_run(YAML::Load("model_checksums: [960edad888e21bf7, \"\"]\n"), "m.yaml", 3);
+  EXPECT_EQ(c.model_checksums, (std::vector<std::string>{"960edad888e21bf7", ""}));
+  for (const char* bad : {"model_checksums: [960EDAD888E21BF7]\n", "model_checksums: [abc]\n",
+                          "model_checksums: 960edad888e21bf7\n",
+                          "model_checksums: [\"\", \"\", \"\", \"\"]\n"}) {
+    try {
+      sg::parse_run(YAML::Load(bad), "m.yaml", 3);
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const swarm::world::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("model_checksums"), std::string::npos) << e.what();
+    }
+  }
 }

@@ -33,6 +33,7 @@ struct UavRecord {
   bool seen = false;               // any status received
   std::uint32_t shield_interventions = 0;  // accepted actions flagged `shielded`
   int last_shielded_step = -1;     // the last step whose accepted action was shielded
+  std::string required_checksum;   // model the UAV must fly ("" = any; docs/deploy.md)
 };
 
 // One row of trajectory.csv: the state after `step` and the u applied in it (0 at step 0).
@@ -137,6 +138,11 @@ class MissionRun {
   std::uint32_t total_shield_interventions() const;
 
   const std::vector<UavRecord>& uavs() const { return uavs_; }
+  // The model checksum UAV `uav` must fly: sent in its assignment of the mission, and the
+  // controller refuses to start while its status shows another one. Before mission_info().
+  void require_checksum(int uav, const std::string& checksum) {
+    uavs_.at(static_cast<std::size_t>(uav)).required_checksum = checksum;
+  }
   const std::vector<TrajectoryRow>& trajectory() const { return rows_; }
   const world::EpisodeMetrics& metrics() const { return metrics_; }
   // The spawn pairs of the reset state and the overlap steps no controller can avoid.

@@ -23,6 +23,9 @@ struct RunConfig {
   int steps = 0;                 // steps to fly; 0 = the mission's episode_length
   // Model file of each UAV relative to --models DIR (default: agent<i>.actor, policy::model_path).
   std::vector<std::string> models;
+  // Model checksum each UAV must fly, by UAV index (16 hex digits as swarm-model info and
+  // AgentStatus print it; "" = any model that fits). docs/deploy.md.
+  std::vector<std::string> model_checksums;
 };
 
 // Reads `run:` (may be a null node: all defaults). With `agents` > 0, `steps` whose record

@@ -23,6 +23,9 @@ class Agent {
   // Configure: loads and verifies the model file. Throws policy::ModelError naming the
   // file and what is wrong.
   Agent(int uav_id, const std::string& model_path);
+  // The same from a model file's bytes (a model deployed over the air); `what` names it
+  // in errors.
+  Agent(int uav_id, const std::vector<std::uint8_t>& bytes, const std::string& what);
 
   int uav_id() const { return uav_id_; }
   const std::string& checksum() const { return checksum_; }
@@ -34,6 +37,14 @@ class Agent {
   // model fits; otherwise the reason (wrong mission, role, dims or checksum).
   // Allocates the state buffers (configure phase).
   std::string accept(const link::MissionInfo& m);
+  // "" when the model fits mission `m` (assigned, kind, role, obs dims; not the checksum),
+  // else why. Changes nothing.
+  std::string fit(const link::MissionInfo& m) const;
+  // "" when this model can replace `other` for a UAV without a mission (same mission kind,
+  // role and obs dims), else why.
+  std::string fits_like(const Agent& other) const;
+  // "" when `m` requires no model checksum of this UAV or this model's, else why.
+  std::string checksum_refusal(const link::MissionInfo& m) const;
   bool has_mission() const { return has_mission_; }
   const link::MissionInfo& mission() const { return mission_; }
 

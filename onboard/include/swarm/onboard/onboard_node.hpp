@@ -13,6 +13,7 @@
 #include "swarm/dds/participant.hpp"
 #include "swarm/link/validate.hpp"
 #include "swarm/onboard/agent.hpp"
+#include "swarm/onboard/model_inbox.hpp"
 
 namespace swarm::onboard {
 
@@ -27,6 +28,11 @@ class OnboardNode {
   int run(const std::string& model_path);
   // Safe from a signal handler's helper thread: sets the flag and wakes run().
   void stop();
+  // Accept models deployed over the air (ModelInbox::enable); before run(). Without it
+  // every deployment is refused (and the refusal reported).
+  void enable_deploy(const std::string& public_key_file, const std::string& store_dir) {
+    inbox_.enable(public_key_file, store_dir);
+  }
 
  private:
   // Missions (and anything else) wake the main loop.
@@ -61,6 +67,9 @@ class OnboardNode {
   // A received message that failed link::check: counted, logged (rate-limited).
   void refuse(const char* what, const link::Refusal& why);
   void handle_states();
+  // Deployed models: judged by the inbox, flown from the next mission (switch_model).
+  void handle_deploys();
+  void switch_model();
 
   // Members in destruction order, last first: the DDS entities go before anything a
   // callback touches (the listeners, the agent and its mutex, the samples).
@@ -96,6 +105,9 @@ class OnboardNode {
   link::AgentStatusMsg status_msg_;
   link::StepStatesMsg state_msg_;
   link::MissionInfo mission_msg_;
+  ModelInbox inbox_{uav_id_};
+  msg::ModelDeploy deploy_sample_;
+  std::string deploy_note_;  // the last deployment's outcome, in every idle/periodic status
 
   Listener listener_;
   StateListener state_listener_;
@@ -105,6 +117,7 @@ class OnboardNode {
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* state_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* mission_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* deploy_reader_ = nullptr;
 };
 
 }  // namespace swarm::onboard
