@@ -14,4 +14,8 @@ if(NOT SWARM_SANITIZE STREQUAL "thread")
   add_subdirectory(deploy)
 endif()
 add_subdirectory(dds)
+# Multi-host missions in network namespaces: not in the sanitizer builds (time budget).
+if(SWARM_SANITIZE STREQUAL "")
+  add_subdirectory(netns)
+endif()
 add_subdirectory(onboard_gs)

@@ -1,0 +1,279 @@
+#!/usr/bin/env python3
+"""Missions across two "hosts": network namespaces joined by a veth pair (root only).
+
+The ground station runs in one namespace, the three UAVs in the other, with the multihost
+participant profile (Fast DDS's own UDP transports and multicast discovery) and DDS
+Security (the keystore of the secure_keys fixture). Every process gets a private /dev/shm,
+so no data can bypass the veth through shared memory; nftables counters in the UAVs'
+namespace prove the traffic crossed it. Loss and a link cut are nftables rules inside that
+namespace (`numgen random mod 100 < N` drops, both directions). The test creates both
+namespaces and removes them (which removes the veth and the rules with them); the host's
+own interfaces and ruleset are never touched, and no address outside the namespaces is used.
+Cases: lockstep (0%, 10%, 30% loss: bit-identical to a loopback run), realtime (10%, 30%:
+finishes, misses counted), cut_lockstep and cut_realtime (2 s without any packet).
+Skipped (exit 77) only when not root or without `ip netns`.
+Usage: netns_test.py BIN_DIR SOURCE_DIR KEYSTORE CASE
+"""
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
+                        pathlib.Path(sys.argv[3]), sys.argv[4])
+QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
+MODELS = SRC / "models" / "navigate"
+OFFSETS = {"lockstep": 0, "realtime": 1, "cut_lockstep": 2, "cut_realtime": 3}
+DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + (os.getpid() % 19) * 12
+          + OFFSETS[NAME]) % 233
+TAG = str(os.getpid() % 100000)
+NS_GS, NS_UAV = f"swgs{TAG}", f"swuav{TAG}"
+VETH_GS, VETH_UAV = f"vg{TAG}", f"vu{TAG}"
+SUBNET = f"10.213.{os.getpid() % 250}"  # only inside the two namespaces
+PREFIX = f"netns_{NAME}_{TAG}"
+TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_netns_{NAME}_"))
+CHILDREN = []
+ENV = dict(os.environ, SWARM_DDS_PARTICIPANT_PROFILE="swarm_participant_multihost")
+
+
+def fail(msg):
+    print(f"FAIL {NAME}: {msg}")
+    sys.exit(1)
+
+
+def sh(args, ns=None, check=True, stdin=None):
+    cmd = (["ip", "netns", "exec", ns] if ns else []) + args
+    r = subprocess.run(cmd, input=stdin, capture_output=True, text=True, timeout=30)
+    if check and r.returncode != 0:
+        fail(f"{' '.join(cmd)}: {r.stderr.strip()}")
+    return r
+
+
+def skip_unless_possible():
+    if os.geteuid() != 0:
+        print("SKIP: the network-namespace tests need root (ip netns, nft, mount)")
+        sys.exit(77)
+    if shutil.which("ip") is None or subprocess.run(["ip", "netns", "list"],
+                                                    capture_output=True).returncode != 0:
+        print("SKIP: no `ip netns` on this system (iproute2)")
+        sys.exit(77)
+    if shutil.which("nft") is None:
+        fail("nft not found: install nftables (scripts/common.sh lists it)")
+
+
+def make_hosts():
+    sh(["ip", "netns", "add", NS_GS])
+    sh(["ip", "netns", "add", NS_UAV])
+    sh(["ip", "link", "add", VETH_GS, "netns", NS_GS, "type", "veth", "peer", "name", VETH_UAV,
+        "netns", NS_UAV])
+    for ns, dev, host in ((NS_GS, VETH_GS, 1), (NS_UAV, VETH_UAV, 2)):
+        sh(["ip", "-n", ns, "addr", "add", f"{SUBNET}.{host}/24", "dev", dev])
+        sh(["ip", "-n", ns, "link", "set", dev, "up"])
+        sh(["ip", "-n", ns, "link", "set", "lo", "up"])
+        # Participant discovery is multicast: route it over the veth.
+        sh(["ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", dev])
+    # Counters of everything crossing the veth, then (per mission) the loss rules.
+    sh(["nft", "-f", "-"], NS_UAV, stdin=f"""
+table inet swarm_net {{
+  chain in {{ type filter hook input priority 0; policy accept; iifname "{VETH_UAV}" counter; }}
+  chain out {{ type filter hook output priority 0; policy accept; oifname "{VETH_UAV}" counter; }}
+}}
+""")
+
+
+def remove_hosts():
+    for ns in (NS_GS, NS_UAV):
+        subprocess.run(["ip", "netns", "del", ns], capture_output=True, timeout=30)
+
+
+def set_loss(percent):
+    sh(["nft", "delete", "table", "inet", "swarm_loss"], NS_UAV, check=False)
+    if percent == 0:
+        return
+    sh(["nft", "-f", "-"], NS_UAV, stdin=f"""
+table inet swarm_loss {{
+  chain in {{ type filter hook input priority 10; policy accept;
+    iifname "{VETH_UAV}" numgen random mod 100 < {percent} counter drop; }}
+  chain out {{ type filter hook output priority 10; policy accept;
+    oifname "{VETH_UAV}" numgen random mod 100 < {percent} counter drop; }}
+}}
+""")
+
+
+def cut_link(seconds):
+    """Drops every packet on the veth for `seconds`, then restores the link."""
+    sh(["nft", "-f", "-"], NS_UAV, stdin=f"""
+table inet swarm_cut {{
+  chain in {{ type filter hook input priority -10; policy accept; iifname "{VETH_UAV}" drop; }}
+  chain out {{ type filter hook output priority -10; policy accept; oifname "{VETH_UAV}" drop; }}
+}}
+""")
+    time.sleep(seconds)  # the fault itself lasts this long (not a synchronisation)
+    sh(["nft", "delete", "table", "inet", "swarm_cut"], NS_UAV)
+
+
+def veth_packets():
+    out = sh(["nft", "list", "table", "inet", "swarm_net"], NS_UAV).stdout
+    return sum(int(w.split()[0]) for w in out.split("packets ")[1:])
+
+
+def in_host(ns, args):
+    # ip netns exec gives the command its own mount namespace: a private /dev/shm there.
+    return ["ip", "netns", "exec", ns, "sh", "-c",
+            'mount -t tmpfs -o size=64m tmpfs /dev/shm && exec "$@"', "sh"] + args
+
+
+def spawn(args, log, env=ENV):
+    f = open(TMP / log, "w")
+    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT, env=env)
+    CHILDREN.append(p)
+    return p
+
+
+def stop(procs):
+    for p in procs:
+        if p.poll() is None:
+            p.terminate()
+    for p in procs:
+        try:
+            p.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+
+
+def mission_file(steps):
+    text = (SRC / "config" / "missions" / "navigate.yaml").read_text()
+    text = text.replace("  steps: 0 ", f"  steps: {steps} ", 1)
+    path = TMP / f"navigate_{steps}.yaml"
+    path.write_text(text)
+    return path
+
+
+def dds_args(secure=True):
+    a = ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+    return a + (["--security", str(KEYS)] if secure else [])
+
+
+def fly(label, mode, steps=25, during=None):
+    """One mission across the two hosts; returns its summary and trajectory."""
+    uavs = [spawn(in_host(NS_UAV, [str(BIN / "swarm-onboard"), "--uav", str(i), "--model",
+                                   str(MODELS / f"agent{i}.actor")] + dds_args()),
+                  f"{label}_uav{i}.log") for i in range(3)]
+    out = TMP / label
+    gs = spawn(in_host(NS_GS, [str(BIN / "swarm-groundstation"), "--mission",
+                               str(mission_file(steps)), "--seed", "7", "--mode", mode,
+                               "--rate", "10", "--out", str(out), "--timeout", "40"]
+                       + dds_args()), f"{label}_gs.log")
+    if during:
+        # The fault starts once the mission flies (the ground station prints its progress).
+        log = TMP / f"{label}_gs.log"
+        until = time.monotonic() + 60
+        while "step " not in log.read_text() and gs.poll() is None and time.monotonic() < until:
+            time.sleep(0.02)
+        threading.Thread(target=during, daemon=True).start()
+    try:
+        gs.wait(timeout=120)
+    except subprocess.TimeoutExpired:
+        fail(f"{label}: the ground station did not finish; log:\n"
+             + (TMP / f"{label}_gs.log").read_text())
+    stop(uavs)
+    summary = out / "summary.json"
+    if not summary.exists():
+        fail(f"{label}: no summary; log:\n" + (TMP / f"{label}_gs.log").read_text())
+    s = json.loads(summary.read_text())
+    if s["steps"] != steps or s["outcome"] not in ("succeeded", "failed"):
+        fail(f"{label}: the mission did not finish: outcome {s['outcome']}, {s['steps']} steps")
+    missed = sum(u["missed_deadlines"] for u in s["uavs"])
+    if missed != s["missed_deadlines"]:
+        fail(f"{label}: missed deadlines {s['missed_deadlines']} but the UAVs sum to {missed}")
+    print(f"{label}: {s['steps']} steps, missed {missed}, failsafe "
+          f"{sum(u['failsafe_steps'] for u in s['uavs'])}, step p99 "
+          f"{s['step_time_us']['p99'] / 1000:.1f} ms, alive "
+          f"{[u['alive'] for u in s['uavs']]}")
+    return s, (out / "trajectory.csv").read_bytes()
+
+
+def loopback_reference(steps=25):
+    """The same mission on this host's loopback (default profile, no namespaces)."""
+    out = TMP / "loopback"
+    p = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission_file(steps)), "--seed",
+               "7", "--mode", "lockstep", "--out", str(out), "--timeout", "40",
+               "--launch-onboard", "--models", str(MODELS)] + dds_args(secure=False),
+              "loopback_gs.log", env=dict(os.environ))
+    if p.wait(timeout=120) != 0 and not (out / "trajectory.csv").exists():
+        fail("loopback reference failed:\n" + (TMP / "loopback_gs.log").read_text())
+    return (out / "trajectory.csv").read_bytes()
+
+
+def clean(s, label):
+    if any(not u["alive"] or u["failsafe_steps"] or u["missed_deadlines"] for u in s["uavs"]):
+        fail(f"{label}: a UAV was lost or flown with failsafe: {s['uavs']}")
+
+
+def test_lockstep():
+    reference = loopback_reference()
+    before = veth_packets()
+    for loss in (0, 10, 30):
+        set_loss(loss)
+        s, traj = fly(f"lockstep_{loss}", "lockstep")
+        clean(s, f"lockstep at {loss}% loss")
+        if traj != reference or len(traj) < 1000:
+            fail(f"lockstep at {loss}% loss: trajectory differs from the loopback run")
+        if loss == 0:
+            crossed = veth_packets() - before
+            if crossed < 200:
+                fail(f"only {crossed} packets crossed the veth: the traffic went another way")
+            print(f"{crossed} packets crossed the veth")
+    print("lockstep at 0%, 10% and 30% loss: trajectory.csv identical to the loopback run")
+
+
+def test_realtime():
+    for loss in (10, 30):
+        set_loss(loss)
+        s, _ = fly(f"realtime_{loss}", "realtime")
+        if loss == 30 and s["missed_deadlines"] == 0:
+            fail("30% loss in realtime and not one missed deadline counted")
+
+
+def test_cut(mode):
+    """A 2 s cut mid-mission. What docs/runtime.md states: a UAV that stops answering loses
+    its status liveliness within about 0.5 s, is flagged lost and flown with the failsafe
+    action, and the mission completes (lockstep does not hang on it)."""
+    steps = 40
+    s, traj = fly(f"cut_{mode}", mode, steps=steps, during=lambda: cut_link(2.0))
+    hit = sum(u["failsafe_steps"] + u["missed_deadlines"] for u in s["uavs"])
+    lost = [u["uav_id"] for u in s["uavs"] if not u["alive"]]
+    if hit == 0:
+        fail(f"a 2 s cut in {mode} left no failsafe or missed step: {s['uavs']}")
+    print(f"cut in {mode}: {hit} failsafe/missed UAV-steps, lost at the end {lost}; "
+          f"trajectory equal to a clean run: {traj == loopback_reference(steps)}")
+
+
+def main():
+    skip_unless_possible()
+    passed = False
+    try:
+        make_hosts()
+        cases = {"lockstep": test_lockstep, "realtime": test_realtime,
+                 "cut_lockstep": lambda: test_cut("lockstep"),
+                 "cut_realtime": lambda: test_cut("realtime")}
+        cases[NAME]()
+        print(f"PASS {NAME} (domain {DOMAIN}, namespaces {NS_GS} {NS_UAV})")
+        passed = True
+    finally:
+        stop(CHILDREN)
+        remove_hosts()
+        if passed:
+            shutil.rmtree(TMP, ignore_errors=True)
+        else:
+            print(f"files kept in {TMP}")
+
+
+if __name__ == "__main__":
+    main()
