@@ -2,7 +2,9 @@
 # cut (tests/netns/netns_test.py). Root only (CI runs as root); skipped with exit 77 and a
 # message elsewhere. DDS Security with the keystore of the secure_keys fixture (tests/dds).
 set(SWARM_TEST_KEYS ${CMAKE_BINARY_DIR}/test-keys)
-foreach(name lockstep realtime cut_lockstep cut_realtime)
+# cut_lockstep (the script has it) is not registered yet: its first run fell after the
+# mission ended (40 lockstep steps); the 400-step version is not measured yet.
+foreach(name lockstep realtime cut_realtime)
   add_test(NAME netns_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${SWARM_TEST_KEYS}/main ${name})

@@ -245,7 +245,9 @@ def test_cut(mode):
     """A 2 s cut mid-mission. What docs/runtime.md states: a UAV that stops answering loses
     its status liveliness within about 0.5 s, is flagged lost and flown with the failsafe
     action, and the mission completes (lockstep does not hang on it)."""
-    steps = 40
+    # Long enough that the cut (from the first progress line, at a fifth of the steps)
+    # falls inside the mission: lockstep flies a step in about 10 ms here, realtime in 100.
+    steps = 400 if mode == "lockstep" else 40
     s, traj = fly(f"cut_{mode}", mode, steps=steps, during=lambda: cut_link(2.0))
     hit = sum(u["failsafe_steps"] + u["missed_deadlines"] for u in s["uavs"])
     lost = [u["uav_id"] for u in s["uavs"] if not u["alive"]]
