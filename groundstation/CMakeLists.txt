@@ -3,6 +3,7 @@
 add_library(swarm_gs_core STATIC
   src/run_config.cpp
   src/mission_run.cpp
+  src/sender_book.cpp
   src/controller.cpp
   src/outputs.cpp
   src/launcher.cpp

@@ -101,13 +101,16 @@
         <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
+    <!-- Reader depth 4, not 1: samples from writers other than the mission's ground station
+         are taken and dropped (onboard_node.cpp), so a forger's samples cannot push the
+         real step out of a one-sample history before it is taken. -->
     <data_reader profile_name="state_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>1</max_samples>
+          <max_samples>4</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>4</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -137,13 +140,16 @@
         <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
+    <!-- Reader depth 4 per UAV: actions from a writer not bound to their uav_id are taken
+         and refused (gs_node.cpp); the depth keeps a forger from pushing the real UAV's
+         action out of the history before it is taken. -->
     <data_reader profile_name="action_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>128</max_samples>
+          <max_samples>512</max_samples>
           <max_instances>128</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>4</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -154,7 +160,11 @@
 
     <!-- The mission (ground station -> UAVs). RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1:
          every sample is complete, so the last one is all that a UAV starting late needs,
-         and the writer keeps it for such late joiners. -->
+         and the writer keeps it for such late joiners.
+         Liveliness MANUAL_BY_TOPIC, 500 ms lease: the ground station asserts it every
+         100 ms from its loop, so each onboard process sees a killed or hung ground station
+         within about 0.5 s and goes to its failsafe (docs/runtime.md); not AUTOMATIC, for
+         the reason given at status_writer (eProsima/Fast-DDS#4373). -->
     <data_writer profile_name="mission_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -162,16 +172,31 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><nanosec>500000000</nanosec></lease_duration>
+        </liveliness>
       </qos>
+      <!-- Heartbeat 100 ms instead of 3 s: a late joiner (a restarted UAV) whose first
+           delivery of the kept mission is lost gets it repaired within 0.1 s, not 3 s. -->
+      <times>
+        <heartbeatPeriod><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
+    <!-- Depth 4: missions from writers other than the ground station flying this UAV's
+         mission are taken and ignored; they cannot push its abort out of the history. -->
     <data_reader profile_name="mission_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <!-- The reader must ask for transient-local to receive the kept sample. -->
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><nanosec>500000000</nanosec></lease_duration>
+        </liveliness>
       </qos>
     </data_reader>
 

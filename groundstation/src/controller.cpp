@@ -48,12 +48,15 @@ class Loop {
     status_.last_command_reply.reserve(200);
     run_.fill_status(link::Outcome::kWaiting, 0, status_);
     pending_fixed_.reserve(run_.state().fixed.size());
+    returned_at_.assign(static_cast<std::size_t>(n), Clock::time_point{});
+    awaiting_flight_.assign(static_cast<std::size_t>(n), 0);
   }
 
   RunResult go(const Hooks& hooks) {
     RunResult result = fly(hooks);
     result.dropped = inbox_.dropped;
     result.rejected = rejected_log_.total();
+    result.refused_commands = run_.refused_commands();
     return result;
   }
 
@@ -74,6 +77,8 @@ class Loop {
       return result;
     }
     started_ = true;
+    std::fprintf(stderr, "swarm-groundstation: every UAV ready after %.2f s; flying\n",
+                 std::chrono::duration<double>(Clock::now() - t0_).count());
     result.step_us.reserve(run_.steps());
     const Clock::duration period = seconds(1.0 / config_.rate_hz);
     Clock::time_point tick = Clock::now();
@@ -187,7 +192,10 @@ class Loop {
                          u.required_checksum + " (deploy it with swarm-ctl deploy)";
           return false;
         }
-        if (u.seen && u.last_status.state == link::Lifecycle::kError) {
+        // An error about this mission, or a UAV that cannot fly at all (mission id 0): an
+        // error about another mission (one it refused, maybe forged) does not stop this one.
+        if (u.seen && u.last_status.state == link::Lifecycle::kError &&
+            (u.last_status.mission_id == run_.mission_id() || u.last_status.mission_id == 0)) {
           result.error = "uav " + std::to_string(u.flags.uav_id) +
                          " cannot fly: " + u.last_status.detail;
           return false;
@@ -233,18 +241,8 @@ class Loop {
 
   // Returns true when the mission must end now (operator abort).
   bool handle_inbox() {
-    for (std::size_t i = 0; i < inbox_.status_count; ++i) run_.on_status(inbox_.statuses[i]);
-    for (const link::ActionMsg& a : inbox_.actions) {
-      const Verdict v = run_.submit(a);
-      // Counted by submit(); a flood of them is printed a few times, not once each.
-      if ((v == Verdict::kUnknownUav || v == Verdict::kInvalid) && rejected_log_.admit()) {
-        std::fprintf(stderr,
-                     "swarm-groundstation: rejected action from uav %d for step %d (%s); %llu "
-                     "rejected in all\n",
-                     a.uav_id, a.step, v == Verdict::kUnknownUav ? "unknown uav" : "invalid value",
-                     static_cast<unsigned long long>(rejected_log_.total()));
-      }
-    }
+    // Losses first, then returns, then statuses (which may complete a return): a status
+    // taken after its writer's loss was noted never counts as a rejoin by itself.
     for (int uav : inbox_.lost) {
       if (uav >= 0 && uav < run_.num_agents() && run_.alive(uav)) {
         run_.mark_lost(uav);
@@ -254,10 +252,78 @@ class Loop {
                      uav, run_.step());
       }
     }
+    for (int uav : inbox_.rejoined) {
+      if (uav < 0 || uav >= run_.num_agents() || run_.alive(uav)) continue;
+      run_.note_return(uav);
+      returned_at_[static_cast<std::size_t>(uav)] = Clock::now();
+      std::fprintf(stderr, "swarm-groundstation: uav %d is back (lost at step %d); waiting for "
+                           "it to fly mission %u again\n",
+                   uav, run_.uavs()[static_cast<std::size_t>(uav)].lost_at_step,
+                   run_.mission_id());
+    }
+    bool rejoined = false;
+    for (std::size_t i = 0; i < inbox_.status_count; ++i) {
+      const link::AgentStatusMsg& s = inbox_.statuses[i];
+      const bool had_report = s.uav_id >= 0 && s.uav_id < run_.num_agents() &&
+                              !run_.uavs()[static_cast<std::size_t>(s.uav_id)].report.empty();
+      if (run_.on_status(s)) {
+        const UavRecord& u = run_.uavs()[static_cast<std::size_t>(s.uav_id)];
+        std::fprintf(stderr,
+                     "swarm-groundstation: uav %d rejoined at step %d (lost at step %d, missed "
+                     "%d steps); awaited again\n",
+                     s.uav_id, run_.step(), u.lost_at_step, run_.step() - u.lost_at_step);
+        awaiting_flight_[static_cast<std::size_t>(s.uav_id)] = 1;
+        rejoined = true;
+      }
+      if (!had_report && s.uav_id >= 0 && s.uav_id < run_.num_agents() &&
+          !run_.uavs()[static_cast<std::size_t>(s.uav_id)].report.empty()) {
+        std::fprintf(stderr, "swarm-groundstation: uav %d reports: %s\n", s.uav_id,
+                     s.detail.c_str());
+      }
+    }
+    // The step in flight again, for the UAV that just rejoined (its reader is new).
+    if (rejoined && started_) link_.publish_states(states_);
+    for (const link::ActionMsg& a : inbox_.actions) {
+      const Verdict v = run_.submit(a);
+      if (v == Verdict::kAccepted && !a.failsafe && a.uav_id < run_.num_agents() &&
+          awaiting_flight_[static_cast<std::size_t>(a.uav_id)]) {
+        awaiting_flight_[static_cast<std::size_t>(a.uav_id)] = 0;
+        const double s = std::chrono::duration<double>(
+                             Clock::now() - returned_at_[static_cast<std::size_t>(a.uav_id)])
+                             .count();
+        run_.note_flying_again(a.uav_id, s);
+        std::fprintf(stderr, "swarm-groundstation: uav %d flying again at step %d, %.3f s after "
+                             "it came back\n",
+                     a.uav_id, a.step, s);
+      }
+      // Counted by submit(); a flood of them is printed a few times, not once each.
+      if ((v == Verdict::kUnknownUav || v == Verdict::kInvalid) && rejected_log_.admit()) {
+        std::fprintf(stderr,
+                     "swarm-groundstation: rejected action from uav %d for step %d (%s); %llu "
+                     "rejected in all\n",
+                     a.uav_id, a.step, v == Verdict::kUnknownUav ? "unknown uav" : "invalid value",
+                     static_cast<unsigned long long>(rejected_log_.total()));
+      }
+    }
     if (hooks_ && hooks_->commands) hooks_->commands(inbox_.commands);
     bool abort = false;
     bool answered = false;
     for (const link::MissionInfo& c : inbox_.commands) {
+      if (c.mission_id != run_.mission_id()) {
+        // A command must name the mission it is meant for (swarm-ctl and the live map read
+        // it from the mission status): a stale or blind one is refused, never carried out.
+        char why[120];
+        std::snprintf(why, sizeof why, "%s refused: it is for mission %u, this is mission %u",
+                      link::to_string(c.command), c.mission_id, run_.mission_id());
+        run_.count_refused_command();
+        if (refused_command_log_.admit()) {
+          std::fprintf(stderr, "swarm-groundstation: %s (%u refused)\n", why,
+                       run_.refused_commands());
+        }
+        run_.answer_command(false, why);
+        answered = true;
+        continue;
+      }
       if (c.command == link::Command::kAbort) {
         std::fprintf(stderr, "swarm-groundstation: abort by the operator at step %d\n",
                      run_.step());
@@ -275,6 +341,7 @@ class Loop {
         pending_fixed_ = c.fixed;  // applied (and answered) before the next step's states
         replace_pending_ = true;
       } else {
+        run_.count_refused_command();
         run_.answer_command(false, std::string("command ") + link::to_string(c.command) +
                                        " is not an operator command");
         answered = true;
@@ -301,6 +368,11 @@ class Loop {
   std::vector<world::Vec2> pending_fixed_;  // places of a replace not applied yet
   bool replace_pending_ = false;
   link::LogLimit rejected_log_;  // counts every rejected action, prints a few
+  link::LogLimit refused_command_log_;
+  // Per UAV: when it came back after a loss, and whether its first actor action since is
+  // still awaited (for the "flying again after" figure).
+  std::vector<Clock::time_point> returned_at_;
+  std::vector<char> awaiting_flight_;
   bool aborted_ = false;   // an operator aborted while the UAVs were awaited
   bool started_ = false;   // every UAV was ready; the steps run
   const Hooks* hooks_ = nullptr;
@@ -310,9 +382,10 @@ class Loop {
 
 void Inbox::reserve(int uavs) {
   // Per poll: a few answers per UAV (late and duplicate ones), two statuses per UAV, a
-  // few operator commands, every UAV lost at once.
+  // few operator commands, every UAV lost (or back) at once.
   actions.reserve(4 * static_cast<std::size_t>(uavs) + 16);
   lost.reserve(static_cast<std::size_t>(uavs) + 8);
+  rejoined.reserve(static_cast<std::size_t>(uavs) + 8);
   commands.reserve(4);
   dropped = 0;
   // Status slots with room for their strings (bounds from AgentStatus.idl).

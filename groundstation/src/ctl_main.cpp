@@ -124,6 +124,8 @@ int send_command(swarm::dds::Participant& p, swarm::link::MissionInfo command, d
     // Discovery has no blocking wait with a timeout in this API; poll every 20 ms.
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  // The ground station carries out only a command that names its current mission.
+  command.mission_id = before.mission_id;
   swarm::msg::Mission m;
   swarm::dds::to_msg(command, m);
   w->write(&m);

@@ -13,8 +13,18 @@ namespace swarm::groundstation {
 namespace fdds = eprosima::fastdds::dds;
 using TopicId = dds::Participant::TopicId;
 
-// UAV status writers tracked for liveliness: twice the IDL's UAVs (restarted processes).
+// Liveliness changes kept between two polls: twice the IDL's UAVs (restarted processes).
 constexpr std::size_t kMaxWriters = 2 * static_cast<std::size_t>(link::kMaxUavs);
+// The mission writer's liveliness (MANUAL_BY_TOPIC, 500 ms lease, config/qos) is asserted
+// this often from poll(), so the onboard processes see a dead or hung ground station.
+constexpr std::chrono::milliseconds kAssertPeriod{100};
+
+WriterId writer_id(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+  WriterId w;
+  const eprosima::fastrtps::rtps::octet* v = h.value;  // participant prefix, entity id
+  std::copy(v, v + 16, w.guid.begin());
+  return w;
+}
 
 GsNode::GsNode(const dds::Options& options)
     : listener_(*this), action_listener_(*this), participant_(options) {
@@ -30,8 +40,10 @@ GsNode::GsNode(const dds::Options& options)
   command_reader_ = participant_.reader(TopicId::kCommand, dds::kCommandReaderProfile, &listener_,
                                         fdds::StatusMask::data_available());
   state_sample_.uavs().reserve(128);  // StepStates.idl bound: publishing never allocates
-  writer_uav_.reserve(kMaxWriters);
   lost_.reserve(kMaxWriters);
+  back_.reserve(kMaxWriters);
+  lost_taken_.reserve(kMaxWriters);
+  back_taken_.reserve(kMaxWriters);
 }
 
 GsNode::~GsNode() {
@@ -46,7 +58,11 @@ GsNode::~GsNode() {
 
 void GsNode::Listener::on_liveliness_changed(fdds::DataReader*,
                                              const fdds::LivelinessChangedStatus& status) {
-  if (status.not_alive_count_change > 0) node_.lost_writer(status.last_publication_handle);
+  if (status.not_alive_count_change > 0) {
+    node_.lost_writer(status.last_publication_handle);
+  } else if (status.alive_count_change > 0) {
+    node_.writer_back(status.last_publication_handle);
+  }
 }
 
 void GsNode::Listener::on_subscription_matched(fdds::DataReader*,
@@ -59,6 +75,15 @@ void GsNode::lost_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (lost_.size() < kMaxWriters) lost_.push_back(h);
+    woken_ = true;
+  }
+  cv_.notify_one();
+}
+
+void GsNode::writer_back(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (back_.size() < kMaxWriters) back_.push_back(h);
     woken_ = true;
   }
   cv_.notify_one();
@@ -101,9 +126,15 @@ int GsNode::matched_uavs() const {
 }
 
 void GsNode::poll(std::chrono::steady_clock::time_point until, Inbox& inbox) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_assert_ >= kAssertPeriod) {
+    mission_writer_->assert_liveliness();
+    last_assert_ = now;
+  }
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_until(lock, until, [this] { return woken_; });
+    // Never longer than the assertion period: the caller polls again (it loops to `until`).
+    cv_.wait_until(lock, std::min(until, last_assert_ + kAssertPeriod), [this] { return woken_; });
     woken_ = false;
   }
   drain(inbox);
@@ -122,6 +153,15 @@ bool GsNode::unauthorised(const fdds::SampleInfo& info, int uav_id) {
                  static_cast<unsigned long long>(n));
   }
   return true;
+}
+
+void GsNode::refuse_foreign(const char* what, int uav, const WriterId& from) {
+  const std::uint64_t n = senders_.last_source_count();
+  if (n == 0 || (n & (n - 1)) != 0) return;  // 1st, 2nd, 4th, 8th... from this source
+  std::fprintf(stderr,
+               "swarm-groundstation: refused a %s for uav %d from participant %s: uav %d is "
+               "bound to the writer of its first status; %llu refused from this source\n",
+               what, uav, from.participant_hex().c_str(), uav, static_cast<unsigned long long>(n));
 }
 
 void GsNode::refuse(const char* what, const link::Refusal& why) {
@@ -153,6 +193,31 @@ bool take_some(fdds::DataReader* reader, Sample& sample, std::size_t budget, Use
 // room for (the excess of a flood is taken and dropped, counted by the inbox, so fresh
 // samples are not stuck behind it); what is left makes the next poll return at once.
 void GsNode::drain(Inbox& inbox) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lost_taken_.assign(lost_.begin(), lost_.end());  // within the reserved room
+    back_taken_.assign(back_.begin(), back_.end());
+    lost_.clear();
+    back_.clear();
+  }
+  // Losses before this poll's statuses: a new writer's first status in the same poll as the
+  // old writer's loss is a rejoin, not a forgery.
+  for (const auto& h : lost_taken_) {
+    const WriterId w = writer_id(h);
+    const int uav = senders_.on_writer_lost(w);
+    if (uav >= 0) {
+      inbox.add_lost(uav);
+    } else if (unbound_loss_log_.admit()) {
+      std::fprintf(stderr, "swarm-groundstation: ignored the liveliness loss of a status writer "
+                           "bound to no UAV (participant %s; %llu such so far)\n",
+                   w.participant_hex().c_str(),
+                   static_cast<unsigned long long>(unbound_loss_log_.total()));
+    }
+  }
+  for (const auto& h : back_taken_) {
+    const int uav = senders_.on_writer_back(writer_id(h));
+    if (uav >= 0) inbox.add_rejoined(uav);
+  }
   bool more = take_some(agent_reader_, agent_sample_, 2 * inbox.statuses.size(),
                         [&](const fdds::SampleInfo& info) {
     if (unauthorised(info, agent_sample_.uav_id())) return;
@@ -164,18 +229,30 @@ void GsNode::drain(Inbox& inbox) {
       refuse("UAV status", why);
       return;
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto known = std::find_if(writer_uav_.begin(), writer_uav_.end(), [&](const auto& e) {
-      return e.first == info.publication_handle;
-    });
-    // Bounded like the rest: more status writers than the IDL has UAVs are not tracked.
-    if (known == writer_uav_.end() && writer_uav_.size() < kMaxWriters) {
-      writer_uav_.emplace_back(info.publication_handle, s->uav_id);
+    const WriterId w = writer_id(info.publication_handle);
+    switch (senders_.on_status(s->uav_id, w)) {
+      case StatusVerdict::kForeign:
+        --inbox.status_count;
+        refuse_foreign("status", s->uav_id, w);
+        return;
+      case StatusVerdict::kRebound:
+        std::fprintf(stderr, "swarm-groundstation: uav %d speaks through a new writer "
+                             "(participant %s) after its old one was lost: a restart\n",
+                     s->uav_id, w.participant_hex().c_str());
+        inbox.add_rejoined(s->uav_id);
+        return;
+      case StatusVerdict::kBound:
+      case StatusVerdict::kAccepted: return;
     }
   });
   more |= take_some(action_reader_, action_sample_, 2 * inbox.actions.capacity(),
                     [&](const fdds::SampleInfo& info) {
     if (unauthorised(info, action_sample_.uav_id())) return;
+    const WriterId w = writer_id(info.publication_handle);
+    if (!senders_.action_ok(action_sample_.uav_id(), w)) {
+      refuse_foreign("action", action_sample_.uav_id(), w);
+      return;
+    }
     if (link::ActionMsg* a = inbox.add_action()) dds::from_msg(action_sample_, *a);
   });
   more |= take_some(command_reader_, mission_sample_, 2 * inbox.commands.capacity(),
@@ -189,12 +266,6 @@ void GsNode::drain(Inbox& inbox) {
     }
   });
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& h : lost_) {
-    for (const auto& e : writer_uav_) {
-      if (e.first == h) inbox.add_lost(e.second);
-    }
-  }
-  lost_.clear();
   if (more) woken_ = true;
 }
 

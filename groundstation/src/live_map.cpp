@@ -161,6 +161,7 @@ bool LiveMap::push_command(const link::MissionInfo& c) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (finished_ || commands_.size() >= kMaxQueuedCommands) return false;
     commands_.push_back(c);
+    commands_.back().mission_id = snap_.mission_id;  // the page's commands are for this mission
   }
   if (wake) wake();
   return true;

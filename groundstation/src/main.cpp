@@ -273,12 +273,21 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
                 run.total_shield_interventions(), run.total_missed(), run.rejected_unknown(),
                 static_cast<unsigned long long>(node.refused()),
                 static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us);
-    std::printf("rejected_unauthorised=%llu\n",
-                static_cast<unsigned long long>(node.rejected_unauthorised()));
+    std::printf("rejected_unauthorised=%llu\nrefused_foreign=%llu\nrefused_commands=%u\n",
+                static_cast<unsigned long long>(node.rejected_unauthorised()),
+                static_cast<unsigned long long>(result.foreign_statuses + result.foreign_actions),
+                result.refused_commands);
+    for (const sg::SenderBook::Source& src : result.foreign_sources) {
+      std::printf("foreign_source=%s uav=%d statuses=%llu actions=%llu\n",
+                  src.participant.participant_hex().c_str(), src.uav,
+                  static_cast<unsigned long long>(src.statuses),
+                  static_cast<unsigned long long>(src.actions));
+    }
     for (const sg::UavRecord& u : run.uavs()) {
-      std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u\n", u.flags.uav_id,
-                  u.flags.alive ? "alive" : "lost", u.seen ? "" : " (never seen)",
-                  u.flags.failsafe_steps, u.flags.missed_deadlines, u.flags.rejected_actions);
+      std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u rejoins=%d lost_steps=%u\n",
+                  u.flags.uav_id, u.flags.alive ? "alive" : "lost", u.seen ? "" : " (never seen)",
+                  u.flags.failsafe_steps, u.flags.missed_deadlines, u.flags.rejected_actions,
+                  u.rejoins, u.lost_steps);
     }
   }
   if (!o.out_dir.empty()) {
@@ -347,8 +356,11 @@ int main(int argc, char** argv) {
                  run.steps(), sg::to_string(mission.config.mode),
                  static_cast<unsigned long long>(mission.config.seed), o.dds.domain,
                  mission.shield.enabled ? "on" : "off");
-    const sg::RunResult result = sg::run_mission(run, node, mission.config, stop.flag(),
-                                                 make_hooks(o, run, map, launcher.get()));
+    sg::RunResult result = sg::run_mission(run, node, mission.config, stop.flag(),
+                                           make_hooks(o, run, map, launcher.get()));
+    result.foreign_statuses = node.senders().refused_statuses();
+    result.foreign_actions = node.senders().refused_actions();
+    result.foreign_sources = node.senders().sources();
     if (launcher) launcher->stop_all(std::chrono::milliseconds(3000));
     report(o, mission, run, node, result);
     linger_live_map(o, map, run, result, stop);

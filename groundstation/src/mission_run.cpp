@@ -33,6 +33,7 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
     uavs_[i].last_status.model_checksum.reserve(32);
     uavs_[i].last_status.role.reserve(16);
     uavs_[i].last_status.detail.reserve(200);
+    uavs_[i].report.reserve(200);
   }
   rewards_.assign(n_, 0.0);
   metrics_.start(n_);
@@ -125,10 +126,28 @@ int MissionRun::alive_count() const {
   return n;
 }
 
-void MissionRun::on_status(const link::AgentStatusMsg& s) {
-  if (s.uav_id < 0 || s.uav_id >= n_) return;
-  uavs_[s.uav_id].last_status = s;
-  uavs_[s.uav_id].seen = true;
+bool MissionRun::on_status(const link::AgentStatusMsg& s) {
+  if (s.uav_id < 0 || s.uav_id >= n_) return false;
+  UavRecord& u = uavs_[s.uav_id];
+  u.last_status = s;
+  u.seen = true;
+  if (u.report.empty() && s.detail.rfind(link::kGroundStationLostNote, 0) == 0) {
+    u.report.assign(s.detail);  // within the reserved 200 bytes (AgentStatus.idl bound)
+  }
+  if (!u.rejoin_pending || s.state != link::Lifecycle::kActive || s.mission_id != mission_id_) {
+    return false;
+  }
+  u.rejoin_pending = false;
+  u.flags.alive = true;
+  ++u.rejoins;
+  u.rejoined_at_step = state_.t;
+  u.lost_steps += static_cast<std::uint32_t>(std::max(0, state_.t - u.lost_at_step));
+  return true;
+}
+
+void MissionRun::note_return(int uav) {
+  if (uav < 0 || uav >= n_ || uavs_[uav].flags.alive) return;
+  uavs_[uav].rejoin_pending = true;
 }
 
 void MissionRun::mark_lost(int uav) {

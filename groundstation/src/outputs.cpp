@@ -112,6 +112,17 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
   j["replaces"] = replaces;
   j["missed_deadlines"] = run.total_missed();
   j["rejected_unknown"] = run.rejected_unknown();
+  // Who may say what (docs/security.md): samples refused because another writer is bound to
+  // their uav_id, per source, and operator commands refused (wrong mission id).
+  json sources = json::array();
+  for (const SenderBook::Source& src : result.foreign_sources) {
+    sources.push_back({{"participant", src.participant.participant_hex()}, {"uav", src.uav},
+                       {"statuses", src.statuses}, {"actions", src.actions}});
+  }
+  j["refused_foreign"] = {{"statuses", result.foreign_statuses},
+                          {"actions", result.foreign_actions},
+                          {"sources", sources}};
+  j["refused_commands"] = result.refused_commands;
   const StepTimes t = step_times(result.step_us);
   j["step_time_us"] = {{"median", t.median_us}, {"p99", t.p99_us}, {"max", t.max_us},
                        {"steps", t.counted}};
@@ -133,6 +144,12 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     x["onboard_shield_interventions"] = u.last_status.shield_interventions;  // last status
     x["inference_us"] = u.last_status.inference_us;
     if (!u.last_status.detail.empty()) x["detail"] = u.last_status.detail;
+    // Restarts (docs/runtime.md): rejoins, steps missed while lost, return -> flying again.
+    x["rejoins"] = u.rejoins;
+    x["rejoined_at_step"] = u.rejoined_at_step;
+    x["lost_steps"] = u.lost_steps;
+    x["back_flying_s"] = u.back_flying_s;
+    if (!u.report.empty()) x["report"] = u.report;
     uavs.push_back(x);
   }
   j["uavs"] = uavs;

@@ -1,5 +1,7 @@
 #include "swarm/onboard/onboard_node.hpp"
 
+#include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <algorithm>
@@ -23,6 +25,14 @@ constexpr std::chrono::milliseconds kStatusPeriod{200};
 // (MANUAL_BY_TOPIC, config/qos/swarm_profiles.xml), so only a dead or hung loop loses it.
 constexpr std::chrono::milliseconds kAssertPeriod{100};
 
+// Mission writers' liveliness changes kept between two looks of the main loop.
+constexpr std::size_t kMaxGsEvents = 16;
+
+eprosima::fastrtps::rtps::GuidPrefix_t participant_of(
+    const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+  return eprosima::fastrtps::rtps::iHandle2GUID(h).guidPrefix;
+}
+
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
@@ -38,12 +48,17 @@ OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
   status_msg_.model_checksum.reserve(32);  // bounds from AgentStatus.idl
   status_msg_.role.reserve(16);
   status_msg_.detail.reserve(200);
+  gs_lost_note_.reserve(200);
+  gs_lost_.reserve(kMaxGsEvents);
+  gs_lost_taken_.reserve(kMaxGsEvents);
   action_writer_ = participant_.writer(TopicId::kAction, dds::kActionWriterProfile);
   status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
   state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &state_listener_,
                                       fdds::StatusMask::data_available());
-  mission_reader_ = participant_.reader(TopicId::kMission, dds::kMissionReaderProfile,
-                                        &listener_, fdds::StatusMask::data_available());
+  mission_reader_ = participant_.reader(
+      TopicId::kMission, dds::kMissionReaderProfile, &listener_,
+      fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
+                                         << fdds::StatusMask::subscription_matched());
   deploy_sample_.data().reserve(deploy::kMaxModelBytes);  // the IDL bound
   deploy_reader_ = participant_.reader(TopicId::kDeploy, dds::kDeployReaderProfile, &listener_,
                                        fdds::StatusMask::data_available());
@@ -76,6 +91,34 @@ class OnboardNode::CallbackScope {
 void OnboardNode::Listener::on_data_available(fdds::DataReader*) {
   const CallbackScope scope(node_);
   if (scope.open()) node_.wake();
+}
+
+void OnboardNode::Listener::on_liveliness_changed(fdds::DataReader*,
+                                                  const fdds::LivelinessChangedStatus& status) {
+  const CallbackScope scope(node_);
+  if (scope.open() && status.not_alive_count_change > 0) {
+    node_.gs_event(status.last_publication_handle, true);
+  }
+}
+
+void OnboardNode::Listener::on_subscription_matched(fdds::DataReader*,
+                                                    const fdds::SubscriptionMatchedStatus& status) {
+  const CallbackScope scope(node_);
+  // A ground station that ends cleanly unmatches instead of losing liveliness.
+  if (scope.open()) node_.gs_event(status.last_publication_handle, status.current_count_change < 0);
+}
+
+void OnboardNode::gs_event(const eprosima::fastrtps::rtps::InstanceHandle_t& h, bool lost) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!lost) {
+      gs_appeared_ = true;
+    } else if (gs_lost_.size() < kMaxGsEvents) {
+      gs_lost_.push_back(h);
+    }
+    woken_ = true;
+  }
+  cv_.notify_one();
 }
 
 void OnboardNode::StateListener::on_data_available(fdds::DataReader*) {
@@ -138,6 +181,9 @@ void OnboardNode::answer_if_due() {
   // one shorter than the status period; the last step ends the mission on board.
   const int last = agent_->mission().step_limit - 1;
   if (k == 0 || k == last) publish_status(state_, k == last ? "mission flown" : "");
+  // The new ground station has seen the report of the lost one (its ready check reads an
+  // active status, which carries it): from now on the statuses are this mission's.
+  if (flying && !gs_lost_note_.empty()) gs_lost_note_.clear();
   if (k == last && flying) {
     std::fprintf(stderr, "swarm-onboard[%d]: mission %u ended (%d steps, failsafe %u)\n", uav_id_,
                  agent_->mission().mission_id, k + 1, agent_->failsafe_count());
@@ -156,10 +202,14 @@ void OnboardNode::publish_status(link::Lifecycle state, const char* detail) {
   s.stamp_ns = now_ns();
   s.uav_id = uav_id_;
   s.state = state;
-  s.detail.assign(detail);
+  // An empty detail repeats what is still true: the error, or a lost ground station.
+  if (*detail == '\0' && state == link::Lifecycle::kError) detail = error_.c_str();
+  if (*detail == '\0') detail = gs_lost_note_.c_str();
+  s.detail.assign(detail, std::min<std::size_t>(std::char_traits<char>::length(detail), 200));
   s.last_step = answered_step_;
   if (agent_) {
     s.mission_id = agent_->has_mission() ? agent_->mission().mission_id : 0;
+    if (state == link::Lifecycle::kError) s.mission_id = error_mission_id_;
     s.model_checksum.assign(agent_->checksum());
     s.role.assign(agent_->meta().role);
     s.inference_us = agent_->last_inference_us();
@@ -170,7 +220,23 @@ void OnboardNode::publish_status(link::Lifecycle state, const char* detail) {
   status_writer_->write(&status_sample_);
 }
 
-bool OnboardNode::handle_missions() {
+bool OnboardNode::in_mission() const {
+  return agent_ && agent_->has_mission() && state_ == link::Lifecycle::kActive &&
+         answered_step_ < agent_->mission().step_limit - 1;
+}
+
+void OnboardNode::ignore_foreign(const char* what, std::uint32_t mission_id) {
+  ++ignored_foreign_;
+  if (foreign_log_.admit()) {
+    std::fprintf(stderr,
+                 "swarm-onboard[%d]: ignored a %s (mission %u) from another participant than "
+                 "the ground station of mission %u (%llu ignored in all)\n",
+                 uav_id_, what, mission_id, agent_->has_mission() ? agent_->mission().mission_id : 0,
+                 static_cast<unsigned long long>(ignored_foreign_));
+  }
+}
+
+void OnboardNode::handle_missions() {
   fdds::SampleInfo info;
   while (mission_reader_->take_next_sample(&mission_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
@@ -182,6 +248,16 @@ bool OnboardNode::handle_missions() {
     const link::MissionInfo& m = mission_msg_;
     if (!agent_->assigned(m)) continue;
     const bool same = agent_->has_mission() && agent_->mission().mission_id == m.mission_id;
+    const bool from_gs = gs_known_ && participant_of(info.publication_handle) == gs_;
+    // Only the ground station that started the mission may change it while it is flown,
+    // and only it speaks for that mission id at all.
+    if (!from_gs && (in_mission() || same)) {
+      ignore_foreign(m.command == link::Command::kStart   ? "mission start"
+                     : m.command == link::Command::kAbort ? "mission abort"
+                                                          : "mission replace",
+                     m.mission_id);
+      continue;
+    }
     if (!same && m.command == link::Command::kStart) {
       switch_model();  // a deployed model takes over before the next mission
       // The wrong model is no fault of this process: it stays up (and ready), so a
@@ -207,22 +283,65 @@ bool OnboardNode::handle_missions() {
     }
     const std::string why = agent_->accept(m);
     if (!why.empty()) {
+      // Refused, and reported for that mission; the process stays for the next one (a
+      // received sample, forged or not, never ends it).
       error_ = "uav " + std::to_string(uav_id_) + ": cannot fly mission " +
                std::to_string(m.mission_id) + ": " + why;
+      error_mission_id_ = m.mission_id;
+      ++refused_;
+      if (refusal_log_.admit()) std::fprintf(stderr, "swarm-onboard[%d]: %s\n", uav_id_, error_.c_str());
       publish_status(link::Lifecycle::kError, error_.c_str());
-      return false;
+      continue;
     }
+    gs_known_ = true;
+    gs_ = participant_of(info.publication_handle);
+    last_gs_sample_ = Clock::now();
     if (!same) {
       answered_step_ = -1;
       pending_step_ = -1;
       std::fprintf(stderr, "swarm-onboard[%d]: mission %u accepted (%s, %d steps); active\n",
                    uav_id_, m.mission_id, world::to_string(m.kind), m.step_limit);
+      if (!gs_lost_note_.empty()) {
+        std::fprintf(stderr, "swarm-onboard[%d]: reported to its ground station: %s\n", uav_id_,
+                     gs_lost_note_.c_str());
+      }
     }
     publish_status(link::Lifecycle::kActive, m.command == link::Command::kReplace
                                                  ? "landmarks replaced"
                                                  : "");
   }
-  return true;
+}
+
+void OnboardNode::check_ground_station() {
+  bool appeared = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    gs_lost_taken_.assign(gs_lost_.begin(), gs_lost_.end());  // within the reserved room
+    gs_lost_.clear();
+    appeared = gs_appeared_;
+    gs_appeared_ = false;
+  }
+  if (appeared && !gs_lost_note_.empty() && !in_mission()) {
+    std::fprintf(stderr, "swarm-onboard[%d]: a ground station appeared; reporting: %s\n",
+                 uav_id_, gs_lost_note_.c_str());
+  }
+  for (const auto& h : gs_lost_taken_) {
+    if (!gs_known_ || participant_of(h) != gs_ || !in_mission()) continue;
+    const double quiet = std::chrono::duration<double>(Clock::now() - last_gs_sample_).count();
+    const std::uint32_t id = agent_->mission().mission_id;
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "%s during mission %u after step %d (%.2f s after its last sample); "
+                  "failsafe: zero acceleration",
+                  link::kGroundStationLostNote, id, answered_step_, quiet);
+    gs_lost_note_.assign(note);
+    publish_status(link::Lifecycle::kFailsafe, note);
+    std::fprintf(stderr, "swarm-onboard[%d]: ground station of mission %u lost (liveliness) after "
+                         "step %d, %.3f s after its last sample; failsafe (zero acceleration), "
+                         "waiting for a ground station\n",
+                 uav_id_, id, answered_step_, quiet);
+    break;
+  }
 }
 
 void OnboardNode::refuse(const char* what, const link::Refusal& why) {
@@ -237,6 +356,13 @@ void OnboardNode::handle_states() {
   fdds::SampleInfo info;
   while (state_reader_->take_next_sample(&state_sample_, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
+    if (!gs_known_ || participant_of(info.publication_handle) != gs_) {
+      // Not from the ground station of the mission: never used (before any mission there
+      // is nothing to use it for).
+      if (gs_known_ && in_mission()) ignore_foreign("step states sample", state_sample_.mission_id());
+      continue;
+    }
+    last_gs_sample_ = Clock::now();
     dds::from_msg(state_sample_, state_msg_);
     if (const link::Refusal why = link::check(state_msg_)) {
       refuse("step states sample", why);
@@ -322,13 +448,8 @@ int OnboardNode::run(const std::string& model_path) {
     }
     if (stop_) break;
     agent_lock.lock();
-    if (!handle_missions()) {
-      std::fprintf(stderr, "swarm-onboard[%d]: error: %s\n", uav_id_, error_.c_str());
-      agent_ready_ = false;
-      agent_lock.unlock();
-      status_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
-      return 2;
-    }
+    handle_missions();
+    check_ground_station();
     handle_deploys();
     // States the listener could not take (it never waits for this lock), and the timeout.
     handle_states();
@@ -349,9 +470,11 @@ int OnboardNode::run(const std::string& model_path) {
   agent_lock.lock();
   agent_ready_ = false;
   std::fprintf(stderr,
-               "swarm-onboard[%d]: stopped (last step %d, failsafe %u, refused messages %llu)\n",
+               "swarm-onboard[%d]: stopped (last step %d, failsafe %u, refused messages %llu, "
+               "ignored from other participants %llu)\n",
                uav_id_, answered_step_, agent_->failsafe_count(),
-               static_cast<unsigned long long>(refused_));
+               static_cast<unsigned long long>(refused_),
+               static_cast<unsigned long long>(ignored_foreign_));
   return 0;
 }
 

@@ -7,6 +7,18 @@ target_link_libraries(loopback_fault_uav PRIVATE swarm::dds CLI11::CLI11 swarm::
 add_executable(loopback_fault_gs fault_gs.cpp)
 target_link_libraries(loopback_fault_gs PRIVATE swarm::dds CLI11::CLI11 swarm::warnings)
 
+add_executable(loopback_forge forge.cpp)
+target_link_libraries(loopback_forge PRIVATE swarm::dds CLI11::CLI11 swarm::warnings)
+
+# Who may say what without DDS Security, ground station lost, UAV restarted (trust_test.py).
+foreach(name forged_uav forged_gs gs_lost rejoin_realtime rejoin_lockstep)
+  add_test(NAME trust_${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/trust_test.py
+            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
+  set_tests_properties(trust_${name} PROPERTIES TIMEOUT 120 LABELS dds
+    FAIL_REGULAR_EXPRESSION "FAIL ")
+endforeach()
+
 foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_actions replace
     interrupt bad_mission ctl_answers no_onboard)
   add_test(NAME loopback_${name}

@@ -340,7 +340,7 @@ def test_bad_mission():
         if reason not in text or "accepted" in text:
             fail(f"{log}: expected the reason '{reason}' and no acceptance:\n" + text)
         stopped(uav, log, 0, 10)
-        if "refused messages 1)" not in (TMP / log).read_text():
+        if "refused messages 1," not in (TMP / log).read_text():
             fail(f"{log}: the refusal was not counted:\n" + (TMP / log).read_text())
         gs.terminate()
         gs.wait(timeout=10)

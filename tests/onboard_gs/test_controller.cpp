@@ -107,6 +107,7 @@ class Commanding : public FakeLink {
   }
   void poll(Clock::time_point until, gs::Inbox& inbox) override {
     if (step_ == at_ && pending_ && !sent_) {
+      command_.mission_id = mission_id_;  // an operator names the mission (swarm-ctl does)
       inbox.commands.push_back(command_);
       sent_ = true;
     }
@@ -167,6 +168,103 @@ TEST(Controller, AbortEndsTheMissionAndIsRecorded) {
   EXPECT_EQ(fake.replies_.back(), "aborted at step 4");
 }
 
+// Commands name their mission: an abort for another mission id (stale, or blind) is
+// refused with the reason and counted; the mission goes on.
+TEST(Controller, ACommandForAnotherMissionIsRefusedAndCounted) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 18, 8);
+  class Blind : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      if (step_ == 3 && pending_ && !sent_) {
+        link::MissionInfo c;
+        c.command = link::Command::kAbort;
+        c.mission_id = mission_id_ + 1;
+        *inbox.add_command() = c;
+        sent_ = true;
+      }
+      FakeLink::poll(until, inbox);
+    }
+    bool sent_ = false;
+  } fake(run.num_agents());
+  fake.replies_.reserve(8);
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  EXPECT_NE(r.outcome, link::Outcome::kAborted);
+  EXPECT_EQ(run.step(), 8);
+  EXPECT_EQ(r.refused_commands, 1u);
+  EXPECT_FALSE(fake.last_command_ok_);
+  ASSERT_FALSE(fake.replies_.empty());
+  EXPECT_EQ(fake.replies_.front(), "abort refused: it is for mission 19, this is mission 18");
+}
+
+// Lockstep rejoin: uav 1 is lost at step 2 (liveliness), comes back at step 5 (a new
+// writer, then an active status of this mission), and from then on the loop waits for it
+// again: every later step flies its action, not the failsafe zero.
+TEST(Controller, ARestartedUavRejoinsAndIsAwaitedAgainInLockstep) {
+  constexpr int kSteps = 12;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 21, kSteps);
+  class Restarting : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point, gs::Inbox& inbox) override {
+      const bool down = step_ >= 2 && step_ < 5;
+      if (step_ == 2 && !lost_sent_) {
+        inbox.add_lost(1);
+        lost_sent_ = true;
+      }
+      if (step_ == 5 && !back_sent_) {
+        inbox.add_rejoined(1);
+        back_sent_ = true;
+      }
+      for (int i = 0; i < n_; ++i) {
+        if (i == 1 && down) continue;
+        link::AgentStatusMsg* s = inbox.next_status();
+        s->uav_id = i;
+        s->mission_id = mission_id_;
+        s->state = link::Lifecycle::kActive;
+      }
+      if (!pending_) return;
+      for (int i = 0; i < n_; ++i) {
+        if (i == 1 && (down || (step_ == 5 && !answered_once_))) continue;
+        link::ActionMsg* a = inbox.add_action();
+        a->uav_id = i;
+        a->mission_id = mission_id_;
+        a->step = step_;
+        a->ax = 0.5f;
+        a->ay = -0.5f;
+      }
+      // At step 5 uav 1 answers only in the next poll (after its status came back), as a
+      // real restarted process does once the re-sent states reach it.
+      if (step_ == 5 && !answered_once_) {
+        answered_once_ = true;
+        return;
+      }
+      pending_ = false;
+    }
+    bool lost_sent_ = false, back_sent_ = false, answered_once_ = false;
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  config.action_timeout = 5.0;  // lockstep waits for alive UAVs: a missing wait shows as zero u
+  std::atomic<bool> stop{false};
+  gs::run_mission(run, fake, config, stop);
+  ASSERT_EQ(run.step(), kSteps);
+  const gs::UavRecord& u = run.uavs()[1];
+  EXPECT_TRUE(u.flags.alive);
+  EXPECT_EQ(u.rejoins, 1);
+  EXPECT_EQ(u.lost_at_step, 2);
+  EXPECT_EQ(u.rejoined_at_step, 5);
+  EXPECT_EQ(u.lost_steps, 3u);
+  EXPECT_GE(u.back_flying_s, 0.0);
+  for (const gs::TrajectoryRow& r : run.trajectory()) {
+    if (r.uav != 1 || r.step == 0) continue;
+    // Row `step` holds the action of step-1: lost for steps 2..4 (rows 3..5), flown after.
+    const bool flown = r.step <= 2 || r.step >= 6;
+    EXPECT_EQ(r.u.x, flown ? 0.5 : 0.0) << "step " << r.step;
+  }
+}
+
 TEST(Controller, SaysWhichUavsItWaitsFor) {
   gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 17, 5);
   class Silent : public FakeLink {
@@ -223,6 +321,7 @@ TEST(Controller, ReplaceTakesEffectAtTheNextStepBoundary) {
       if (step_ == 2 && pending_ && !sent_) {
         link::MissionInfo c;
         c.command = link::Command::kReplace;
+        c.mission_id = mission_id_;
         c.fixed = {{0.4, 0.4}, {-0.4, 0.4}, {0.0, -0.4}};
         *inbox.add_command() = c;
         sent_ = true;

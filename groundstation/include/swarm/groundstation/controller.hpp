@@ -11,20 +11,22 @@
 
 #include "swarm/groundstation/mission_run.hpp"
 #include "swarm/groundstation/run_config.hpp"
+#include "swarm/groundstation/sender_book.hpp"
 #include "swarm/link/messages.hpp"
 
 namespace swarm::groundstation {
 
 // Everything that arrived since the last poll, in fixed room: reserve() (configure phase)
 // sets it, and a flood cannot grow it: what does not fit is dropped and counted. Fill it
-// only through add_action(), next_status(), add_command() and add_lost(). Nothing is
-// freed between polls: vectors are cleared, and agent statuses (which carry strings) are
-// overwritten in place, `status_count` of them valid.
+// only through add_action(), next_status(), add_command(), add_lost() and
+// add_rejoined(). Nothing is freed between polls: vectors are cleared, and agent statuses
+// (which carry strings) are overwritten in place, `status_count` of them valid.
 struct Inbox {
   std::vector<link::ActionMsg> actions;
   std::vector<link::AgentStatusMsg> statuses;  // the first status_count are valid
   std::size_t status_count = 0;
   std::vector<int> lost;                   // UAV ids whose liveliness was lost
+  std::vector<int> rejoined;  // lost UAV ids speaking again (a new bound writer, or liveliness back)
   std::vector<link::MissionInfo> commands; // operator commands (abort / replace); rare
   std::uint64_t dropped = 0;               // messages that found no room, since reserve()
 
@@ -50,12 +52,20 @@ struct Inbox {
     }
     lost.push_back(uav);
   }
+  void add_rejoined(int uav) {
+    if (rejoined.size() == rejoined.capacity()) {
+      ++dropped;
+      return;
+    }
+    rejoined.push_back(uav);
+  }
   // Room for the statuses and actions of `uavs` UAVs (configure phase).
   void reserve(int uavs);
   void clear() {
     actions.clear();
     status_count = 0;
     lost.clear();
+    rejoined.clear();
     commands.clear();
   }
 
@@ -92,6 +102,12 @@ struct RunResult {
   std::vector<double> step_us;  // per step: states out -> all actions in, us
   std::uint64_t dropped = 0;    // received messages that found no room in the inbox
   std::uint64_t rejected = 0;   // actions rejected (unknown uav or invalid), all UAVs
+  std::uint32_t refused_commands = 0;  // operator commands refused (wrong mission id, ...)
+  // Set by the caller from its link (GsNode::senders()), for the summary: samples refused
+  // because another writer is bound to their uav_id.
+  std::uint64_t foreign_statuses = 0;
+  std::uint64_t foreign_actions = 0;
+  std::vector<SenderBook::Source> foreign_sources;
 };
 
 // Optional hooks: `progress` is called after each step and after each answered operator

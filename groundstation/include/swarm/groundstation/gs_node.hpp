@@ -1,6 +1,7 @@
 // The ground station's DDS adapter: GsLink over Fast DDS. Publishes the mission, the UAV
 // states and the mission status; receives actions, agent statuses, operator commands, and
-// liveliness changes of the UAVs' status writers.
+// liveliness changes of the UAVs' status writers. Each uav_id is bound to the writer of its
+// first status (sender_book.hpp); the mission writer's liveliness is asserted in poll().
 #pragma once
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -15,6 +16,7 @@
 
 #include "swarm/dds/participant.hpp"
 #include "swarm/groundstation/controller.hpp"
+#include "swarm/groundstation/sender_book.hpp"
 #include "swarm/link/validate.hpp"
 
 namespace swarm::groundstation {
@@ -39,6 +41,9 @@ class GsNode : public GsLink {
   // With DDS Security: actions and statuses refused because their uav_id is not the UAV
   // whose partition (and so whose certificate) their writer has. Never applied.
   std::uint64_t rejected_unauthorised() const { return rejected_unauthorised_.load(); }
+  // Without DDS Security too: statuses and actions refused because another writer is bound
+  // to their uav_id (sender_book.hpp), counted per source. poll()'s thread only.
+  const SenderBook& senders() const { return senders_; }
 
  private:
   // True (and counted) when a sample claiming `uav_id` came from a writer not authorised
@@ -74,16 +79,23 @@ class GsNode : public GsLink {
   };
 
   void lost_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h);
+  void writer_back(const eprosima::fastrtps::rtps::InstanceHandle_t& h);
+  void refuse_foreign(const char* what, int uav, const WriterId& from);
   void drain(Inbox& inbox);
   void refuse(const char* what, const link::Refusal& why);
 
   std::mutex mutex_;
   std::condition_variable cv_;
   bool woken_ = false;
-  // Writer handles of the UAVs' status writers (from samples) and the ones lost since
-  // the last poll; guarded by mutex_ (the listener runs on a DDS thread).
-  std::vector<std::pair<eprosima::fastrtps::rtps::InstanceHandle_t, int>> writer_uav_;
+  // Status writers whose liveliness was lost / came back since the last poll; guarded by
+  // mutex_ (the listener runs on a DDS thread). The *_taken_ copies are poll()'s.
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> lost_;
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> back_;
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> lost_taken_;
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> back_taken_;
+  SenderBook senders_{link::kMaxUavs};  // poll()'s thread only
+  link::LogLimit unbound_loss_log_;
+  std::chrono::steady_clock::time_point last_assert_{};
 
   std::atomic<int> actions_expected_{0};
   std::atomic<int> actions_arrived_{0};

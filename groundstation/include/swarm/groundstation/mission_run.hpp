@@ -31,6 +31,14 @@ struct UavRecord {
   int lost_at_step = -1;           // step at which liveliness was lost (-1 = never)
   link::AgentStatusMsg last_status;
   bool seen = false;               // any status received
+  // Rejoin (docs/runtime.md): a lost UAV whose writer came back (or a new one was bound)
+  // is awaited again once its status says it flies this mission.
+  bool rejoin_pending = false;
+  int rejoins = 0;
+  int rejoined_at_step = -1;       // last rejoin (-1 = never)
+  std::uint32_t lost_steps = 0;    // steps missed while lost, summed over its losses
+  std::string report;              // the UAV's report of a lost ground station ("" = none)
+  double back_flying_s = -1.0;     // s, last rejoin: its return to its first actor action
   std::uint32_t shield_interventions = 0;  // accepted actions flagged `shielded`
   int last_shielded_step = -1;     // the last step whose accepted action was shielded
   std::string required_checksum;   // model the UAV must fly ("" = any; docs/deploy.md)
@@ -86,8 +94,13 @@ class MissionRun {
   // Every UAV still alive has answered the current step.
   bool all_answered() const;
 
-  void on_status(const link::AgentStatusMsg& s);
+  // Records a UAV's status. Returns true when it completed a rejoin: the UAV was lost, came
+  // back (note_return) and now flies this mission; it is alive again and awaited.
+  bool on_status(const link::AgentStatusMsg& s);
   void mark_lost(int uav);
+  // A lost UAV speaks again (its writer's liveliness is back, or a new writer was bound).
+  void note_return(int uav);
+  void note_flying_again(int uav, double seconds) { uavs_[uav].back_flying_s = seconds; }
   bool alive(int uav) const { return uavs_[uav].flags.alive; }
   int alive_count() const;
 
@@ -149,6 +162,9 @@ class MissionRun {
   const world::SpawnFloor& spawn_floor() const { return spawn_floor_; }
   std::uint32_t rejected_unknown() const { return rejected_unknown_; }
   std::uint32_t total_missed() const;
+  // An operator command that is not for this mission (or not a command): counted.
+  void count_refused_command() { ++refused_commands_; }
+  std::uint32_t refused_commands() const { return refused_commands_; }
 
  private:
   void record_rows();
@@ -179,6 +195,7 @@ class MissionRun {
   int aborted_at_ = -1;
   std::vector<int> capture_steps_;
   double last_step_us_ = -1.0;
+  std::uint32_t refused_commands_ = 0;
 };
 
 }  // namespace swarm::groundstation

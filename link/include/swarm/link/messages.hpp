@@ -16,6 +16,11 @@ enum class Command { kStart, kAbort, kReplace };
 enum class Lifecycle { kConfiguring, kReady, kActive, kFailsafe, kError };
 enum class Outcome { kWaiting, kRunning, kSucceeded, kFailed, kAborted };
 
+// How an onboard process's status detail starts when it reports, to the next ground
+// station, that the previous one was lost mid-mission (docs/runtime.md, "Ground station
+// lost"); the ground station records such a report per UAV.
+inline constexpr const char* kGroundStationLostNote = "previous ground station lost";
+
 const char* to_string(Command c);
 const char* to_string(Lifecycle l);
 const char* to_string(Outcome o);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "swarm/dds/participant.hpp"
 #include "swarm/link/validate.hpp"
@@ -24,7 +25,9 @@ class OnboardNode {
   ~OnboardNode();
 
   // Loads the model, reports ready, flies missions until stop(). Returns the exit status:
-  // 0 after stop(), 2 when the model or a mission does not fit (reported as `error`).
+  // 0 after stop(), 2 when the model cannot be loaded (reported as `error`). A received
+  // sample never ends the process: a mission that does not fit is refused (status `error`
+  // for that mission) and the process waits for the next one.
   int run(const std::string& model_path);
   // Safe from a signal handler's helper thread: sets the flag and wakes run().
   void stop();
@@ -35,11 +38,18 @@ class OnboardNode {
   }
 
  private:
-  // Missions (and anything else) wake the main loop.
+  // Missions (and anything else) wake the main loop; the mission writers' liveliness and
+  // matching tell it when the ground station flying this UAV is lost.
   class Listener : public eprosima::fastdds::dds::DataReaderListener {
    public:
     explicit Listener(OnboardNode& node) : node_(node) {}
     void on_data_available(eprosima::fastdds::dds::DataReader*) override;
+    void on_liveliness_changed(
+        eprosima::fastdds::dds::DataReader*,
+        const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+    void on_subscription_matched(
+        eprosima::fastdds::dds::DataReader*,
+        const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override;
 
    private:
     OnboardNode& node_;
@@ -62,8 +72,16 @@ class OnboardNode {
   // stale (state_timeout passed) or the mission is aborted. Never allocates.
   void answer_if_due();
   void publish_status(link::Lifecycle state, const char* detail);
-  // Returns false when the process must exit with an error.
-  bool handle_missions();
+  void handle_missions();
+  // With agent_mutex_ held: flying a mission that is not over (not flown to its step
+  // limit, not aborted, its ground station not lost).
+  bool in_mission() const;
+  // With agent_mutex_ held: the mission writers lost since the last call; the ground
+  // station of the mission among them sends this UAV to its failsafe.
+  void check_ground_station();
+  // A sample from a writer other than the mission's ground station: ignored, counted.
+  void ignore_foreign(const char* what, std::uint32_t mission_id);
+  void gs_event(const eprosima::fastrtps::rtps::InstanceHandle_t& h, bool lost);
   // A received message that failed link::check: counted, logged (rate-limited).
   void refuse(const char* what, const link::Refusal& why);
   void handle_states();
@@ -95,8 +113,25 @@ class OnboardNode {
   int pending_step_ = -1;
   std::chrono::steady_clock::time_point pending_since_{};
   std::string error_;
+  std::uint32_t error_mission_id_ = 0;  // the mission an `error` status is about (0: none)
   std::uint64_t refused_ = 0;  // received messages refused by link::check
   link::LogLimit refusal_log_;
+  // Follow one ground station (docs/security.md, "Binding"): the participant whose mission
+  // writer started the mission in force; its states and missions only are used while the
+  // mission is not over. Guarded by agent_mutex_.
+  bool gs_known_ = false;
+  eprosima::fastrtps::rtps::GuidPrefix_t gs_;
+  std::uint64_t ignored_foreign_ = 0;
+  link::LogLimit foreign_log_;
+  std::chrono::steady_clock::time_point last_gs_sample_{};
+  // The loss of the previous ground station, reported in every status detail until the
+  // first step of the next mission is answered ("" = none).
+  std::string gs_lost_note_;
+  // Mission writers lost (liveliness or unmatched) or appeared since the main loop last
+  // looked; guarded by mutex_ (listener threads).
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> gs_lost_;
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> gs_lost_taken_;
+  bool gs_appeared_ = false;
   // Preallocated samples: the active loop does not allocate for them.
   msg::StepStates state_sample_;
   msg::Mission mission_sample_;

@@ -1,0 +1,336 @@
+#!/usr/bin/env python3
+"""Loopback tests of who may say what without DDS Security, of a lost ground station and of
+a restarted UAV (issue 8; docs/security.md "Binding", docs/runtime.md "Faults").
+
+Fresh processes on this host only, each test on its own DDS domain (SWARM_TEST_DOMAIN_BASE
+plus a slot from the PID) and topic prefix; random-weight models from `swarm-model random`;
+every wait bounded. The forger is loopback_forge (tests/dds/forge.cpp). Figures (detection
+and rejoin times) are printed as `figure ...` lines; docs/runtime.md quotes them.
+Usage: trust_test.py BIN_DIR SOURCE_DIR TEST_NAME
+"""
+import csv
+import json
+import os
+import pathlib
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+from case_runner import run_case  # noqa: E402  (tests/dds/case_runner.py)
+
+BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
+QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
+OFFSETS = {"forged_uav": 0, "forged_gs": 1, "gs_lost": 2, "rejoin_realtime": 3,
+           "rejoin_lockstep": 4}
+DOMAIN_BASE = int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0"))
+DOMAIN = (DOMAIN_BASE + 13 + (os.getpid() % 17) * 5 + OFFSETS[NAME]) % 233
+PREFIX = f"trust_{NAME}_{os.getpid()}"
+TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
+CHILDREN = []
+
+
+def fail(msg):
+    print(f"FAIL {NAME}: {msg}")
+    sys.exit(1)
+
+
+def dds_args():
+    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+
+
+def make_models():
+    d = TMP / "models"
+    d.mkdir(exist_ok=True)
+    for i in range(3):
+        subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(d / f"agent{i}.actor"),
+                        "--mission", "navigate", "--role", "uav", "--agent", str(i), "--agents",
+                        "3", "--obs", "18", "--seed", str(100 + i)],
+                       check=True, stdout=subprocess.DEVNULL, timeout=30)
+    return d
+
+
+def spawn(args, log):
+    f = open(TMP / log, "w")
+    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT)
+    CHILDREN.append(p)
+    return p
+
+
+def text(log):
+    return (TMP / log).read_text()
+
+
+def wait_for_line(log, line, timeout):
+    """Polls a child's log for `line` (10 ms granularity); the time it was seen, or None."""
+    until = time.monotonic() + timeout
+    while time.monotonic() < until:
+        if line in text(log):
+            return time.monotonic()
+        time.sleep(0.01)
+    return None
+
+
+def need_line(log, line, timeout, why):
+    t = wait_for_line(log, line, timeout)
+    if t is None:
+        fail(f"{why}: no '{line}' in {log} after {timeout} s:\n" + text(log)[-3000:])
+    return t
+
+
+def groundstation(mission_file, seed, out="out", log="gs.log", extra=()):
+    return spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission_file), "--seed",
+                  str(seed), "--timeout", "30", "--out", str(TMP / out)] + list(extra) +
+                 dds_args(), log)
+
+
+def onboard(uav, models, log=None):
+    return spawn([str(BIN / "swarm-onboard"), "--uav", str(uav), "--model",
+                  str(models / f"agent{uav}.actor")] + dds_args(), log or f"onboard{uav}.log")
+
+
+def finish(p, timeout, log="gs.log"):
+    try:
+        return p.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        fail(f"{log}: timed out after {timeout} s:\n" + text(log)[-3000:])
+
+
+def summary(out="out"):
+    return json.loads((TMP / out / "summary.json").read_text())
+
+
+def mission_copy(name, steps, run_yaml=""):
+    """navigate.yaml with `steps` as its episode length (so `swarm-trainer eval` flies the
+    same), and its run: section replaced by `run_yaml` when given."""
+    src = (SRC / "config" / "missions" / "navigate.yaml").read_text()
+    src = src.replace("episode_length: 25 ", f"episode_length: {steps} ")
+    if run_yaml:
+        src = src.split("\nrun:")[0].rsplit("\n# `run:`", 1)[0] + "\nrun:\n" + run_yaml
+    path = TMP / f"{name}.yaml"
+    path.write_text(src)
+    return path
+
+
+def offline_matches(mission_file, models, seed, out="out"):
+    """The lockstep trajectory equals `swarm-trainer eval --dump` byte for byte: nothing but
+    the real UAVs' actions was applied."""
+    dump = TMP / f"eval_{out}"
+    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
+                    str(mission_file), "--episodes", "1", "--seed", str(seed), "--dump", str(dump),
+                    "--json", str(TMP / f"eval_{out}.json")],
+                   check=True, stdout=subprocess.DEVNULL, timeout=60)
+    if (dump / "trajectories.csv").read_bytes() != (TMP / out / "trajectory.csv").read_bytes():
+        fail(f"trajectory over DDS ({out}) differs from the offline rollout")
+
+
+def healthy(s, steps):
+    if s["outcome"] not in ("succeeded", "failed") or s["steps"] != steps:
+        fail(f"mission did not complete: outcome {s['outcome']}, steps {s['steps']}")
+    for u in s["uavs"]:
+        if not u["alive"] or u["failsafe_steps"] or u["missed_deadlines"] or u["rejected_actions"]:
+            fail(f"a real UAV was affected: {u}")
+
+
+def stop_cleanly(p, log):
+    if p.poll() is not None:
+        fail(f"{log}: exited with status {p.returncode}:\n" + text(log)[-2000:])
+    p.send_signal(signal.SIGINT)
+    try:
+        rc = p.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        fail(f"{log}: still running 10 s after SIGINT")
+    if rc != 0:
+        fail(f"{log}: exit status {rc} after SIGINT:\n" + text(log)[-2000:])
+
+
+def ignored_count(log):
+    m = re.search(r"ignored from other participants (\d+)\)", text(log))
+    if not m:
+        fail(f"{log}: no stop line:\n" + text(log)[-2000:])
+    return int(m.group(1))
+
+
+def test_forged_uav():
+    """A forger speaking for uav 0 after it reported: an error status before the start,
+    its writer's liveliness lapsing, an in-range action each step, aborts naming no or a
+    wrong mission. None is applied: the lockstep trajectory equals the offline one."""
+    models = make_models()
+    mf = mission_copy("navigate200", 200)
+    gs = groundstation(mf, 11)
+    uavs = [onboard(0, models), onboard(1, models)]
+    # Once the ground station says it waits only for uav 2, uavs 0 and 1 are active on its
+    # mission, so bound: the forger comes second (the first to speak is bound).
+    need_line("gs.log", "waiting for UAVs 2 on", 20, "uavs 0 and 1 did not become ready")
+    forger = spawn([str(BIN / "loopback_forge"), "--forge", "uav", "--uav", "0"] + dds_args(),
+                   "forge.log")
+    need_line("forge.log", "forged error status", 30, "the forger never saw uav 0")
+    need_line("gs.log", "refused a status for uav 0 from participant", 10,
+              "the forged status was not refused")
+    need_line("gs.log", "ignored the liveliness loss of a status writer bound to no UAV", 10,
+              "the forged writer's liveliness lapse was not seen")
+    uavs.append(onboard(2, models))  # only now can the mission start
+    rc = finish(gs, 60)
+    forger.send_signal(signal.SIGTERM)
+    forger.wait(timeout=10)
+    s = summary()
+    healthy(s, 200)
+    if rc not in (0, 1):
+        fail(f"exit status {rc}")
+    offline_matches(mf, models, 11)
+    forged = re.search(r"forged statuses=(\d+) actions=(\d+) commands=(\d+)", text("forge.log"))
+    if not forged or int(forged.group(2)) == 0:
+        fail("the forger sent no action:\n" + text("forge.log"))
+    r = s["refused_foreign"]
+    if r["statuses"] < 1 or r["actions"] < 1 or len(r["sources"]) != 1 or r["sources"][0]["uav"] != 0:
+        fail(f"forged samples not refused per source: {r}")
+    if s["refused_commands"] < 2 or s["outcome"] == "aborted":
+        fail(f"forged aborts: {s['refused_commands']} refused, outcome {s['outcome']}")
+    if "it is for mission 0, this is mission" not in text("gs.log"):
+        fail("no reason given for the refused abort")
+    for i, p in enumerate(uavs):
+        stop_cleanly(p, f"onboard{i}.log")
+    print(f"figure forged_uav: {forged.group(0)}; ground station refused statuses="
+          f"{r['statuses']} actions={r['actions']} commands={s['refused_commands']}; accepted 0 "
+          f"(trajectory equals the offline rollout)")
+
+
+def test_forged_gs():
+    """A second ground station: a START of another kind before the real mission (each
+    onboard refuses it and stays up), then during it an abort, another start, and states a
+    step ahead. The onboards follow only their ground station; none exits."""
+    models = make_models()
+    mf = mission_copy("navigate200", 200)
+    forger = spawn([str(BIN / "loopback_forge"), "--forge", "gs"] + dds_args(), "forge.log")
+    need_line("forge.log", "forged mission start 777", 20, "the forger did not start")
+    uavs = [onboard(i, models) for i in range(3)]
+    for i in range(3):
+        need_line(f"onboard{i}.log", "cannot fly mission 777", 20, "the forged start was not refused")
+    gs = groundstation(mf, 12)
+    rc = finish(gs, 60)
+    forger.send_signal(signal.SIGTERM)
+    forger.wait(timeout=10)
+    s = summary()
+    healthy(s, 200)
+    if rc not in (0, 1):
+        fail(f"exit status {rc}")
+    offline_matches(mf, models, 12)
+    forged = re.search(r"forged statuses=\d+ actions=\d+ commands=\d+ missions=(\d+) states=(\d+)",
+                       text("forge.log"))
+    if not forged or int(forged.group(1)) < 3 or int(forged.group(2)) == 0:
+        fail("the forger did not forge during the mission:\n" + text("forge.log"))
+    ignored = []
+    for i, p in enumerate(uavs):
+        stop_cleanly(p, f"onboard{i}.log")
+        ignored.append(ignored_count(f"onboard{i}.log"))
+        if "aborted" in text(f"onboard{i}.log"):
+            fail(f"onboard {i} followed the forged abort")
+    if min(ignored) < 1:
+        fail(f"an onboard counted no forged sample: {ignored}")
+    print(f"figure forged_gs: forged missions={forged.group(1)} states={forged.group(2)}; "
+          f"ignored on board {ignored}; accepted 0 (trajectory equals the offline rollout); "
+          f"every onboard exited 0")
+
+
+def test_gs_lost():
+    """SIGKILL the ground station mid-mission: every onboard goes to its failsafe and says
+    so within a second or so; a new ground station then flies a mission with the same
+    onboard processes and reports what they say about the lost one."""
+    models = make_models()
+    mf = mission_copy("navigate_rt", 200, "  mode: realtime\n  rate_hz: 20\n")
+    uavs = [onboard(i, models) for i in range(3)]
+    gs = groundstation(mf, 13)
+    need_line("gs.log", "step 40/200", 30, "the first mission did not start")
+    gs.send_signal(signal.SIGKILL)
+    t_kill = time.monotonic()
+    gs.wait(timeout=10)
+    seen, own = [], []
+    for i in range(3):
+        t = need_line(f"onboard{i}.log", "lost (liveliness)", 10, "the loss was not seen on board")
+        seen.append(t - t_kill)
+        m = re.search(r"lost \(liveliness\) after step \d+, ([0-9.]+) s after its last sample",
+                      text(f"onboard{i}.log"))
+        own.append(float(m.group(1)))
+    if max(seen) > 3.0:
+        fail(f"loss seen on board only after {seen} s")
+    shipped = SRC / "config" / "missions" / "navigate.yaml"
+    gs2 = groundstation(shipped, 14, out="out2", log="gs2.log")
+    rc = finish(gs2, 60, "gs2.log")
+    s = summary("out2")
+    healthy(s, 25)
+    if rc not in (0, 1):
+        fail(f"second ground station: exit status {rc}")
+    offline_matches(shipped, models, 14, "out2")
+    reports = [u.get("report", "") for u in s["uavs"]]
+    if not all(r.startswith("previous ground station lost during mission") for r in reports):
+        fail(f"the new ground station did not get every UAV's report: {reports}")
+    for i, p in enumerate(uavs):
+        if text(f"onboard{i}.log").count("accepted") != 2:
+            fail(f"onboard {i} did not fly both missions in one process")
+        stop_cleanly(p, f"onboard{i}.log")
+    print("figure gs_lost: SIGKILL -> failsafe line on board "
+          + ", ".join(f"{t:.3f}" for t in seen) + " s (test's clock); onboard's own: "
+          + ", ".join(f"{t:.3f}" for t in own) + " s after the last sample; "
+          "new ground station flew the next mission with the same processes")
+
+
+def rows_after(step, uav, out="out"):
+    with open(TMP / out / "trajectory.csv") as f:
+        return [r for r in csv.DictReader(f) if int(r["step"]) > step and r["uav"] == str(uav)]
+
+
+def rejoin(mode):
+    models = make_models()
+    if mode == "realtime":
+        mf = mission_copy("navigate_rt", 160, "  mode: realtime\n  rate_hz: 20\n")
+        start_line = "step 32/160"
+    else:
+        mf = mission_copy("navigate_long", 200000)
+        start_line = "s; flying"
+    gs = groundstation(mf, 15)
+    uavs = [onboard(i, models) for i in range(3)]
+    need_line("gs.log", start_line, 30, "the mission did not start")
+    uavs[1].send_signal(signal.SIGKILL)
+    uavs[1].wait(timeout=10)
+    need_line("gs.log", "uav 1 lost (liveliness)", 10, "the kill was not seen")
+    t_start = time.monotonic()
+    uavs[1] = onboard(1, models, "onboard1b.log")
+    t_fly = need_line("gs.log", "uav 1 flying again", 20, "the restarted UAV did not fly again")
+    if mode == "lockstep":
+        r = subprocess.run([str(BIN / "swarm-ctl")] + dds_args() + ["--timeout", "15", "abort"],
+                           capture_output=True, text=True, timeout=30)
+        if r.returncode != 0:
+            fail(f"swarm-ctl abort: {r.returncode} {r.stderr}")
+    finish(gs, 60)
+    s = summary()
+    u = s["uavs"][1]
+    log = text("gs.log")
+    m = re.search(r"uav 1 rejoined at step (\d+) \(lost at step (\d+), missed (\d+) steps\)", log)
+    back = re.search(r"uav 1 flying again at step \d+, ([0-9.]+) s after it came back", log)
+    if not m or not back or not u["alive"] or u["rejoins"] != 1 or u["lost_steps"] < 1:
+        fail(f"rejoin not reported: {u}\n{log[-3000:]}")
+    at = int(m.group(1))
+    rows = rows_after(at + 1, 1)
+    zero = sum(1 for r in rows if float(r["ax"]) == 0.0 and float(r["ay"]) == 0.0)
+    # Lockstep waits for it again at every step; realtime may miss a deadline on a loaded host.
+    if not rows or zero > (0 if mode == "lockstep" else len(rows) // 10):
+        fail(f"after the rejoin uav 1 was flown with the zero action on {zero} of {len(rows)} steps")
+    if s["uavs"][0]["rejoins"] or s["uavs"][2]["rejoins"] or not s["uavs"][0]["alive"]:
+        fail("another UAV was affected")
+    print(f"figure rejoin_{mode}: lost at step {m.group(2)}, rejoined at step {at} (missed "
+          f"{m.group(3)} steps); flying again {float(back.group(1)):.3f} s after its first status "
+          f"(ground station's clock), {t_fly - t_start:.3f} s after the restart (test's clock); "
+          f"zero actions after the rejoin {zero}/{len(rows)}")
+
+
+def main():
+    cases = {"forged_uav": test_forged_uav, "forged_gs": test_forged_gs, "gs_lost": test_gs_lost,
+             "rejoin_realtime": lambda: rejoin("realtime"),
+             "rejoin_lockstep": lambda: rejoin("lockstep")}
+    run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
+
+
+if __name__ == "__main__":
+    main()
