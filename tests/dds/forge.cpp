@@ -125,6 +125,7 @@ void forge_gs(swarm::dds::Participant& p, int uavs, Counts& n) {
   fdds::SampleInfo info;
   swarm::msg::StepStates s;
   int last = -1;
+  bool commanded = false;
   auto next_assert = Clock::now();
   while (!g_stop) {
     state_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 20000000));
@@ -135,7 +136,8 @@ void forge_gs(swarm::dds::Participant& p, int uavs, Counts& n) {
     while (state_r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || own(info, state_w) || s.step() <= last) continue;
       last = s.step();
-      if (last == 2) {  // during the real mission: an abort of it and another start
+      if (!commanded && last >= 2) {  // during the real mission: an abort of it and another start
+        commanded = true;  // once, at the first step >= 2 it sees (it may never see step 2 itself)
         swarm::link::MissionInfo abort = other_kind_start(s.mission_id(), uavs);
         abort.command = swarm::link::Command::kAbort;
         swarm::dds::to_msg(abort, m);
