@@ -1,6 +1,7 @@
 # Missions across two network namespaces joined by a veth pair, with packet loss and a link
 # cut (tests/netns/netns_test.py). Root only (CI runs as root); skipped with exit 77 and a
 # message elsewhere. DDS Security with the keystore of the secure_keys fixture (tests/dds).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # the imported target is per directory
 set(SWARM_TEST_KEYS ${CMAKE_BINARY_DIR}/test-keys)
 # cut_lockstep (the script has it) is not registered yet: its first run fell after the
 # mission ended (40 lockstep steps); the 400-step version is not measured yet.
