@@ -17,7 +17,7 @@ import sys
 import tempfile
 import time
 
-from case_runner import run_case  # noqa: E402  (tests/dds/case_runner.py)
+from case_runner import random_models, run_case, spawn_logged  # noqa: E402  (tests/dds/case_runner.py)
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
@@ -41,25 +41,15 @@ def dds_args():
 
 
 def make_models(mission):
-    d = TMP / "models"
-    d.mkdir(exist_ok=True)
     if mission == "navigate":
         spec = [("uav", 18)] * 3
     else:
         spec = [("pursuer", 16)] * 3 + [("target", 14)]
-    for i, (role, obs) in enumerate(spec):
-        subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(d / f"agent{i}.actor"),
-                        "--mission", mission, "--role", role, "--agent", str(i), "--agents",
-                        str(len(spec)), "--obs", str(obs), "--seed", str(100 + i)],
-                       check=True, stdout=subprocess.DEVNULL, timeout=30)
-    return d
+    return random_models(BIN / "swarm-model", TMP / "models", mission, spec, 100)
 
 
 def spawn(args, log):
-    f = open(TMP / log, "w")
-    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT)
-    CHILDREN.append(p)
-    return p
+    return spawn_logged(args, TMP / log, CHILDREN)
 
 
 def wait_for_line(log, text, timeout):

@@ -19,7 +19,7 @@ import sys
 import tempfile
 import time
 
-from case_runner import run_case  # noqa: E402  (tests/dds/case_runner.py)
+from case_runner import random_models, run_case, spawn_logged  # noqa: E402  (tests/dds/case_runner.py)
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
@@ -42,21 +42,11 @@ def dds_args():
 
 
 def make_models():
-    d = TMP / "models"
-    d.mkdir(exist_ok=True)
-    for i in range(3):
-        subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(d / f"agent{i}.actor"),
-                        "--mission", "navigate", "--role", "uav", "--agent", str(i), "--agents",
-                        "3", "--obs", "18", "--seed", str(100 + i)],
-                       check=True, stdout=subprocess.DEVNULL, timeout=30)
-    return d
+    return random_models(BIN / "swarm-model", TMP / "models", "navigate", [("uav", 18)] * 3, 100)
 
 
 def spawn(args, log):
-    f = open(TMP / log, "w")
-    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT)
-    CHILDREN.append(p)
-    return p
+    return spawn_logged(args, TMP / log, CHILDREN)
 
 
 def text(log):
