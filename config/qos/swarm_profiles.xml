@@ -123,6 +123,12 @@
          reliable, keep-last 1, volatile for the same reasons as the step states; 128
          instances for 128 UAVs (the default of 10 keyed instances is too small for a swarm).
          The ground station validates every sample before use. -->
+    <!-- Data sharing OFF (here and at action_reader): ActionCommand is a plain type, so
+         Fast DDS 2.9 would by default (AUTO) pass it through shared-memory segments in
+         /dev/shm between processes on one host, with the same flaw as its shared-memory
+         transport (see the top of this file): an onboard process SIGKILLed while it held a
+         segment's lock made the ground station die of boost::interprocess_exception
+         (trust_rejoin_lockstep, seen on 2026-12-16). -->
     <data_writer profile_name="action_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -135,6 +141,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
@@ -155,6 +162,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
 

@@ -49,8 +49,8 @@ OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
   status_msg_.role.reserve(16);
   status_msg_.detail.reserve(200);
   gs_lost_note_.reserve(200);
-  gs_lost_.reserve(kMaxGsEvents);
-  gs_lost_taken_.reserve(kMaxGsEvents);
+  gs_events_.reserve(kMaxGsEvents);
+  gs_events_taken_.reserve(kMaxGsEvents);
   action_writer_ = participant_.writer(TopicId::kAction, dds::kActionWriterProfile);
   status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
   state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &state_listener_,
@@ -96,25 +96,32 @@ void OnboardNode::Listener::on_data_available(fdds::DataReader*) {
 void OnboardNode::Listener::on_liveliness_changed(fdds::DataReader*,
                                                   const fdds::LivelinessChangedStatus& status) {
   const CallbackScope scope(node_);
-  if (scope.open() && status.not_alive_count_change > 0) {
-    node_.gs_event(status.last_publication_handle, true);
+  if (!scope.open()) return;
+  if (status.not_alive_count_change > 0) {
+    node_.gs_event(status.last_publication_handle, GsEvent::kLost);
+  } else if (status.alive_count_change > 0) {
+    node_.gs_event(status.last_publication_handle, GsEvent::kAlive);  // first, or back
   }
 }
 
 void OnboardNode::Listener::on_subscription_matched(fdds::DataReader*,
                                                     const fdds::SubscriptionMatchedStatus& status) {
   const CallbackScope scope(node_);
-  // A ground station that ends cleanly unmatches instead of losing liveliness.
-  if (scope.open()) node_.gs_event(status.last_publication_handle, status.current_count_change < 0);
+  // A ground station that ends cleanly unmatches instead of losing liveliness (or its
+  // participant's lease ran out: it may match again).
+  if (!scope.open() || status.current_count_change == 0) return;
+  node_.gs_event(status.last_publication_handle,
+                 status.current_count_change < 0 ? GsEvent::kUnmatched : GsEvent::kMatched);
 }
 
-void OnboardNode::gs_event(const eprosima::fastrtps::rtps::InstanceHandle_t& h, bool lost) {
+void OnboardNode::gs_event(const eprosima::fastrtps::rtps::InstanceHandle_t& h, GsEvent what) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!lost) {
-      gs_appeared_ = true;
-    } else if (gs_lost_.size() < kMaxGsEvents) {
-      gs_lost_.push_back(h);
+    if (what == GsEvent::kMatched) gs_appeared_ = true;
+    if (gs_events_.size() < kMaxGsEvents) {
+      gs_events_.push_back({h, what});
+    } else if (what == GsEvent::kLost || what == GsEvent::kUnmatched) {
+      gs_events_.back() = {h, what};  // full: a loss is never dropped for older news
     }
     woken_ = true;
   }
@@ -270,7 +277,9 @@ void OnboardNode::handle_missions() {
       }
     }
     if (m.command == link::Command::kAbort) {
-      if (same && state_ != link::Lifecycle::kFailsafe) {
+      // Aborted for good, also while held after losing its ground station (never resumed).
+      if (same && (state_ != link::Lifecycle::kFailsafe || gs_hold_)) {
+        gs_hold_ = false;
         publish_status(link::Lifecycle::kFailsafe, "mission aborted by the operator");
         std::fprintf(stderr, "swarm-onboard[%d]: mission %u aborted by the operator after step "
                              "%d; failsafe (zero acceleration)\n",
@@ -278,7 +287,8 @@ void OnboardNode::handle_missions() {
       }
       continue;
     }
-    if (m.command == link::Command::kReplace && same && state_ == link::Lifecycle::kFailsafe) {
+    if (m.command == link::Command::kReplace && same && state_ == link::Lifecycle::kFailsafe &&
+        !gs_hold_) {
       continue;  // an aborted mission stays aborted
     }
     const std::string why = agent_->accept(m);
@@ -293,6 +303,9 @@ void OnboardNode::handle_missions() {
       publish_status(link::Lifecycle::kError, error_.c_str());
       continue;
     }
+    // The mission (again, after a rematch) from the ground station this UAV waits for.
+    if (gs_hold_ && same) resume("its mission again");
+    gs_hold_ = false;
     gs_known_ = true;
     gs_ = participant_of(info.publication_handle);
     last_gs_sample_ = Clock::now();
@@ -316,32 +329,72 @@ void OnboardNode::check_ground_station() {
   bool appeared = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    gs_lost_taken_.assign(gs_lost_.begin(), gs_lost_.end());  // within the reserved room
-    gs_lost_.clear();
+    gs_events_taken_.assign(gs_events_.begin(), gs_events_.end());  // within the reserved room
+    gs_events_.clear();
     appeared = gs_appeared_;
     gs_appeared_ = false;
   }
-  if (appeared && !gs_lost_note_.empty() && !in_mission()) {
+  if (appeared && !gs_lost_note_.empty() && !in_mission() && !gs_hold_) {
     std::fprintf(stderr, "swarm-onboard[%d]: a ground station appeared; reporting: %s\n",
                  uav_id_, gs_lost_note_.c_str());
   }
-  for (const auto& h : gs_lost_taken_) {
-    if (!gs_known_ || participant_of(h) != gs_ || !in_mission()) continue;
-    const double quiet = std::chrono::duration<double>(Clock::now() - last_gs_sample_).count();
-    const std::uint32_t id = agent_->mission().mission_id;
-    char note[200];
-    std::snprintf(note, sizeof note,
-                  "%s during mission %u after step %d (%.2f s after its last sample); "
-                  "failsafe: zero acceleration",
-                  link::kGroundStationLostNote, id, answered_step_, quiet);
-    gs_lost_note_.assign(note);
-    publish_status(link::Lifecycle::kFailsafe, note);
-    std::fprintf(stderr, "swarm-onboard[%d]: ground station of mission %u lost (liveliness) after "
-                         "step %d, %.3f s after its last sample; failsafe (zero acceleration), "
-                         "waiting for a ground station\n",
-                 uav_id_, id, answered_step_, quiet);
-    break;
+  // In order: a loss and a return in one look leave this UAV flying, both logged.
+  for (const GsNews& e : gs_events_taken_) {
+    if (!gs_known_ || participant_of(e.handle) != gs_) continue;
+    if (e.what == GsEvent::kLost || e.what == GsEvent::kUnmatched) {
+      if (in_mission()) lose_ground_station(e.what == GsEvent::kLost ? "liveliness" : "unmatched");
+    } else if (gs_hold_) {
+      resume(e.what == GsEvent::kAlive ? "its liveliness" : "matched again");
+    }
   }
+}
+
+void OnboardNode::lose_ground_station(const char* how) {
+  const Clock::time_point now = Clock::now();
+  const double quiet = std::chrono::duration<double>(now - last_gs_sample_).count();
+  const std::uint32_t id = agent_->mission().mission_id;
+  gs_hold_ = true;
+  gs_lost_at_ = now;
+  char note[200];
+  if (answered_step_ < 0) {
+    // Nothing flown yet: no failsafe to fly. Ready for a mission again (any ground
+    // station's); the same ground station coming back resumes this one.
+    std::snprintf(note, sizeof note,
+                  "%s before the first step of mission %u (%.2f s after its last sample); "
+                  "nothing flown, ready",
+                  link::kGroundStationLostNote, id, quiet);
+    gs_lost_note_.assign(note);
+    publish_status(link::Lifecycle::kReady, note);
+    std::fprintf(stderr, "swarm-onboard[%d]: ground station of mission %u lost (%s) before "
+                         "its first step, %.3f s after its last sample; nothing flown, ready "
+                         "again (mission %u resumes if that ground station comes back)\n",
+                 uav_id_, id, how, quiet, id);
+    return;
+  }
+  std::snprintf(note, sizeof note,
+                "%s during mission %u after step %d (%.2f s after its last sample); "
+                "failsafe: zero acceleration",
+                link::kGroundStationLostNote, id, answered_step_, quiet);
+  gs_lost_note_.assign(note);
+  publish_status(link::Lifecycle::kFailsafe, note);
+  std::fprintf(stderr, "swarm-onboard[%d]: ground station of mission %u lost (%s) after "
+                       "step %d, %.3f s after its last sample; failsafe (zero acceleration), "
+                       "waiting for a ground station\n",
+               uav_id_, id, how, answered_step_, quiet);
+}
+
+void OnboardNode::resume(const char* how) {
+  gs_hold_ = false;
+  const double away = std::chrono::duration<double>(Clock::now() - gs_lost_at_).count();
+  char back[48];
+  std::snprintf(back, sizeof back, "; back after %.2f s", away);
+  // Within the 200 reserved bytes (the note is at most about 150).
+  if (gs_lost_note_.size() + std::char_traits<char>::length(back) <= 200) gs_lost_note_ += back;
+  std::fprintf(stderr, "swarm-onboard[%d]: ground station of mission %u back (%s) %.3f s after "
+                       "it was lost; flying mission %u again from step %d\n",
+               uav_id_, agent_->mission().mission_id, how, away, agent_->mission().mission_id,
+               answered_step_ + 1);
+  publish_status(link::Lifecycle::kActive, "");
 }
 
 void OnboardNode::refuse(const char* what, const link::Refusal& why) {
@@ -367,6 +420,11 @@ void OnboardNode::handle_states() {
     if (const link::Refusal why = link::check(state_msg_)) {
       refuse("step states sample", why);
       continue;
+    }
+    // States of this mission from its own ground station: it is there, whatever its
+    // mission writer's liveliness said (a lossy link can lapse it); fly on before answering.
+    if (gs_hold_ && agent_->has_mission() && state_msg_.mission_id == agent_->mission().mission_id) {
+      resume("its step states");
     }
     agent_->on_states(state_msg_);
   }

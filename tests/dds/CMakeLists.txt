@@ -11,7 +11,8 @@ add_executable(loopback_forge forge.cpp)
 target_link_libraries(loopback_forge PRIVATE swarm::dds CLI11::CLI11 swarm::warnings)
 
 # Who may say what without DDS Security, ground station lost, UAV restarted (trust_test.py).
-foreach(name forged_uav forged_gs gs_lost rejoin_realtime rejoin_lockstep)
+foreach(name forged_uav forged_gs gs_lost gs_paused_ready gs_paused_flying rejoin_realtime
+    rejoin_lockstep)
   add_test(NAME trust_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/trust_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

@@ -24,9 +24,9 @@ from case_runner import random_models, run_case, spawn_logged  # noqa: E402  (te
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"forged_uav": 0, "forged_gs": 1, "gs_lost": 2, "rejoin_realtime": 3,
-           "rejoin_lockstep": 4}
+           "rejoin_lockstep": 4, "gs_paused_ready": 5, "gs_paused_flying": 6}
 DOMAIN_BASE = int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0"))
-DOMAIN = (DOMAIN_BASE + 13 + (os.getpid() % 17) * 5 + OFFSETS[NAME]) % 233
+DOMAIN = (DOMAIN_BASE + 13 + (os.getpid() % 17) * 7 + OFFSETS[NAME]) % 233
 PREFIX = f"trust_{NAME}_{os.getpid()}"
 TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
 CHILDREN = []
@@ -266,6 +266,80 @@ def test_gs_lost():
           "new ground station flew the next mission with the same processes")
 
 
+def pause_gs(gs, uavs, lost_line, log_of=lambda i: f"onboard{i}.log"):
+    """SIGSTOP the ground station until every onboard in `uavs` logged `lost_line`, then
+    SIGCONT it; returns (seconds to the last loss line, seconds from SIGCONT to the last
+    'back' line), both on the test's clock. A hung ground station that resumes is the same
+    ground station: each onboard must fly its mission again."""
+    gs.send_signal(signal.SIGSTOP)
+    t_stop = time.monotonic()
+    try:
+        lost = max(need_line(log_of(i), lost_line, 10, "the pause was not seen on board")
+                   for i in uavs) - t_stop
+    finally:
+        gs.send_signal(signal.SIGCONT)
+    t_cont = time.monotonic()
+    back = max(need_line(log_of(i), " back (", 10,
+                         "the onboard did not resume when its ground station came back")
+               for i in uavs) - t_cont
+    return lost, back
+
+
+def test_gs_paused_ready():
+    """The ground station hangs (SIGSTOP) while it waits for the last UAV, long enough for
+    the two active ones to declare it lost before step 0, then resumes: they must be ready
+    for that mission again, and the mission flies exactly as offline (nothing flown by the
+    loss). The defect this guards: a UAV that lost its ground station before step 0 stayed
+    in failsafe and that mission never started (netns tests at 30% loss)."""
+    models = make_models()
+    mf = mission_copy("navigate200", 200)
+    gs = groundstation(mf, 16)
+    uavs = [onboard(0, models), onboard(1, models)]
+    need_line("gs.log", "waiting for UAVs 2 on", 20, "uavs 0 and 1 did not become ready")
+    lost, back = pause_gs(gs, (0, 1), "lost (liveliness)")
+    uavs.append(onboard(2, models))
+    rc = finish(gs, 60)
+    s = summary()
+    healthy(s, 200)
+    if rc not in (0, 1):
+        fail(f"exit status {rc}")
+    offline_matches(mf, models, 16)
+    reports = [u.get("report", "") for u in s["uavs"][:2]]
+    if not all(r.startswith("previous ground station lost before the first step") for r in reports):
+        fail(f"uavs 0 and 1 did not report the loss: {reports}")
+    for i, p in enumerate(uavs):
+        stop_cleanly(p, f"onboard{i}.log")
+    print(f"figure gs_paused_ready: ground station stopped -> loss on board {lost:.3f} s; "
+          f"resumed -> back on board {back:.3f} s (test's clock); mission flown, trajectory "
+          f"equals the offline rollout")
+
+
+def test_gs_paused_flying():
+    """The ground station hangs mid-mission (realtime 20 Hz) until every onboard went to
+    its failsafe, then resumes: they fly the same mission to its end."""
+    models = make_models()
+    mf = mission_copy("navigate_rt", 120, "  mode: realtime\n  rate_hz: 20\n")
+    uavs = [onboard(i, models) for i in range(3)]
+    gs = groundstation(mf, 17)
+    need_line("gs.log", "step 24/120", 30, "the mission did not start")
+    lost, back = pause_gs(gs, (0, 1, 2), "lost (liveliness) after step")
+    rc = finish(gs, 60)
+    s = summary()
+    if rc not in (0, 1) or s["outcome"] not in ("succeeded", "failed") or s["steps"] != 120:
+        fail(f"the mission did not complete after the pause: {rc} {s['outcome']} {s['steps']}")
+    if not all(u["alive"] for u in s["uavs"]):
+        fail(f"a UAV was left lost: {s['uavs']}")
+    ended = [text(f"onboard{i}.log").count("ended (120 steps") for i in range(3)]
+    if ended != [1, 1, 1]:
+        fail(f"not every onboard flew the mission to its end after the pause: {ended}")
+    for i, p in enumerate(uavs):
+        stop_cleanly(p, f"onboard{i}.log")
+    fs = [u["failsafe_steps"] for u in s["uavs"]]
+    print(f"figure gs_paused_flying: loss on board {lost:.3f} s after SIGSTOP; back on board "
+          f"{back:.3f} s after SIGCONT (test's clock); failsafe steps {fs}; mission flown to "
+          f"its end")
+
+
 def rows_after(step, uav, out="out"):
     with open(TMP / out / "trajectory.csv") as f:
         return [r for r in csv.DictReader(f) if int(r["step"]) > step and r["uav"] == str(uav)]
@@ -318,7 +392,8 @@ def rejoin(mode):
 def main():
     cases = {"forged_uav": test_forged_uav, "forged_gs": test_forged_gs, "gs_lost": test_gs_lost,
              "rejoin_realtime": lambda: rejoin("realtime"),
-             "rejoin_lockstep": lambda: rejoin("lockstep")}
+             "rejoin_lockstep": lambda: rejoin("lockstep"),
+             "gs_paused_ready": test_gs_paused_ready, "gs_paused_flying": test_gs_paused_flying}
     run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
 
 

@@ -18,6 +18,7 @@ Usage: netns_test.py BIN_DIR SOURCE_DIR KEYSTORE CASE
 import json
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -29,7 +30,8 @@ BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
                         pathlib.Path(sys.argv[3]), sys.argv[4])
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 MODELS = SRC / "models" / "navigate"
-OFFSETS = {"lockstep": 0, "realtime": 1, "cut_lockstep": 2, "cut_realtime": 3}
+OFFSETS = {"lockstep": 0, "realtime": 1, "cut_lockstep": 2, "cut_realtime": 3, "lockstep30": 4,
+           "realtime30": 5}
 DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + (os.getpid() % 19) * 12
           + OFFSETS[NAME]) % 233
 TAG = str(os.getpid() % 100000)
@@ -137,15 +139,19 @@ def spawn(args, log, env=ENV):
 
 
 def stop(procs):
+    """SIGTERM, then SIGKILL after 5 s; returns how many needed the SIGKILL."""
     for p in procs:
         if p.poll() is None:
             p.terminate()
+    killed = 0
     for p in procs:
         try:
             p.wait(timeout=5)
         except subprocess.TimeoutExpired:
             p.kill()
             p.wait()
+            killed += 1
+    return killed
 
 
 def mission_file(steps):
@@ -183,7 +189,10 @@ def fly(label, mode, steps=25, during=None):
     except subprocess.TimeoutExpired:
         fail(f"{label}: the ground station did not finish; log:\n"
              + (TMP / f"{label}_gs.log").read_text())
-    stop(uavs)
+    t_stop = time.monotonic()
+    if stop(uavs):
+        fail(f"{label}: an onboard process ignored SIGTERM for 5 s (killed)")
+    print(f"{label}: every onboard exited {time.monotonic() - t_stop:.2f} s after SIGTERM")
     summary = out / "summary.json"
     if not summary.exists():
         fail(f"{label}: no summary; log:\n" + (TMP / f"{label}_gs.log").read_text())
@@ -193,10 +202,20 @@ def fly(label, mode, steps=25, during=None):
     missed = sum(u["missed_deadlines"] for u in s["uavs"])
     if missed != s["missed_deadlines"]:
         fail(f"{label}: missed deadlines {s['missed_deadlines']} but the UAVs sum to {missed}")
+    gs_log = (TMP / f"{label}_gs.log").read_text()
+    ready = re.search(r"every UAV ready after ([0-9.]+) s", gs_log)
+    # Ground station lost (and back) as each onboard saw it: a lossy link can lapse the
+    # mission writer's liveliness; the onboard must resume when it comes back.
+    uav_logs = [(TMP / f"{label}_uav{i}.log").read_text() for i in range(3)]
+    held = sum(t.count("ground station of mission") - t.count(" back (") for t in uav_logs)
+    back = sum(t.count(" back (") for t in uav_logs)
     print(f"{label}: {s['steps']} steps, missed {missed}, failsafe "
           f"{sum(u['failsafe_steps'] for u in s['uavs'])}, step p99 "
           f"{s['step_time_us']['p99'] / 1000:.1f} ms, alive "
-          f"{[u['alive'] for u in s['uavs']]}")
+          f"{[u['alive'] for u in s['uavs']]}, ready after {ready.group(1) if ready else '?'} s, "
+          f"ground station lost on board {held}x, back {back}x, "
+          f"lost/rejoined at the ground station {gs_log.count(' lost (liveliness) at step')}/"
+          f"{gs_log.count(' rejoined at step')}")
     return s, (out / "trajectory.csv").read_bytes()
 
 

@@ -81,7 +81,20 @@ class OnboardNode {
   void check_ground_station();
   // A sample from a writer other than the mission's ground station: ignored, counted.
   void ignore_foreign(const char* what, std::uint32_t mission_id);
-  void gs_event(const eprosima::fastrtps::rtps::InstanceHandle_t& h, bool lost);
+  // What a listener saw of a mission writer (liveliness, matching).
+  enum class GsEvent { kLost, kAlive, kUnmatched, kMatched };
+  struct GsNews {
+    eprosima::fastrtps::rtps::InstanceHandle_t handle;
+    GsEvent what;
+  };
+  void gs_event(const eprosima::fastrtps::rtps::InstanceHandle_t& h, GsEvent what);
+  // With agent_mutex_ held, in a mission not over: its ground station is lost. After a
+  // step: failsafe (zero acceleration); before the first: nothing flown, ready again.
+  // Either way held (gs_hold_) until that ground station is back or another's mission.
+  void lose_ground_station(const char* how);
+  // With agent_mutex_ held: the held mission's ground station is back (its liveliness, its
+  // states, its mission rematched): flying it again, the loss still reported.
+  void resume(const char* how);
   // A received message that failed link::check: counted, logged (rate-limited).
   void refuse(const char* what, const link::Refusal& why);
   void handle_states();
@@ -127,11 +140,15 @@ class OnboardNode {
   // The loss of the previous ground station, reported in every status detail until the
   // first step of the next mission is answered ("" = none).
   std::string gs_lost_note_;
-  // Mission writers lost (liveliness or unmatched) or appeared since the main loop last
-  // looked; guarded by mutex_ (listener threads).
-  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> gs_lost_;
-  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> gs_lost_taken_;
+  // Mission writers lost, back, unmatched or matched since the main loop last looked;
+  // guarded by mutex_ (listener threads).
+  std::vector<GsNews> gs_events_;
+  std::vector<GsNews> gs_events_taken_;
   bool gs_appeared_ = false;
+  // The ground station of the mission in force was lost while it was not over: held
+  // (failsafe, or ready before its first step) until it is back. Guarded by agent_mutex_.
+  bool gs_hold_ = false;
+  std::chrono::steady_clock::time_point gs_lost_at_{};
   // Preallocated samples: the active loop does not allocate for them.
   msg::StepStates state_sample_;
   msg::Mission mission_sample_;
