@@ -247,8 +247,9 @@ class Loop {
       if (uav >= 0 && uav < run_.num_agents() && run_.alive(uav)) {
         run_.mark_lost(uav);
         std::fprintf(stderr,
-                     "swarm-groundstation: uav %d lost (liveliness) at step %d; flying it with "
-                     "the failsafe action\n",
+                     "swarm-groundstation: uav %d lost (liveliness) at step %d; this step "
+                     "still waits for it, later ones fly it with the failsafe action until it "
+                     "is back\n",
                      uav, run_.step());
       }
     }
@@ -285,6 +286,13 @@ class Loop {
     if (rejoined && started_) link_.publish_states(states_);
     for (const link::ActionMsg& a : inbox_.actions) {
       const Verdict v = run_.submit(a);
+      if (v == Verdict::kAccepted && run_.answer_rejoins(a.uav_id)) {
+        const UavRecord& u = run_.uavs()[static_cast<std::size_t>(a.uav_id)];
+        std::fprintf(stderr,
+                     "swarm-groundstation: uav %d answered step %d after it was lost at step "
+                     "%d: rejoined (missed %d steps); awaited again\n",
+                     a.uav_id, a.step, u.lost_at_step, a.step - u.lost_at_step);
+      }
       if (v == Verdict::kAccepted && !a.failsafe && a.uav_id < run_.num_agents() &&
           awaiting_flight_[static_cast<std::size_t>(a.uav_id)]) {
         awaiting_flight_[static_cast<std::size_t>(a.uav_id)] = 0;

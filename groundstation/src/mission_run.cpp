@@ -24,6 +24,7 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
   u_.assign(n_, {});
   answered_.assign(n_, false);
   valid_.assign(n_, false);
+  awaited_.assign(n_, true);
   uavs_.resize(n_);
   for (int i = 0; i < n_; ++i) {
     uavs_[i].flags.uav_id = i;
@@ -115,8 +116,19 @@ Verdict MissionRun::submit(const link::ActionMsg& a) {
 
 bool MissionRun::all_answered() const {
   for (int i = 0; i < n_; ++i) {
-    if (uavs_[i].flags.alive && !answered_[i]) return false;
+    if ((uavs_[i].flags.alive || awaited_[i]) && !answered_[i]) return false;
   }
+  return true;
+}
+
+bool MissionRun::answer_rejoins(int uav) {
+  if (uav < 0 || uav >= n_ || uavs_[uav].flags.alive || !valid_[uav]) return false;
+  UavRecord& u = uavs_[uav];
+  u.rejoin_pending = false;
+  u.flags.alive = true;
+  ++u.rejoins;
+  u.rejoined_at_step = state_.t;
+  u.lost_steps += static_cast<std::uint32_t>(std::max(0, state_.t - u.lost_at_step));
   return true;
 }
 
@@ -206,6 +218,7 @@ void MissionRun::advance() {
   for (int i = 0; i < n_; ++i) {
     answered_[i] = false;
     valid_[i] = false;
+    awaited_[i] = uavs_[i].flags.alive;
   }
 }
 

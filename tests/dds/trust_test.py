@@ -351,7 +351,9 @@ def rejoin(mode):
         mf = mission_copy("navigate_rt", 160, "  mode: realtime\n  rate_hz: 20\n")
         start_line = "step 32/160"
     else:
-        mf = mission_copy("navigate_long", 200000)
+        # The step in which it is lost waits action_timeout for it (then the failsafe): short
+        # here, so the restart falls after it and the UAV misses steps before it rejoins.
+        mf = mission_copy("navigate_long", 200000, "  mode: lockstep\n  action_timeout: 0.2\n")
         start_line = "s; flying"
     gs = groundstation(mf, 15)
     uavs = [onboard(i, models) for i in range(3)]

@@ -10,9 +10,10 @@ namespace (`numgen random mod 100 < N` drops, both directions). The test creates
 namespaces and removes them (which removes the veth and the rules with them); the host's
 own interfaces and ruleset are never touched, and no address outside the namespaces is used.
 Cases: lockstep (0%, 10% loss: bit-identical to a loopback run), realtime (10%: finishes,
-misses counted), lockstep30 / realtime30 (the same at 30% loss; disabled in tests/netns/CMakeLists.txt, see there),
-cut_lockstep and cut_realtime (2 s without any packet).
-Skipped (exit 77) only when not root or without `ip netns`.
+misses counted), lockstep30 / realtime30 (the same at 30% loss), cut_lockstep (2 s without
+any packet: finishes, bit-identical) and cut_realtime (finishes, misses counted).
+Skipped (exit 77) only when not root or without `ip netns`. SWARM_NETNS_KEEP=1 keeps the
+logs of a passed run too.
 Usage: netns_test.py BIN_DIR SOURCE_DIR KEYSTORE CASE
 """
 import json
@@ -154,10 +155,12 @@ def stop(procs):
     return killed
 
 
-def mission_file(steps):
+def mission_file(steps, action_timeout=None):
     text = (SRC / "config" / "missions" / "navigate.yaml").read_text()
     text = text.replace("  steps: 0 ", f"  steps: {steps} ", 1)
-    path = TMP / f"navigate_{steps}.yaml"
+    if action_timeout is not None:
+        text = text.replace("  action_timeout: 2 ", f"  action_timeout: {action_timeout} ", 1)
+    path = TMP / f"navigate_{steps}_{action_timeout}.yaml"
     path.write_text(text)
     return path
 
@@ -167,25 +170,26 @@ def dds_args(secure=True):
     return a + (["--security", str(KEYS)] if secure else [])
 
 
-def fly(label, mode, steps=25, during=None):
+def fly(label, mode, steps=25, during=None, action_timeout=None):
     """One mission across the two hosts; returns its summary and trajectory."""
     uavs = [spawn(in_host(NS_UAV, [str(BIN / "swarm-onboard"), "--uav", str(i), "--model",
                                    str(MODELS / f"agent{i}.actor")] + dds_args()),
                   f"{label}_uav{i}.log") for i in range(3)]
     out = TMP / label
     gs = spawn(in_host(NS_GS, [str(BIN / "swarm-groundstation"), "--mission",
-                               str(mission_file(steps)), "--seed", "7", "--mode", mode,
-                               "--rate", "10", "--out", str(out), "--timeout", "40"]
+                               str(mission_file(steps, action_timeout)), "--seed", "7",
+                               "--mode", mode,
+                               "--rate", "10", "--out", str(out), "--timeout", "90"]
                        + dds_args()), f"{label}_gs.log")
     if during:
-        # The fault starts once the mission flies (the ground station prints its progress).
+        # The fault starts once the mission flies (the ground station says so).
         log = TMP / f"{label}_gs.log"
         until = time.monotonic() + 60
-        while "step " not in log.read_text() and gs.poll() is None and time.monotonic() < until:
+        while "; flying" not in log.read_text() and gs.poll() is None and time.monotonic() < until:
             time.sleep(0.02)
         threading.Thread(target=during, daemon=True).start()
     try:
-        gs.wait(timeout=120)
+        gs.wait(timeout=150)
     except subprocess.TimeoutExpired:
         fail(f"{label}: the ground station did not finish; log:\n"
              + (TMP / f"{label}_gs.log").read_text())
@@ -262,19 +266,35 @@ def test_realtime(losses):
 
 
 def test_cut(mode):
-    """A 2 s cut mid-mission. What docs/runtime.md states: a UAV that stops answering loses
-    its status liveliness within about 0.5 s, is flagged lost and flown with the failsafe
-    action, and the mission completes (lockstep does not hang on it)."""
-    # Long enough that the cut (from the first progress line, at a fifth of the steps)
-    # falls inside the mission: lockstep flies a step in about 10 ms here, realtime in 100.
-    steps = 400 if mode == "lockstep" else 40
-    s, traj = fly(f"cut_{mode}", mode, steps=steps, during=lambda: cut_link(2.0))
+    """A 2 s cut mid-mission (docs/runtime.md). Both sides see the other's liveliness lapse
+    within about 0.5 s. Realtime: the mission goes on at its rate; UAVs flagged lost are
+    flown with the failsafe action, the misses are counted, and they are back after the cut.
+    Lockstep: each step waits for the UAVs alive when it started, up to action_timeout (5 s
+    here, more than the cut), so the step in flight waits across the cut and the trajectory
+    equals the loopback run's byte for byte."""
+    # Long enough that the cut (from the start of the steps) falls inside the mission:
+    # lockstep flies a step in about 3 ms here, realtime in 100.
+    steps = 2000 if mode == "lockstep" else 40
+    timeout = 5 if mode == "lockstep" else None
+    s, traj = fly(f"cut_{mode}", mode, steps=steps, during=lambda: cut_link(2.0),
+                  action_timeout=timeout)
     hit = sum(u["failsafe_steps"] + u["missed_deadlines"] for u in s["uavs"])
     lost = [u["uav_id"] for u in s["uavs"] if not u["alive"]]
-    if hit == 0:
-        fail(f"a 2 s cut in {mode} left no failsafe or missed step: {s['uavs']}")
-    print(f"cut in {mode}: {hit} failsafe/missed UAV-steps, lost at the end {lost}; "
-          f"trajectory equal to a clean run: {traj == loopback_reference(steps)}")
+    stall = s["step_time_us"]["max"] / 1e6
+    if lost:
+        fail(f"a 2 s cut in {mode} left UAVs {lost} lost at the end: {s['uavs']}")
+    if mode == "realtime":
+        if hit == 0:
+            fail(f"a 2 s cut in realtime left no failsafe or missed step: {s['uavs']}")
+        print(f"cut in realtime: {hit} failsafe/missed UAV-steps, every UAV back at the end")
+        return
+    if stall < 1.5:
+        fail(f"lockstep: the longest step took {stall:.2f} s: the cut did not fall in the mission")
+    if traj != loopback_reference(steps) or hit:
+        fail(f"lockstep across a 2 s cut: trajectory differs from the loopback run "
+             f"(failsafe/missed UAV-steps {hit})")
+    print(f"cut in lockstep: longest step {stall:.2f} s, 0 failsafe steps, trajectory.csv "
+          f"identical to the loopback run")
 
 
 def main():
@@ -294,7 +314,7 @@ def main():
     finally:
         stop(CHILDREN)
         remove_hosts()
-        if passed:
+        if passed and not os.environ.get("SWARM_NETNS_KEEP"):
             shutil.rmtree(TMP, ignore_errors=True)
         else:
             print(f"files kept in {TMP}")

@@ -246,7 +246,9 @@ TEST(Controller, ARestartedUavRejoinsAndIsAwaitedAgainInLockstep) {
     bool lost_sent_ = false, back_sent_ = false, answered_once_ = false;
   } fake(run.num_agents());
   gs::RunConfig config;
-  config.action_timeout = 5.0;  // lockstep waits for alive UAVs: a missing wait shows as zero u
+  // Lockstep waits for alive UAVs (a missing wait shows as zero u); the step in which uav 1
+  // is lost waits this long for it, then flies it with the failsafe.
+  config.action_timeout = 0.5;
   std::atomic<bool> stop{false};
   gs::run_mission(run, fake, config, stop);
   ASSERT_EQ(run.step(), kSteps);
@@ -262,6 +264,53 @@ TEST(Controller, ARestartedUavRejoinsAndIsAwaitedAgainInLockstep) {
     // Row `step` holds the action of step-1: lost for steps 2..4 (rows 3..5), flown after.
     const bool flown = r.step <= 2 || r.step >= 6;
     EXPECT_EQ(r.u.x, flown ? 0.5 : 0.0) << "step " << r.step;
+  }
+}
+
+// A liveliness lapse in lockstep (a lossy or cut link): uav 1 is reported lost while step 3
+// is awaited, and its answer to step 3 comes a few polls later. The step waits for it (it
+// was alive when the step started), applies its action, and it is alive again: the
+// trajectory is the one without the lapse.
+TEST(Controller, ALivelinessLapseInLockstepChangesNoStep) {
+  constexpr int kSteps = 8;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 23, kSteps);
+  class Lapsing : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      if (step_ == 3 && pending_ && polls_ < 3) {
+        if (polls_ == 0) inbox.add_lost(1);
+        ++polls_;
+        for (int i = 0; i < n_; i += 2) {  // uavs 0 and 2 answer at once, uav 1 later
+          link::ActionMsg* a = inbox.add_action();
+          a->uav_id = i;
+          a->mission_id = mission_id_;
+          a->step = step_;
+          a->ax = 0.5f;
+          a->ay = -0.5f;
+        }
+        return;
+      }
+      FakeLink::poll(until, inbox);
+    }
+    int polls_ = 0;
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  config.action_timeout = 5.0;  // a wait that ends by the timeout would take seconds
+  std::atomic<bool> stop{false};
+  const auto t0 = Clock::now();
+  gs::run_mission(run, fake, config, stop);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0);
+  ASSERT_EQ(run.step(), kSteps);
+  const gs::UavRecord& u = run.uavs()[1];
+  EXPECT_TRUE(u.flags.alive);
+  EXPECT_EQ(u.rejoins, 1);
+  EXPECT_EQ(u.lost_at_step, 3);
+  EXPECT_EQ(u.lost_steps, 0u);
+  EXPECT_EQ(u.flags.failsafe_steps, 0u);
+  for (const gs::TrajectoryRow& r : run.trajectory()) {
+    if (r.step == 0) continue;
+    EXPECT_EQ(r.u.x, 0.5) << "uav " << r.uav << " step " << r.step;
   }
 }
 

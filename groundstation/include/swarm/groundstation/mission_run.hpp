@@ -91,8 +91,14 @@ class MissionRun {
   Verdict submit(const link::ActionMsg& a);
   // This UAV has answered the current step (valid or rejected).
   bool answered(int uav) const { return answered_[uav]; }
-  // Every UAV still alive has answered the current step.
+  // Every UAV alive at the start of the current step, or alive now, has answered it: a UAV
+  // lost during a step is still awaited for that step (in lockstep until action_timeout),
+  // so a liveliness lapse alone (a lossy or cut link) never changes a lockstep trajectory.
   bool all_answered() const;
+  // A lost UAV's action for the current step was accepted (from its bound writer): it is
+  // there, alive again, awaited from the next step on; counted as a rejoin. False when it
+  // was not lost.
+  bool answer_rejoins(int uav);
 
   // Records a UAV's status. Returns true when it completed a rejoin: the UAV was lost, came
   // back (note_return) and now flies this mission; it is alive again and awaited.
@@ -179,6 +185,7 @@ class MissionRun {
   std::vector<world::Vec2> u_;
   std::vector<bool> answered_;
   std::vector<bool> valid_;
+  std::vector<bool> awaited_;  // alive when the current step started
   std::vector<UavRecord> uavs_;
   std::vector<TrajectoryRow> rows_;
   std::vector<double> rewards_;
