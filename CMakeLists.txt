@@ -93,6 +93,7 @@ enable_testing()
 
 add_subdirectory(world)
 add_subdirectory(shield)
+add_subdirectory(plan)
 add_subdirectory(plot)
 add_subdirectory(policy)
 add_subdirectory(deploy)

@@ -291,11 +291,19 @@ MissionFile load_mission_file(const std::string& path) {
 
 MissionFile parse_mission(const YAML::Node& root, const std::string& path) {
   MapReader top(root, path);
-  if (!top.has("mission")) top.fail("mission", "missing (navigate or roundup)");
-  const Mission mission =
-      mission_from_string(top.get_choice("mission", "navigate", {"navigate", "roundup"}));
-  MapReader world = top.child("world");
+  if (!top.has("mission")) top.fail("mission", "missing (navigate, roundup or reconnaissance)");
   MissionFile out;
+  out.kind = top.get_choice("mission", "navigate", {"navigate", "roundup", "reconnaissance"});
+  const bool recon = out.kind == "reconnaissance";
+  const Mission mission = recon ? Mission::kNavigate : mission_from_string(out.kind);
+  if (recon && !top.has("reconnaissance")) {
+    top.fail("reconnaissance", "missing: mission: reconnaissance needs its area and footprint");
+  }
+  if (!recon && top.has("reconnaissance")) {
+    top.fail("reconnaissance", "only for mission: reconnaissance");
+  }
+  if (recon) out.reconnaissance = top.raw("reconnaissance");
+  MapReader world = top.child("world");
   out.path = path;
   out.params = parse_world(world, mission);
   MapReader success = top.child("success");

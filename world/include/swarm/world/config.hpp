@@ -80,12 +80,16 @@ struct SuccessRule {
 };
 SuccessRule parse_success(MapReader& success);
 
-// A mission file: top-level `mission` (navigate|roundup), `world` (the physics and counts),
-// `success` (the rule above), `shield` (read by swarm::shield::parse_params) and `run`
-// (read by the program that runs the mission, e.g. the ground station).
+// A mission file: top-level `mission` (navigate|roundup|reconnaissance), `world` (the
+// physics and counts), `success` (the rule above), `shield` (read by
+// swarm::shield::parse_params) and `run` (read by the program that runs the mission, e.g.
+// the ground station). `mission: reconnaissance` flies navigate physics (params.mission is
+// kNavigate) to points planned from its `reconnaissance:` section (swarm::plan::recon_of).
 struct MissionFile {
   std::string path;
+  std::string kind;  // the `mission:` value as given
   MissionParams params;
+  YAML::Node reconnaissance;  // null unless kind is reconnaissance
   SuccessRule success;
   YAML::Node shield;  // null when absent
   YAML::Node run;     // null when absent

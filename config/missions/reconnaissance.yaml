@@ -1,0 +1,36 @@
+# Reconnaissance (issue 11, part 1; docs/missions.md): the ground station plans one point per
+# UAV so that the UAVs' detection footprints cover as much of the area as possible, then
+# flies them there as a navigate mission (landmarks = the points) with the navigate actors.
+# When a UAV is lost, the points are planned again for the others at the next step.
+mission: reconnaissance
+reconnaissance:
+  # The area: a polygon, vertices in order (either sense), m. Here the 2 m x 2 m square the
+  # navigate actors were trained in (landmarks spawn in [-1, 1]^2: world.landmark_spawn).
+  area: [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+  # Each UAV's detection footprint on the ground: a disc of `radius` m, or the cone of a
+  # camera at `altitude` m with a full field of view of `fov` degrees
+  # (radius = altitude * tan(fov / 2)), e.g. {altitude: 1.2, fov: 53.1} is about 0.6 m.
+  footprint: {radius: 0.6}
+  grid: 60               # cells per side of the planning grid
+  eval_grid: 200         # cells per side of the grid the covered fractions are estimated on
+  lloyd_iterations: 100  # Lloyd relaxation rounds (it stops earlier once the points settle)
+  search_iterations: 400 # rounds of the local search on the covered fraction
+  seed: 1                # k-means++ initialisation of the points
+  separation: 0.4        # m kept between two points: 2 x uav.size + 0.1 (no collision there)
+world:
+  uavs: 3                # one point per UAV (landmarks = uavs)
+  episode_length: 50     # steps: the navigate actors settle on their points within ~25
+success:
+  max_collisions: 0
+  count: avoidable
+shield:
+  enabled: true
+  margin: 0.1
+  horizon: 6
+run:
+  seed: 1
+  mode: lockstep
+  rate_hz: 10
+  ready_timeout: 20
+  action_timeout: 2
+  steps: 0
