@@ -7,12 +7,13 @@ add_library(swarm_gs_core STATIC
   src/controller.cpp
   src/outputs.cpp
   src/launcher.cpp
-  src/live_map.cpp)
+  src/live_map.cpp
+  src/recon.cpp)
 add_library(swarm::gs_core ALIAS swarm_gs_core)
 target_include_directories(swarm_gs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The episode contract (seed rule, metrics, success, trajectory rows) comes from swarm::world.
 target_link_libraries(swarm_gs_core
-  PUBLIC swarm::link swarm::world swarm::shield
+  PUBLIC swarm::link swarm::world swarm::shield swarm::plan
   PRIVATE swarm::plot nlohmann_json::nlohmann_json swarm::warnings)
 
 # The live map over HTTP (cpp-httplib from Debian, found with pkg-config for its flags); the

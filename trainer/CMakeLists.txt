@@ -10,13 +10,14 @@ add_library(swarm_trainer
   src/rollout.cpp
   src/bench.cpp
   src/oracle.cpp
+  src/recon_eval.cpp
 )
 add_library(swarm::trainer ALIAS swarm_trainer)
 target_include_directories(swarm_trainer PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Threads REQUIRED)
 target_link_libraries(swarm_trainer
-  PUBLIC swarm::world swarm::policy swarm::shield Eigen3::Eigen yaml-cpp
+  PUBLIC swarm::world swarm::plan swarm::policy swarm::shield Eigen3::Eigen yaml-cpp
   PRIVATE swarm::plot swarm::warnings nlohmann_json::nlohmann_json Threads::Threads)
 # The instruction set is chosen for the whole build in the root CMakeLists (SWARM_ARCH).
 target_compile_options(swarm_trainer PRIVATE -O3)

@@ -16,7 +16,7 @@ reconnaissance:
   lloyd_iterations: 100  # Lloyd relaxation rounds (it stops earlier once the points settle)
   search_iterations: 400 # rounds of the local search on the covered fraction
   seed: 1                # k-means++ initialisation of the points
-  separation: 0.4        # m kept between two points: 2 x uav.size + 0.1 (no collision there)
+  separation: 0.45       # m kept between two points: 2 x uav.size + the shield margin
 world:
   uavs: 3                # one point per UAV (landmarks = uavs)
   episode_length: 50     # steps: the navigate actors settle on their points within ~25
@@ -25,7 +25,7 @@ success:
   count: avoidable
 shield:
   enabled: true
-  margin: 0.1
+  margin: 0.15           # m beyond the two radii; navigate.yaml has 0.1 (docs/missions.md)
   horizon: 6
 run:
   seed: 1

@@ -84,6 +84,10 @@ class Loop {
     Clock::time_point tick = Clock::now();
     bool aborted = false;
     while (!run_.finished() && !aborted) {
+      if (hooks.replan && !replace_pending_ && hooks.replan(run_, pending_fixed_)) {
+        replace_pending_ = true;
+        replan_pending_ = true;
+      }
       apply_replace();
       run_.fill_states(since_ns(t0_), states_);
       link_.expect_actions(run_.alive_count());
@@ -149,11 +153,13 @@ class Loop {
   void apply_replace() {
     if (!replace_pending_) return;
     replace_pending_ = false;
+    const bool replan = replan_pending_;
+    replan_pending_ = false;
     try {
       run_.replace_fixed(pending_fixed_);
     } catch (const std::exception& e) {
       // Checked on receipt; the mission cannot change its count, so this is a bug guard.
-      run_.answer_command(false, e.what());
+      if (!replan) run_.answer_command(false, e.what());
       std::fprintf(stderr, "swarm-groundstation: replace refused: %s\n", e.what());
       return;
     }
@@ -161,6 +167,11 @@ class Loop {
     mission_.revision = run_.revision();
     mission_.fixed = run_.state().fixed;  // same count: no allocation
     link_.publish_mission(mission_);
+    if (replan) {
+      std::fprintf(stderr, "swarm-groundstation: re-planned for the UAVs still flying: places "
+                           "from step %d (revision %u)\n", run_.step(), run_.revision());
+      return;
+    }
     char reply[96];
     std::snprintf(reply, sizeof reply, "places replaced from step %d (revision %u)", run_.step(),
                   run_.revision());
@@ -375,6 +386,7 @@ class Loop {
   link::MissionInfo mission_;  // as last published
   std::vector<world::Vec2> pending_fixed_;  // places of a replace not applied yet
   bool replace_pending_ = false;
+  bool replan_pending_ = false;  // the pending places come from Hooks::replan
   link::LogLimit rejected_log_;  // counts every rejected action, prints a few
   link::LogLimit refused_command_log_;
   // Per UAV: when it came back after a loss, and whether its first actor action since is

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -28,8 +29,10 @@
 #include "swarm/groundstation/map_server.hpp"
 #include "swarm/groundstation/mission_run.hpp"
 #include "swarm/groundstation/outputs.hpp"
+#include "swarm/groundstation/recon.hpp"
 #include "swarm/groundstation/run_config.hpp"
 #include "swarm/process/signals.hpp"
+#include "swarm/plan/recon_config.hpp"
 #include "swarm/policy/actor.hpp"
 #include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
@@ -53,6 +56,7 @@ struct Mission {
   swarm::world::MissionFile file;
   sg::RunConfig config;
   swarm::shield::Params shield;
+  std::optional<swarm::plan::ReconSpec> recon;  // mission: reconnaissance
 };
 
 // The live map (--http): the map and the server that shows it; both empty without --http.
@@ -117,7 +121,8 @@ int parse_options(int argc, char** argv, Options& o) {
 // Reads the mission file and applies the command line to it; warns about options that do
 // nothing. Throws on bad input, naming the file and key.
 Mission build_mission(const Options& o) {
-  Mission m{swarm::world::load_mission_file(o.mission_file), {}, {}};
+  Mission m{swarm::world::load_mission_file(o.mission_file), {}, {}, std::nullopt};
+  m.recon = swarm::plan::recon_of(m.file);
   m.config = sg::parse_run(m.file.run, o.mission_file, swarm::world::num_agents(m.file.params));
   sg::RunConfig& config = m.config;
   if (o.seed >= 0) config.seed = static_cast<std::uint64_t>(o.seed);
@@ -205,19 +210,32 @@ std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::
 // What the mission loop reports while it runs: progress lines (about five per mission),
 // the live map, who is still awaited, and children that died before the start.
 sg::Hooks make_hooks(const Options& o, const sg::MissionRun& run, const Map& m,
-                     sg::OnboardLauncher* launcher) {
+                     sg::OnboardLauncher* launcher, sg::ReconTracker* recon) {
   sg::Hooks hooks;
   const int every = std::max(1, run.steps() / 5);
   const bool navigate = run.params().mission == swarm::world::Mission::kNavigate;
   sg::LiveMap* map = m.map.get();
-  hooks.progress = [every, navigate, printed = 0, map](const sg::MissionRun& r) mutable {
+  hooks.progress = [every, navigate, printed = 0, map, recon](const sg::MissionRun& r) mutable {
+    if (recon) recon->record(r);
     if (map) map->publish(r, swarm::link::Outcome::kRunning);
     if (r.step() == printed || (r.step() % every != 0 && !r.finished())) return;
     printed = r.step();
-    std::fprintf(stderr, "swarm-groundstation: step %d/%d  R %.3f  %s %d\n", r.step(),
+    std::fprintf(stderr, "swarm-groundstation: step %d/%d  R %.3f  %s %d", r.step(),
                  r.steps(), r.metrics().R, navigate ? "occupied" : "captures",
                  navigate ? r.metrics().landmarks_occupied : r.metrics().captures);
+    if (recon) std::fprintf(stderr, "  covered %.3f", recon->covered_fraction());
+    std::fprintf(stderr, "\n");
   };
+  if (recon) {
+    hooks.replan = [recon](const sg::MissionRun& r, std::vector<swarm::world::Vec2>& places) {
+      if (!recon->replan(r, places)) return false;
+      const sg::ReconTracker::PlanRecord& p = recon->plans().back();
+      std::fprintf(stderr, "swarm-groundstation: %zu UAVs flying: %zu points planned at step %d, "
+                           "planned_fraction %.4f\n",
+                   p.uavs.size(), p.points.size(), p.step, p.planned_fraction);
+      return true;
+    };
+  }
   if (map) {
     hooks.commands = [map](std::vector<swarm::link::MissionInfo>& c) { map->take_commands(c); };
   }
@@ -250,7 +268,7 @@ sg::Hooks make_hooks(const Options& o, const sg::MissionRun& run, const Map& m,
 
 // The result on stdout (key=value lines, docs/runtime.md) and the files in --out.
 void report(const Options& o, const Mission& m, const sg::MissionRun& run,
-            const sg::GsNode& node, const sg::RunResult& result) {
+            const sg::GsNode& node, const sg::RunResult& result, const sg::ReconTracker* recon) {
   if (!result.error.empty()) {
     std::fprintf(stderr, "swarm-groundstation: error: %s\n", result.error.c_str());
     // Nothing was flown: no metrics, which would read as a flown mission's zeros.
@@ -263,6 +281,10 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
     // Only the mission kind's figures: landmarks for navigate, captures for roundup.
     if (navigate) {
       std::printf("landmarks_occupied=%d\n", run.metrics().landmarks_occupied);
+      if (recon) {
+        std::printf("planned_fraction=%.6f\ncovered_fraction=%.6f\nplans=%zu\n",
+                    recon->planned_fraction(), recon->covered_fraction(), recon->plans().size());
+      }
     } else {
       std::printf("captures=%d\n", run.metrics().captures);
     }
@@ -293,8 +315,9 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
   if (!o.out_dir.empty()) {
     fs::create_directories(o.out_dir);
     sg::write_trajectory_csv((fs::path(o.out_dir) / "trajectory.csv").string(), run);
-    sg::write_summary_json((fs::path(o.out_dir) / "summary.json").string(), run, m.config, result);
-    sg::write_trajectory_svg((fs::path(o.out_dir) / "trajectory.svg").string(), run);
+    sg::write_summary_json((fs::path(o.out_dir) / "summary.json").string(), run, m.config, result,
+                           recon);
+    sg::write_trajectory_svg((fs::path(o.out_dir) / "trajectory.svg").string(), run, recon);
     std::printf("out=%s\n", o.out_dir.c_str());
   }
   std::fflush(stdout);
@@ -342,6 +365,30 @@ int main(int argc, char** argv) {
     sg::MissionRun run(mission.file.params, mission.config.seed, new_mission_id(),
                        mission.config.steps);
     run.set_rules(mission.file.success, mission.shield);
+    // Reconnaissance: the planned points are the landmarks, the goal is their coverage.
+    std::unique_ptr<sg::ReconTracker> recon;
+    if (mission.recon) {
+      recon = std::make_unique<sg::ReconTracker>(*mission.recon, run.params().num_uavs,
+                                                 run.steps());
+      run.set_initial_fixed(recon->initial_places());
+      run.set_goal([t = recon.get()] { return t->goal_met(); });
+      recon->record(run);
+      std::string pts;
+      for (const swarm::world::Vec2& q : recon->initial_places()) {
+        char b[48];
+        std::snprintf(b, sizeof b, " (%.3f, %.3f)", q.x, q.y);
+        pts += b;
+      }
+      std::fprintf(stderr, "swarm-groundstation: reconnaissance: footprint %.3f m, %d points%s, "
+                           "planned_fraction %.4f\n",
+                   mission.recon->radius, run.params().num_uavs, pts.c_str(),
+                   recon->planned_fraction());
+      if (!recon->first_plan().separated) {
+        std::fprintf(stderr, "swarm-groundstation: warning: the area is too small to keep the "
+                             "points %.2f m apart (reconnaissance.separation)\n",
+                     mission.recon->options.min_separation);
+      }
+    }
     for (std::size_t i = 0; i < mission.config.model_checksums.size(); ++i) {
       run.require_checksum(static_cast<int>(i), mission.config.model_checksums[i]);
     }
@@ -352,17 +399,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "swarm-groundstation: mission %s (id %u), %d UAVs, %d steps, %s, seed %llu, "
                  "domain %d, shield %s\n",
-                 swarm::world::to_string(run.params().mission), run.mission_id(), run.num_agents(),
+                 mission.file.kind.c_str(), run.mission_id(), run.num_agents(),
                  run.steps(), sg::to_string(mission.config.mode),
                  static_cast<unsigned long long>(mission.config.seed), o.dds.domain,
                  mission.shield.enabled ? "on" : "off");
     sg::RunResult result = sg::run_mission(run, node, mission.config, stop.flag(),
-                                           make_hooks(o, run, map, launcher.get()));
+                                           make_hooks(o, run, map, launcher.get(), recon.get()));
     result.foreign_statuses = node.senders().refused_statuses();
     result.foreign_actions = node.senders().refused_actions();
     result.foreign_sources = node.senders().sources();
     if (launcher) launcher->stop_all(std::chrono::milliseconds(3000));
-    report(o, mission, run, node, result);
+    report(o, mission, run, node, result, recon.get());
     linger_live_map(o, map, run, result, stop);
     if (!result.error.empty()) return 2;
     return exit_code(result.outcome);

@@ -195,6 +195,16 @@ void MissionRun::replace_fixed(const std::vector<world::Vec2>& fixed) {
   replaces_.push_back({state_.t, revision_, fixed});
 }
 
+void MissionRun::set_initial_fixed(const std::vector<world::Vec2>& fixed) {
+  if (state_.t != 0 || revision_ != 0) {
+    throw std::invalid_argument("set_initial_fixed: the mission has started");
+  }
+  const std::string why = check_places(fixed);
+  if (!why.empty()) throw std::invalid_argument("initial places: " + why);
+  state_.fixed = fixed;
+  initial_fixed_ = fixed;
+}
+
 void MissionRun::answer_command(bool ok, const std::string& reply) {
   ++commands_handled_;
   last_command_ok_ = ok;
@@ -255,10 +265,16 @@ void MissionRun::fill_status(link::Outcome outcome, std::uint64_t stamp_ns,
   for (std::size_t i = 0; i < uavs_.size(); ++i) s.uavs[i] = uavs_[i].flags;
 }
 
-bool MissionRun::goal_met() const { return world::episode_success(params_, metrics_); }
+bool MissionRun::goal_met() const {
+  return goal_ ? goal_() : world::episode_success(params_, metrics_);
+}
 
 bool MissionRun::succeeded() const {
-  return world::mission_success(params_, metrics_, spawn_floor_, success_);
+  if (!goal_) return world::mission_success(params_, metrics_, spawn_floor_, success_);
+  return goal_() &&
+         world::counted_collisions(metrics_, spawn_floor_, success_) <= success_.max_collisions &&
+         world::counted_obstacle_contacts(metrics_, spawn_floor_, success_) <=
+             success_.max_obstacle_contacts;
 }
 
 namespace {

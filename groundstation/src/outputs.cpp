@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -44,12 +45,46 @@ void write_trajectory_csv(const std::string& path, const MissionRun& run) {
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": write failed");
 }
 
+namespace {
+
+nlohmann::json points_json(const std::vector<world::Vec2>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const world::Vec2& q : v) a.push_back({q.x, q.y});
+  return a;
+}
+
+// Reconnaissance: the fractions at the top level (as issue 11 names them), the rest in
+// "reconnaissance". The course has one entry per step 0..steps flown (null: not flown).
+void add_recon(nlohmann::json& j, const ReconTracker& t) {
+  using nlohmann::json;
+  j["mission"] = "reconnaissance";
+  j["planned_fraction"] = t.planned_fraction();
+  j["covered_fraction"] = t.covered_fraction();
+  json course = json::array();
+  for (double c : t.course()) course.push_back(std::isfinite(c) ? json(c) : json(nullptr));
+  j["covered_fraction_course"] = course;
+  json plans = json::array();
+  for (const ReconTracker::PlanRecord& p : t.plans()) {
+    plans.push_back({{"step", p.step}, {"revision", p.revision}, {"uavs", p.uavs},
+                     {"points", points_json(p.points)}, {"places", points_json(p.places)},
+                     {"planned_fraction", p.planned_fraction}});
+  }
+  j["reconnaissance"] = {{"area", points_json(t.spec().area)},
+                         {"footprint_radius", t.spec().radius},
+                         {"goal_share", kReconGoalShare},
+                         {"lloyd_fraction", t.first_plan().lloyd_fraction},
+                         {"plans", plans}};
+}
+
+}  // namespace
+
 void write_summary_json(const std::string& path, const MissionRun& run, const RunConfig& config,
-                        const RunResult& result) {
+                        const RunResult& result, const ReconTracker* recon) {
   using nlohmann::json;
   const world::EpisodeMetrics& m = run.metrics();
   json j;
   j["mission"] = world::to_string(run.params().mission);
+  if (recon != nullptr) add_recon(j, *recon);
   j["mode"] = to_string(config.mode);
   if (config.mode == Mode::kRealtime) j["rate_hz"] = config.rate_hz;
   j["seed"] = run.seed();
@@ -159,7 +194,8 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
-void write_trajectory_svg(const std::string& path, const MissionRun& run) {
+void write_trajectory_svg(const std::string& path, const MissionRun& run,
+                          const ReconTracker* recon) {
   const int n = run.num_agents();
   std::vector<std::vector<world::Vec2>> paths(n);
   for (const TrajectoryRow& r : run.trajectory()) paths[r.uav].push_back(r.p);
@@ -197,7 +233,23 @@ void write_trajectory_svg(const std::string& path, const MissionRun& run) {
                               : ""});
     }
   }
-  plot::write_trajectory_svg(path, run.params(), run.initial_fixed(), paths, roles, title, marks);
+  plot::Coverage coverage;
+  if (recon != nullptr) {
+    title = "reconnaissance" + title.substr(title.find(','));
+    coverage.area = recon->spec().area;
+    coverage.radius = recon->spec().radius;
+    coverage.planned = recon->plans().back().points;
+    for (int i = 0; i < n; ++i) {
+      const bool lost = i < run.params().num_uavs && !run.alive(i);
+      coverage.footprints.push_back(lost ? world::Vec2{NAN, NAN} : run.state().p[i]);
+    }
+    char note[96];
+    std::snprintf(note, sizeof note, "planned %.3f, covered %.3f", recon->planned_fraction(),
+                  recon->covered_fraction());
+    coverage.note = note;
+  }
+  plot::write_trajectory_svg(path, run.params(), run.initial_fixed(), paths, roles, title, marks,
+                             recon != nullptr ? &coverage : nullptr);
 }
 
 }  // namespace swarm::groundstation

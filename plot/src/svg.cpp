@@ -114,7 +114,7 @@ std::string trajectory_svg(const world::MissionParams& params,
                            const std::vector<world::Vec2>& fixed,
                            const std::vector<std::vector<world::Vec2>>& paths,
                            const std::vector<world::Role>& roles, const std::string& title,
-                           const std::vector<Mark>& marks) {
+                           const std::vector<Mark>& marks, const Coverage* coverage) {
   const double scale = kArenaPx / (2.0 * kArenaHalf);  // px per m
   const double top = title.empty() ? kMargin : kMargin + 10.0;
   auto px = [&](world::Vec2 p) { return kMargin + (p.x + kArenaHalf) * scale; };
@@ -143,6 +143,31 @@ std::string trajectory_svg(const world::MissionParams& params,
   os << "<rect x=\"" << num(px({-1, 1})) << "\" y=\"" << num(py({-1, 1})) << "\" width=\""
      << num(2 * scale) << "\" height=\"" << num(2 * scale)
      << "\" fill=\"none\" stroke=\"#bbb\" stroke-dasharray=\"4 4\"/>\n";
+
+  if (coverage != nullptr) {
+    bool ok = !coverage->area.empty();
+    for (const world::Vec2& v : coverage->area) ok = ok && world::finite(v);
+    if (ok) {
+      os << "<polygon points=\"";
+      for (std::size_t k = 0; k < coverage->area.size(); ++k) {
+        os << (k ? " " : "") << num(px(coverage->area[k])) << "," << num(py(coverage->area[k]));
+      }
+      os << "\" fill=\"#009E73\" fill-opacity=\"0.08\" stroke=\"#009E73\" stroke-width=\"2\"/>\n";
+    }
+    const double r = std::isfinite(coverage->radius) ? coverage->radius * scale : 0.0;
+    for (const world::Vec2& q : coverage->planned) {
+      if (!world::finite(q)) continue;
+      os << "<circle cx=\"" << num(px(q)) << "\" cy=\"" << num(py(q)) << "\" r=\"" << num(r)
+         << "\" fill=\"none\" stroke=\"#009E73\" stroke-dasharray=\"6 4\"/>\n";
+    }
+    for (std::size_t i = 0; i < coverage->footprints.size(); ++i) {
+      const world::Vec2 q = coverage->footprints[i];
+      if (!world::finite(q)) continue;
+      os << "<circle cx=\"" << num(px(q)) << "\" cy=\"" << num(py(q)) << "\" r=\"" << num(r)
+         << "\" fill=\"" << colour(i) << "\" fill-opacity=\"0.12\" stroke=\"" << colour(i)
+         << "\"/>\n";
+    }
+  }
 
   for (const world::Vec2& f : fixed) {
     if (!world::finite(f)) continue;
@@ -244,6 +269,24 @@ std::string trajectory_svg(const world::MissionParams& params,
     text(os, lx + 30, ly + 4, mark_names[k]);
     ly += 20;
   }
+  if (coverage != nullptr) {
+    os << "<rect x=\"" << num(lx) << "\" y=\"" << num(ly - 6) << "\" width=\"24\" height=\"12\""
+       << " fill=\"#009E73\" fill-opacity=\"0.08\" stroke=\"#009E73\" stroke-width=\"2\"/>\n";
+    text(os, lx + 30, ly + 4, "area");
+    ly += 20;
+    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
+       << "\" r=\"7\" fill=\"#444\" fill-opacity=\"0.12\" stroke=\"#444\"/>\n";
+    text(os, lx + 30, ly + 4, "footprint at the end");
+    ly += 20;
+    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
+       << "\" r=\"7\" fill=\"none\" stroke=\"#009E73\" stroke-dasharray=\"3 2\"/>\n";
+    text(os, lx + 30, ly + 4, "planned footprint");
+    ly += 20;
+    if (!coverage->note.empty()) {
+      text(os, lx, ly + 4, coverage->note, "start", " font-size=\"11\"");
+      ly += 20;
+    }
+  }
   text(os, lx, ly + 4, "grid 0.5 m; dashed: spawn", "start", " font-size=\"11\"");
   os << "</svg>\n";
   return os.str();
@@ -253,8 +296,8 @@ void write_trajectory_svg(const std::string& path, const world::MissionParams& p
                           const std::vector<world::Vec2>& fixed,
                           const std::vector<std::vector<world::Vec2>>& paths,
                           const std::vector<world::Role>& roles, const std::string& title,
-                          const std::vector<Mark>& marks) {
-  write_file(path, trajectory_svg(params, fixed, paths, roles, title, marks));
+                          const std::vector<Mark>& marks, const Coverage* coverage) {
+  write_file(path, trajectory_svg(params, fixed, paths, roles, title, marks, coverage));
 }
 
 std::string line_plot_svg(const std::string& title, const std::string& xlabel,

@@ -66,3 +66,13 @@ add_test(NAME browser_live_map
           ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(browser_live_map PROPERTIES TIMEOUT 200 LABELS "dds;browser"
   SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAIL ")
+
+# Reconnaissance missions (tests/dds/recon_test.py): flown with the shipped navigate actors
+# and equal to swarm-trainer eval; a UAV lost and the points planned again for the others.
+foreach(name fly lost)
+  add_test(NAME recon_${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/recon_test.py
+            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
+  set_tests_properties(recon_${name} PROPERTIES TIMEOUT 150 LABELS dds
+    FAIL_REGULAR_EXPRESSION "FAIL ")
+endforeach()

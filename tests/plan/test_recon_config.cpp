@@ -54,7 +54,7 @@ TEST(recon_config, shipped_mission_reads_and_plans) {
   ASSERT_TRUE(spec.has_value());
   EXPECT_EQ(spec->area.size(), 4u);
   EXPECT_DOUBLE_EQ(spec->radius, 0.6);
-  EXPECT_DOUBLE_EQ(spec->options.min_separation, 0.4);
+  EXPECT_DOUBLE_EQ(spec->options.min_separation, 0.45);
   const sp::Plan p = sp::plan_for(*spec, f.params.num_uavs);
   EXPECT_EQ(p.points.size(), 3u);
   EXPECT_GT(p.planned_fraction, 0.75);

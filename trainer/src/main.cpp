@@ -8,12 +8,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "swarm/policy/actor.hpp"
 #include "swarm/trainer/bench.hpp"
 #include "swarm/trainer/config.hpp"
+#include "swarm/plan/recon_config.hpp"
+#include "swarm/trainer/recon_eval.hpp"
 #include "swarm/trainer/rollout.hpp"
 #include "swarm/trainer/train.hpp"
 #include "swarm/world/config.hpp"
@@ -140,6 +143,19 @@ int cmd_eval(const EvalArgs& a) {
   trainer::JointPolicy pol = kind == trainer::PolicyKind::kActor ? trainer::JointPolicy(actors)
                                                                   : trainer::JointPolicy(kind);
   apply_target(a, params, pol);
+  if (const std::optional<plan::ReconSpec> recon = plan::recon_of(mission)) {
+    // Reconnaissance: the planned points are the landmarks; coverage figures (docs/missions.md).
+    if (!a.dump.empty()) throw std::runtime_error("eval: --dump is not supported for reconnaissance");
+    const trainer::ReconEvalSummary s = trainer::evaluate_recon(
+        params, *recon, pol, static_cast<std::uint64_t>(a.seed), a.episodes, shield_params, mission.success);
+    std::fputs(trainer::recon_table(s).c_str(), stdout);
+    if (!a.json.empty()) {
+      std::ofstream out(a.json);
+      if (!out) throw std::runtime_error(a.json + ": cannot open for writing");
+      out << trainer::recon_json(s);
+    }
+    return 0;
+  }
   std::FILE* dump = nullptr;
   if (!a.dump.empty()) {
     std::filesystem::create_directories(a.dump);

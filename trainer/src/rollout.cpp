@@ -159,10 +159,17 @@ class SpawnContacts {
 }  // namespace
 
 EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
-                             std::uint64_t episode, const StepSink& sink, shield::TeamShield* shield) {
+                             std::uint64_t episode, const StepSink& sink, shield::TeamShield* shield,
+                             const std::vector<world::Vec2>* places) {
   const int n = world::num_agents(p);
   world::Rng rng(world::episode_seed(seed, episode));
   world::State s = world::reset(p, rng);
+  if (places != nullptr) {
+    if (places->size() != s.fixed.size())
+      throw std::invalid_argument("rollout: " + std::to_string(places->size()) + " places for " +
+                                  std::to_string(s.fixed.size()) + " landmarks");
+    s.fixed = *places;
+  }
   std::vector<world::Vec2> u(static_cast<std::size_t>(n));
   std::vector<double> r(static_cast<std::size_t>(n));
   EpisodeStats out;

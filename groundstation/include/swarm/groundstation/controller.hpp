@@ -115,8 +115,12 @@ struct RunResult {
 // is pointless (a child process died); `waiting` every few seconds while UAVs are awaited,
 // with the ids not ready yet and the seconds waited; `commands` appends operator commands
 // that came another way (the live map) to those from DDS, before they are handled.
+// `replan` is asked at every step boundary (before the states go out) and may return true
+// with new places: they are flown from that step on as a new revision, like a replace but
+// answering no operator command (reconnaissance after a UAV is lost; recon.hpp).
 struct Hooks {
   std::function<void(const MissionRun&)> progress;
+  std::function<bool(const MissionRun&, std::vector<world::Vec2>& places)> replan;
   std::function<std::string()> health;
   std::function<void(const std::vector<int>& missing, double waited_s)> waiting;
   std::function<void(std::vector<link::MissionInfo>& commands)> commands;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,13 @@ class MissionRun {
   const std::vector<ReplaceRecord>& replaces() const { return replaces_; }
   // Places at the start (revision 0).
   const std::vector<world::Vec2>& initial_fixed() const { return initial_fixed_; }
+  // Replaces the places the reset drew, before the mission starts (revision 0; e.g. the
+  // reconnaissance points). Throws std::invalid_argument as replace_fixed does, or when
+  // the mission has started.
+  void set_initial_fixed(const std::vector<world::Vec2>& fixed);
+  // The mission's own goal instead of the episode contract's (e.g. reconnaissance: the
+  // covered fraction); the success rule's collision limits still apply. Before the start.
+  void set_goal(std::function<bool()> goal) { goal_ = std::move(goal); }
 
   // The answer to an operator command, carried by every mission status from now on.
   void answer_command(bool ok, const std::string& reply);
@@ -203,6 +211,7 @@ class MissionRun {
   std::vector<int> capture_steps_;
   double last_step_us_ = -1.0;
   std::uint32_t refused_commands_ = 0;
+  std::function<bool()> goal_;  // empty: the episode contract's goal
 };
 
 }  // namespace swarm::groundstation

@@ -6,6 +6,7 @@
 
 #include "swarm/groundstation/controller.hpp"
 #include "swarm/groundstation/mission_run.hpp"
+#include "swarm/groundstation/recon.hpp"
 #include "swarm/groundstation/run_config.hpp"
 
 namespace swarm::groundstation {
@@ -23,8 +24,11 @@ StepTimes step_times(const std::vector<double>& step_us);
 std::string trajectory_csv(const MissionRun& run);
 // Throws std::runtime_error naming the file it cannot write.
 void write_trajectory_csv(const std::string& path, const MissionRun& run);
+// `recon` (reconnaissance missions, else null) adds planned_fraction, covered_fraction,
+// its course and the plans to summary.json, and the area and footprints to the SVG.
 void write_summary_json(const std::string& path, const MissionRun& run, const RunConfig& config,
-                        const RunResult& result);
-void write_trajectory_svg(const std::string& path, const MissionRun& run);
+                        const RunResult& result, const ReconTracker* recon = nullptr);
+void write_trajectory_svg(const std::string& path, const MissionRun& run,
+                          const ReconTracker* recon = nullptr);
 
 }  // namespace swarm::groundstation

@@ -20,6 +20,17 @@ struct Mark {
   std::string label;
 };
 
+// Reconnaissance (docs/missions.md): the area, and detection footprints of `radius` m at
+// each agent's final position (footprints[i] for agent i; a non-finite entry draws none,
+// e.g. a lost UAV) and, dashed, at the planned points.
+struct Coverage {
+  std::vector<world::Vec2> area;        // polygon, m
+  double radius = 0.0;                  // m
+  std::vector<world::Vec2> footprints;  // per agent
+  std::vector<world::Vec2> planned;
+  std::string note;                     // a line under the legend (e.g. the fractions)
+};
+
 // The arena [-1.5, 1.5]^2 m. paths[i] is agent i's positions, m, in step order, and
 // roles[i] its role (UAVs and pursuers from a palette, targets green); non-finite points
 // are skipped. Drawn: landmarks (navigate; with their occupy radius dashed) or
@@ -30,13 +41,15 @@ std::string trajectory_svg(const world::MissionParams& params,
                            const std::vector<world::Vec2>& fixed,
                            const std::vector<std::vector<world::Vec2>>& paths,
                            const std::vector<world::Role>& roles, const std::string& title = "",
-                           const std::vector<Mark>& marks = {});
+                           const std::vector<Mark>& marks = {},
+                           const Coverage* coverage = nullptr);
 // Writes trajectory_svg(...) to `path`; throws std::runtime_error naming the file on failure.
 void write_trajectory_svg(const std::string& path, const world::MissionParams& params,
                           const std::vector<world::Vec2>& fixed,
                           const std::vector<std::vector<world::Vec2>>& paths,
                           const std::vector<world::Role>& roles, const std::string& title = "",
-                          const std::vector<Mark>& marks = {});
+                          const std::vector<Mark>& marks = {},
+                          const Coverage* coverage = nullptr);
 
 // One curve: mean over seeds at each x, and an optional band [lo, hi] (e.g. min/max or a
 // confidence interval; leave lo and hi empty for no band). All vectors as long as x.

@@ -86,10 +86,12 @@ using StepSink = std::function<void(int step, const world::State& s, const world
 // Plays episode `episode` of a run with seed `seed`; returns what its steps added up to
 // (returns under params.reward). With a shield, every step's actions pass through
 // shield->apply() (after the policy, before world::step); the shield is reset at the start
-// of the episode.
+// of the episode. `places` (reconnaissance: the planned points) replace the landmarks the
+// reset drew, before the first step (the agents' reset is the same).
 EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy, std::uint64_t seed,
                              std::uint64_t episode, const StepSink& sink = {},
-                             shield::TeamShield* shield = nullptr);
+                             shield::TeamShield* shield = nullptr,
+                             const std::vector<world::Vec2>* places = nullptr);
 
 struct Stat {
   double mean = 0.0;

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Measures reconnaissance (docs/missions.md) and writes docs/results/recon/: the planned and
+# covered fractions of config/missions/reconnaissance.yaml (3 UAVs) with the shipped
+# navigate actors (shield on as shipped, and off), and of reconnaissance6.yaml (6 UAVs)
+# with models/navigate6 when it is there, each beside the oracle and random policies, on
+# held-out episodes (seed 200000; the shield margin was chosen on seed 100000), then
+# tables.md. Needs a build (scripts/test.sh or scripts/demo.sh builds one).
+#
+#   scripts/recon_eval.sh [--episodes N] [--out DIR]
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+episodes=1000
+seed=200000
+out="$SWARM_ROOT/docs/results/recon"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --episodes) episodes=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
+  esac
+done
+bin="$SWARM_BUILD/bin"
+[ -x "$bin/swarm-trainer" ] || { swarm_log "error: build first (no $bin/swarm-trainer)"; exit 1; }
+mkdir -p "$out"
+
+run() {  # name mission_file extra-args...
+  local name=$1 file=$2
+  shift 2
+  "$bin/swarm-trainer" eval --mission "$SWARM_ROOT/config/missions/$file" --episodes "$episodes" \
+    --seed "$seed" --json "$out/$name.json" "$@" > "$out/$name.txt"
+  swarm_log "$name: $(grep -E 'covered / planned' "$out/$name.txt" | tr -s ' ')"
+}
+
+run recon3_actor reconnaissance.yaml --models "$SWARM_ROOT/models/navigate"
+run recon3_actor_shield_off reconnaissance.yaml --models "$SWARM_ROOT/models/navigate" --shield off
+run recon3_oracle reconnaissance.yaml --policy oracle
+run recon3_random reconnaissance.yaml --policy random
+if [ -f "$SWARM_ROOT/models/navigate6/agent0.actor" ]; then
+  run recon6_actor reconnaissance6.yaml --models "$SWARM_ROOT/models/navigate6"
+else
+  rm -f "$out/recon6_actor.json" "$out/recon6_actor.txt"
+  swarm_log "no models/navigate6: 6 UAVs with the oracle and random policies only"
+fi
+run recon6_oracle reconnaissance6.yaml --policy oracle
+run recon6_random reconnaissance6.yaml --policy random
+
+python3 - "$out" "$episodes" "$seed" <<'PY'
+import json, pathlib, sys
+out, episodes, seed = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3]
+rows = []
+for f in sorted(out.glob("recon*.json")):
+    j = json.loads(f.read_text())
+    c, r = j["covered_fraction"], j["covered_over_planned"]
+    rows.append(f"| {f.stem} | {j['uavs']} | {j['policy']} | {'on' if j['shield']['enabled'] else 'off'} "
+                f"| {j['planned_fraction']:.4f} | {c['mean']:.4f} ± {c['ci95']:.4f} (min {c['min']:.4f}) "
+                f"| {r['mean']:.4f} (min {r['min']:.4f}) | {j['goal_rate']:.3f} "
+                f"| {j['collisions_beyond_floor']['mean']:.3f} | {j['collision_free_rate']:.3f} |")
+text = (f"# Reconnaissance results ({episodes} episodes, seed {seed}; scripts/recon_eval.sh)\n\n"
+        "| run | UAVs | policy | shield | planned_fraction | covered_fraction at the end | "
+        "covered / planned | episodes with covered >= 0.95 x planned | collisions beyond the "
+        "spawn floor / episode | episodes without them |\n|---|---|---|---|---|---|---|---|---|---|\n"
+        + "\n".join(rows) + "\n")
+(out / "tables.md").write_text(text)
+print(text)
+PY

@@ -1,0 +1,187 @@
+#!/usr/bin/env python3
+"""Loopback DDS tests of reconnaissance missions (docs/missions.md; functional: fresh
+processes). `fly`: the shipped config/missions/reconnaissance.yaml with the shipped
+navigate actors, lockstep, equal to `swarm-trainer eval` on the same seed (points,
+covered_fraction, collisions), with the fractions, their course and the footprints in the
+outputs. `lost`: a UAV's onboard process is killed mid-mission; the ground station plans
+points for the two still flying (a new revision) and they are the planner's 2-UAV points.
+Each test has its own DDS domain (SWARM_TEST_DOMAIN_BASE plus a slot) and topic prefix.
+Usage: recon_test.py BIN_DIR SOURCE_DIR TEST_NAME
+"""
+import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+from case_runner import run_case, spawn_logged  # noqa: E402  (tests/dds/case_runner.py)
+
+BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
+QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
+MODELS = SRC / "models" / "navigate"
+MISSION = SRC / "config" / "missions" / "reconnaissance.yaml"
+OFFSETS = {"fly": 0, "lost": 1}
+DOMAIN_BASE = int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0"))
+DOMAIN = (DOMAIN_BASE + (os.getpid() % 10) * 2 + OFFSETS[NAME]) % 233
+PREFIX = f"recon_{NAME}_{os.getpid()}"
+TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_recon_{NAME}_"))
+CHILDREN = []
+
+
+def fail(msg):
+    print(f"FAIL recon_{NAME}: {msg}")
+    sys.exit(1)
+
+
+def dds_args():
+    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+
+
+def spawn(args, log):
+    return spawn_logged(args, TMP / log, CHILDREN)
+
+
+def wait_for_line(log, text, timeout):
+    until = time.monotonic() + timeout
+    while time.monotonic() < until:
+        if text in (TMP / log).read_text():
+            return True
+        time.sleep(0.01)
+    return False
+
+
+def finish(p, timeout):
+    try:
+        return p.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        fail(f"timed out after {timeout} s; log:\n" + (TMP / "gs.log").read_text())
+
+
+def summary():
+    return json.loads((TMP / "out" / "summary.json").read_text())
+
+
+def offline(mission_file, seed, policy="actor"):
+    """`swarm-trainer eval --json` of episode 0 with this seed."""
+    out = TMP / f"eval_{policy}.json"
+    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(MODELS), "--mission",
+                    str(mission_file), "--episodes", "1", "--seed", str(seed), "--policy", policy,
+                    "--json", str(out)], check=True, stdout=subprocess.DEVNULL, timeout=60)
+    return json.loads(out.read_text())
+
+
+def mission_copy(uavs, run_yaml):
+    """The shipped file with `uavs` UAVs and its run: section replaced."""
+    text = MISSION.read_text().split("\nrun:")[0]
+    if "\n  uavs: 3 " not in text:
+        fail("the shipped reconnaissance.yaml no longer says uavs: 3")
+    text = text.replace("\n  uavs: 3 ", f"\n  uavs: {uavs} ", 1)
+    path = TMP / f"recon_{len(list(TMP.glob('recon_*.yaml')))}.yaml"
+    path.write_text(text + "\nrun:\n" + run_yaml)
+    return path
+
+
+def same_points(a, b):
+    return len(a) == len(b) and all(abs(p[0] - q[0]) < 1e-12 and abs(p[1] - q[1]) < 1e-12
+                                    for p, q in zip(a, b))
+
+
+def test_fly():
+    seed = 3
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(MISSION), "--out",
+                str(TMP / "out"), "--seed", str(seed), "--launch-onboard", "--models",
+                str(MODELS), "--timeout", "20"] + dds_args(), "gs.log")
+    rc = finish(gs, 90)
+    s = summary()
+    steps = s["step_limit"]
+    if s["mission"] != "reconnaissance" or s["steps"] != steps or steps != 50:
+        fail(f"mission not flown to its end: {s['mission']}, {s['steps']} of {steps} steps")
+    if rc != (0 if s["success"] else 1):
+        fail(f"exit status {rc} does not match outcome {s['outcome']}")
+    r = s["reconnaissance"]
+    if len(r["plans"]) != 1 or len(r["plans"][0]["points"]) != 3 or s["replaces"]:
+        fail(f"expected one plan of 3 points and no replace: {r['plans']}, {s['replaces']}")
+    course = s["covered_fraction_course"]
+    if len(course) != steps + 1 or any(c is None or not 0 <= c <= 1 for c in course):
+        fail(f"covered_fraction_course has {len(course)} entries for {steps} steps: {course}")
+    if course[-1] != s["covered_fraction"]:
+        fail("covered_fraction is not the course's last entry")
+    if not 0.7 < s["planned_fraction"] <= 1.0:
+        fail(f"planned_fraction {s['planned_fraction']}")
+    # Lockstep over DDS equals the offline rollout of the same seed.
+    e = offline(MISSION, seed)
+    if not same_points(e["points"], r["plans"][0]["points"]):
+        fail(f"points differ: eval {e['points']}, ground station {r['plans'][0]['points']}")
+    if e["planned_fraction"] != s["planned_fraction"]:
+        fail(f"planned_fraction: eval {e['planned_fraction']}, gs {s['planned_fraction']}")
+    if abs(e["covered_fraction"]["mean"] - s["covered_fraction"]) > 1e-12:
+        fail(f"covered_fraction: eval {e['covered_fraction']['mean']}, gs {s['covered_fraction']}")
+    if e["collisions"]["mean"] != s["collisions"]:
+        fail(f"collisions: eval {e['collisions']['mean']}, gs {s['collisions']}")
+    # The goal is the coverage: success says whether covered >= 0.95 x planned.
+    goal = s["covered_fraction"] >= 0.95 * s["planned_fraction"]
+    if s["goal_met"] != goal:
+        fail(f"goal_met {s['goal_met']} but covered {s['covered_fraction']}, "
+             f"planned {s['planned_fraction']}")
+    svg = (TMP / "out" / "trajectory.svg").read_text()
+    if "<polygon" not in svg or "planned footprint" not in svg or svg.count('stroke-dasharray="6 4"') != 3:
+        fail("trajectory.svg lacks the area or the footprints")
+    print(f"planned {s['planned_fraction']:.4f}, covered {s['covered_fraction']:.4f}, "
+          f"collisions {s['collisions']}, {s['verdict']}")
+
+
+def test_lost():
+    # Lockstep, action timeout 1 s: the killed UAV's step waits at most that long, and its
+    # loss (liveliness lease 500 ms) is noticed within a step or two.
+    mf = mission_copy(3, "  seed: 4\n  mode: lockstep\n  action_timeout: 1\n  ready_timeout: 20\n")
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mf), "--out",
+                str(TMP / "out")] + dds_args(), "gs.log")
+    victim = None
+    for i in range(3):
+        p = spawn([str(BIN / "swarm-onboard"), "--uav", str(i), "--model",
+                   str(MODELS / f"agent{i}.actor")] + dds_args(), f"onboard{i}.log")
+        victim = p if i == 1 else victim
+    if not wait_for_line("gs.log", "step 10/50", 40):
+        fail("mission did not start:\n" + (TMP / "gs.log").read_text())
+    victim.send_signal(signal.SIGKILL)
+    finish(gs, 90)
+    s = summary()
+    if s["steps"] != 50:
+        fail(f"mission did not complete: {s['steps']} steps, {s['outcome']}")
+    lost = s["uavs"][1]
+    if lost["alive"] or lost["lost_at_step"] < 10:
+        fail(f"killed UAV not flagged lost: {lost}")
+    plans = s["reconnaissance"]["plans"]
+    if len(plans) != 2:
+        fail(f"expected a second plan after the loss: {plans}")
+    p0, p1 = plans
+    if p1["uavs"] != [0, 2] or len(p1["points"]) != 2 or len(p1["places"]) != 3:
+        fail(f"second plan not for UAVs 0 and 2: {p1}")
+    if p1["revision"] != 1 or p1["step"] < lost["lost_at_step"] or p1["step"] > lost["lost_at_step"] + 1:
+        fail(f"re-plan at step {p1['step']} revision {p1['revision']}, loss at {lost['lost_at_step']}")
+    rep = s["replaces"]
+    if len(rep) != 1 or rep[0]["revision"] != 1 or rep[0]["step"] != p1["step"] or \
+            not same_points(rep[0]["places"], p1["places"]):
+        fail(f"the re-plan is not the mission's revision 1: {rep}")
+    if same_points(p0["points"][:2], p1["points"]):
+        fail("the new points are the old ones")
+    # The new points are the planner's for 2 UAVs over the same area.
+    e2 = offline(mission_copy(2, "  seed: 4\n"), 4, policy="noop")
+    if not same_points(e2["points"], p1["points"]) or e2["planned_fraction"] != p1["planned_fraction"]:
+        fail(f"re-planned points {p1['points']} are not the 2-UAV plan {e2['points']}")
+    if not p1["planned_fraction"] < p0["planned_fraction"] or s["planned_fraction"] != p1["planned_fraction"]:
+        fail(f"planned_fraction: 3 UAVs {p0['planned_fraction']}, 2 UAVs {p1['planned_fraction']}, "
+             f"summary {s['planned_fraction']}")
+    log = (TMP / "gs.log").read_text()
+    if "re-planned for the UAVs still flying" not in log:
+        fail("no re-plan line in the log")
+    print(f"UAV 1 lost at step {lost['lost_at_step']}, re-planned at step {p1['step']}: "
+          f"planned {p0['planned_fraction']:.4f} -> {p1['planned_fraction']:.4f}, "
+          f"covered at the end {s['covered_fraction']:.4f}")
+
+
+if __name__ == "__main__":
+    run_case(f"recon_{NAME}", {"fly": test_fly, "lost": test_lost}[NAME], CHILDREN, TMP)
