@@ -86,7 +86,7 @@ void from_msg(const msg::ActionCommand& in, link::ActionMsg& out) {
 }
 
 void to_msg(const link::MissionInfo& in, msg::Mission& out) {
-  if (in.fixed.size() > kMaxPlaces) throw DdsError("mission has more than 64 landmarks/obstacles");
+  if (in.fixed.size() > kMaxPlaces) throw DdsError("mission has more than " + std::to_string(kMaxPlaces) + " landmarks/obstacles");
   if (in.uavs.size() > kMaxUavs) throw DdsError("mission has more than 128 UAVs");
   out.stamp_ns(in.stamp_ns);
   out.mission_id(in.mission_id);

@@ -93,18 +93,18 @@ TEST(unit_config_strict, file_over_one_mib_is_refused) {
 
 TEST(unit_config_strict, counts_are_bounded_by_what_the_messages_carry) {
   EXPECT_EQ(error_of("u128", "mission: navigate\nworld:\n  uavs: 128\n  landmarks: 64\n"), "");
+  // The largest navigate mission fits with its landmarks defaulting to its UAVs.
+  EXPECT_EQ(error_of("u128d", "mission: navigate\nworld:\n  uavs: 128\n"), "");
   EXPECT_TRUE(contains(error_of("u129", "mission: navigate\nworld:\n  uavs: 129\n"),
                        "world.uavs: value 129 is out of range [1, 128]"));
-  EXPECT_TRUE(contains(error_of("l65", "mission: navigate\nworld:\n  landmarks: 65\n"),
-                       "world.landmarks: value 65 is out of range [1, 64]"));
-  // landmarks default to uavs, which may be more than 64.
-  EXPECT_TRUE(contains(error_of("u100", "mission: navigate\nworld:\n  uavs: 100\n"),
-                       "world.landmarks: defaults to uavs (100)"));
+  EXPECT_TRUE(contains(error_of("l129", "mission: navigate\nworld:\n  landmarks: 129\n"),
+                       "world.landmarks: value 129 is out of range [1, 128]"));
+  EXPECT_EQ(error_of("u100", "mission: navigate\nworld:\n  uavs: 100\n"), "");
   EXPECT_EQ(error_of("r128", "mission: roundup\nworld:\n  pursuers: 120\n  targets: 8\n"), "");
   EXPECT_TRUE(contains(error_of("r129", "mission: roundup\nworld:\n  pursuers: 120\n  targets: 9\n"),
                        "world.targets: value 9 is out of range [1, 8]"));
-  EXPECT_TRUE(contains(error_of("o65", "mission: roundup\nworld:\n  obstacles: 65\n"),
-                       "world.obstacles: value 65 is out of range [0, 64]"));
+  EXPECT_TRUE(contains(error_of("o129", "mission: roundup\nworld:\n  obstacles: 129\n"),
+                       "world.obstacles: value 129 is out of range [0, 128]"));
   // validate() enforces the same limits for parameters that come from elsewhere.
   sw::MissionParams p = sw::default_params(sw::Mission::kNavigate);
   p.num_uavs = 1000;

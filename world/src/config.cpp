@@ -229,7 +229,9 @@ MissionParams parse_world(MapReader& w, Mission mission) {
     p.num_landmarks = w.get_int("landmarks", p.num_uavs, 1, kMaxPlaces);
     if (p.num_landmarks > kMaxPlaces) {
       w.fail("landmarks", "defaults to uavs (" + std::to_string(p.num_uavs) +
-                              "), more than 64 landmarks; give landmarks in [1, 64]");
+                              "), more than " + std::to_string(kMaxPlaces) +
+                              " landmarks; give landmarks in [1, " + std::to_string(kMaxPlaces) +
+                              "]");
     }
     p.landmark_size = w.get_double("landmark_size", p.landmark_size, 1e-6, 10.0);
     p.landmark_spawn = w.get_double("landmark_spawn", p.landmark_spawn, 1e-6, 100.0);

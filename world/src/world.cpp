@@ -120,15 +120,15 @@ void validate(const MissionParams& p) {
            std::isfinite(k.max_speed) && k.max_speed >= 0;
   };
   // Limits: swarm/world/limits.hpp (the DDS messages carry at most these).
-  static_assert(kMaxAgents == 128 && kMaxPlaces == 64, "update the messages below");
+  static_assert(kMaxAgents == 128 && kMaxPlaces == 128, "update the messages below");
   if (p.mission == Mission::kNavigate) {
     check(p.num_uavs >= 1 && p.num_uavs <= kMaxAgents, "uavs", "in [1, 128]");
-    check(p.num_landmarks >= 1 && p.num_landmarks <= kMaxPlaces, "landmarks", "in [1, 64]");
+    check(p.num_landmarks >= 1 && p.num_landmarks <= kMaxPlaces, "landmarks", "in [1, 128]");
   } else {
     check(p.num_uavs >= 1 && p.num_uavs < kMaxAgents, "pursuers", "in [1, 127]");
     check(p.num_targets >= 1 && p.num_uavs + p.num_targets <= kMaxAgents, "targets",
           ">= 1, with pursuers + targets at most 128");
-    check(p.num_obstacles >= 0 && p.num_obstacles <= kMaxPlaces, "obstacles", "in [0, 64]");
+    check(p.num_obstacles >= 0 && p.num_obstacles <= kMaxPlaces, "obstacles", "in [0, 128]");
   }
   check(kind_ok(p.uav), "uav", "size > 0, accel >= 0, max_speed >= 0");
   check(kind_ok(p.target), "target", "size > 0, accel >= 0, max_speed >= 0");

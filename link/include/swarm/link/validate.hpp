@@ -21,7 +21,7 @@ namespace swarm::link {
 // The world's limits (swarm/world/limits.hpp), which the IDL bounds equal
 // (tests/world/test_limits.cpp reads the IDL files).
 inline constexpr int kMaxUavs = world::kMaxAgents;  // sequence<.., 128> of Mission, StepStates, MissionStatus
-inline constexpr int kMaxPlaces = world::kMaxPlaces;  // Mission.places: sequence<Point2, 64>
+inline constexpr int kMaxPlaces = world::kMaxPlaces;  // Mission.places: sequence<Point2, 128>
 inline constexpr int kMaxSteps = world::kMaxEpisodeLength;  // world::validate's episode_length bound
 inline constexpr double kMaxPosition = 1.0e6;    // m; far beyond any arena, keeps floats finite
 inline constexpr double kMaxSpeed = 1.0e4;       // m/s
@@ -66,7 +66,7 @@ class LogLimit {
 
 // A mission from the ground station (start, replace or abort of one mission).
 Refusal check(const MissionInfo& m);
-// An operator command to the ground station (swarm-ctl): abort, or replace with 1..64
+// An operator command to the ground station (swarm-ctl): abort, or replace with 1..kMaxPlaces
 // finite places. The mission fields an operator does not set are not read.
 Refusal check_command(const MissionInfo& c);
 // One step's states from the ground station.

@@ -13,8 +13,10 @@ namespace swarm::world {
 // Agents in one mission (navigate UAVs; roundup pursuers plus targets). The IDL carries
 // every agent's state, assignment and flags in sequence<..., 128>.
 constexpr int kMaxAgents = 128;
-// Landmarks (navigate) or obstacles (roundup): Mission.places is sequence<Point2, 64>.
-constexpr int kMaxPlaces = 64;
+// Landmarks (navigate) or obstacles (roundup): Mission.places is sequence<Point2, 128>.
+// As many as agents: a navigate mission's landmarks default to its UAVs, so the largest
+// navigate mission (kMaxAgents UAVs) fits without a `landmarks:` key.
+constexpr int kMaxPlaces = 128;
 // Bytes of one model file sent over DDS to a UAV (ModelDeploy.data is
 // sequence<octet, 262144>; a shipped actor is about 80 KB).
 constexpr int kMaxModelFileBytes = 262144;
