@@ -1,7 +1,7 @@
 # The onboard process: swarm_onboard_core (model, observation, actor, failsafe, deployed
 # models; no DDS),
 # its DDS adapter, and swarm-onboard.
-add_library(swarm_onboard_core STATIC src/agent.cpp src/model_inbox.cpp)
+add_library(swarm_onboard_core STATIC src/agent.cpp src/model_inbox.cpp src/uav_list.cpp)
 add_library(swarm::onboard_core ALIAS swarm_onboard_core)
 target_include_directories(swarm_onboard_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_onboard_core PUBLIC swarm::link swarm::policy swarm::world swarm::shield

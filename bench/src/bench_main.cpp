@@ -8,6 +8,13 @@
 //               scripts/swarm-keys, or --security DIR), and its ratio to the plain step3
 //  inference_us actor forward pass per call (navigate actor, 64x64 hidden)
 //  realtime10_missed  missed deadlines at 100 Hz, 10 UAVs, 1000 steps
+// --scale instead (docs/scale.md): realtime missions of N = 10, 30, 50 UAVs at 100 and 10 Hz
+// and 100 UAVs at 10 Hz (several per onboard process), one onboard process per UAV unless
+// --uavs-per-process says otherwise:
+//  scaleN_RATEhz_missed, _step_median_us, _step_p99_us, _ready_s, _load1 (load average
+//               before the run)
+//  readyN_simple_s, readyN_server_s  start to every UAV ready (the first step can go) with
+//               simple discovery and with the ground station as Discovery Server
 // Models are random-weight actors made with swarm-model; everything runs on loopback.
 #include "swarm/cli/parse.hpp"
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
@@ -160,20 +167,32 @@ std::string make_models(const fs::path& dir, int n) {
   return dir.string();
 }
 
+// How a mission is launched beyond its size and mode (swarm-groundstation options).
+struct Launch {
+  double rate_hz = 100.0;
+  int uavs_per_process = 1;
+  bool discovery_server = false;
+};
+
 std::map<std::string, std::string> mission(const fs::path& tmp, int n, const std::string& mode,
                                            int steps, int domain, const std::string& qos,
-                                           const std::string& keystore = "") {
+                                           const std::string& keystore = "",
+                                           const Launch& launch = {}) {
   const fs::path models = tmp / ("models" + std::to_string(n));
-  make_models(models, n);
+  if (!fs::exists(models / ("agent" + std::to_string(n - 1) + ".actor"))) make_models(models, n);
   const fs::path yaml = tmp / ("mission" + std::to_string(n) + mode + ".yaml");
   std::ofstream(yaml) << "mission: navigate\nworld:\n  uavs: " << n << "\n  landmarks: " << n
-                      << "\nrun:\n  mode: " << mode << "\n  rate_hz: 100\n  steps: " << steps
-                      << "\n";
+                      << "\nrun:\n  mode: " << mode << "\n  rate_hz: " << launch.rate_hz
+                      << "\n  steps: " << steps << "\n  ready_timeout: 120\n";
   int rc = 0;
   std::vector<std::string> args = {exe_dir() + "/swarm-groundstation", "--mission", yaml.string(),
                                    "--launch-onboard", "--models", models.string(), "--domain",
                                    std::to_string(domain), "--qos", qos};
   if (!keystore.empty()) args.insert(args.end(), {"--security", keystore});
+  if (launch.uavs_per_process > 1) {
+    args.insert(args.end(), {"--uavs-per-process", std::to_string(launch.uavs_per_process)});
+  }
+  if (launch.discovery_server) args.insert(args.end(), {"--discovery", "server"});
   const std::string out = run_capture(args, &rc);
   return key_values(out);
 }
@@ -190,6 +209,77 @@ std::string bench_keystore(const std::string& given, const fs::path& tmp) {
   int rc = 0;
   run_capture({tool.lexically_normal().string(), "init", ks, "--uavs", "10"}, &rc);
   return rc == 0 ? ks : "";
+}
+
+double load1() {
+  double l = -1.0;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &l) != 1) l = -1.0;
+    std::fclose(f);
+  }
+  return l;
+}
+
+std::string machine() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model = "?";
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+// --scale: the realtime missions of docs/scale.md, one key=value line per figure.
+int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, int per_process) {
+  std::printf("machine=%s\nload1_start=%.2f\n", machine().c_str(), load1());
+  std::fflush(stdout);
+  int domain = options.domain;
+  struct Case {
+    int n;
+    double rate;
+    int per_process;
+  };
+  std::vector<Case> cases;
+  for (int n : {10, 30, 50}) {
+    for (double rate : {100.0, 10.0}) cases.push_back({n, rate, per_process});
+  }
+  cases.push_back({100, 10.0, std::max(per_process, 10)});
+  for (const Case& c : cases) {
+    const std::string key = "scale" + std::to_string(c.n) + "_" +
+                            std::to_string(static_cast<int>(c.rate)) + "hz";
+    const double load = load1();
+    Launch launch;
+    launch.rate_hz = c.rate;
+    launch.uavs_per_process = c.per_process;
+    auto r = mission(tmp, c.n, "realtime", steps, domain++, options.qos_file, "", launch);
+    std::printf("%s_uavs_per_process=%d\n%s_steps=%s\n%s_missed=%s\n%s_step_median_us=%s\n"
+                "%s_step_p99_us=%s\n%s_ready_s=%s\n%s_load1=%.2f\n",
+                key.c_str(), c.per_process, key.c_str(), r["steps"].c_str(), key.c_str(),
+                r["missed_deadlines"].c_str(), key.c_str(), r["step_median_us"].c_str(),
+                key.c_str(), r["step_p99_us"].c_str(), key.c_str(), r["ready_s"].c_str(),
+                key.c_str(), load);
+    if (r["outcome"] == "error" || r["outcome"].empty()) {
+      std::printf("%s_error=%s\n", key.c_str(), r["error"].empty() ? "no result" : r["error"].c_str());
+    }
+    std::fflush(stdout);
+  }
+  // Ready time alone: short lockstep missions, simple discovery against the server.
+  for (int n : {10, 30, 50}) {
+    for (bool server : {false, true}) {
+      Launch launch;
+      launch.uavs_per_process = per_process;
+      launch.discovery_server = server;
+      auto r = mission(tmp, n, "lockstep", 10, domain++, options.qos_file, "", launch);
+      std::printf("ready%d_%s_s=%s\n", n, server ? "server" : "simple",
+                  r["ready_s"].empty() ? "error" : r["ready_s"].c_str());
+      std::fflush(stdout);
+    }
+  }
+  std::printf("load1_end=%.2f\n", load1());
+  return 0;
 }
 
 double inference_us(const fs::path& tmp) {
@@ -224,6 +314,15 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "round trips to measure");
   app.add_option("--steps", steps, "closed-loop steps per measurement");
   app.add_flag("--echo", is_echo, "internal: run as the echo process");
+  bool scale_run = false;
+  int per_process = 1;
+  app.add_flag("--scale", scale_run,
+               "instead: realtime missions of 10, 30, 50 and 100 UAVs and the ready times with "
+               "simple discovery and the Discovery Server (docs/scale.md; about 15 min, uses "
+               "domains D..D+13)");
+  app.add_option("--uavs-per-process", per_process,
+                 "--scale: UAVs per swarm-onboard process (the 100-UAV case: at least 10)")
+      ->check(CLI::Range(1, 128));
   SWARM_CLI_PARSE(app, argc, argv);
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
@@ -233,6 +332,15 @@ int main(int argc, char** argv) {
     if (is_echo) return echo(options, count);
 
     const fs::path tmp = fs::temp_directory_path() / ("swarm-bench-" + std::to_string(getpid()));
+    if (scale_run) {
+      if (options.domain > 232 - 13) {
+        std::fprintf(stderr, "swarm-bench: --scale uses domains D..D+12: give --domain <= 219\n");
+        return 2;
+      }
+      const int rc = scale(tmp, options, steps, per_process);
+      fs::remove_all(tmp);
+      return rc;
+    }
     const std::vector<double> rtt = raw_rtt(options, count);
     std::printf("raw_rtt_median_us=%.1f\nraw_rtt_p99_us=%.1f\nraw_rtt_samples=%zu\n",
                 percentile(rtt, 0.5), percentile(rtt, 0.99), rtt.size());

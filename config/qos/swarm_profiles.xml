@@ -73,6 +73,59 @@
       </rtps>
     </participant>
 
+    <!-- Fast DDS Discovery Server (dash-dash discovery server|client, docs/runtime.md,
+         "Scale"): the ground station is the SERVER, every other program a CLIENT that
+         talks discovery only with it, instead of every participant announcing itself to
+         every other (simple discovery: N x N). Loopback only, like the default profile.
+         The server's port is set by the programs per domain D: 7400 + 250 D + 2 (an offset
+         the RTPS port mapping leaves unused); the 7402 here is domain 0's. The server's GUID
+         prefix is fixed, so the clients know whom they talk to. -->
+    <participant profile_name="swarm_participant_ds_server">
+      <rtps>
+        <prefix>73.77.61.72.6d.2d.64.73.2d.67.73.01</prefix>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>swarm_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>SERVER</discoveryProtocol>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4><address>127.0.0.1</address><port>7402</port></udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+      </rtps>
+    </participant>
+    <participant profile_name="swarm_participant_ds_client">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>swarm_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <discoveryServersList>
+              <RemoteServer prefix="73.77.61.72.6d.2d.64.73.2d.67.73.01">
+                <metatrafficUnicastLocatorList>
+                  <locator>
+                    <udpv4><address>127.0.0.1</address><port>7402</port></udpv4>
+                  </locator>
+                </metatrafficUnicastLocatorList>
+              </RemoteServer>
+            </discoveryServersList>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
     <!-- Step states (ground station -> UAVs): ONE StepStates sample per step carrying every
          UAV's state, so each UAV gets one delivery and one wake-up per step instead of one
          per UAV (N, not N^2, deliveries per step).

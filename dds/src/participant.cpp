@@ -170,6 +170,15 @@ int Participant::writer_uav(const eprosima::fastrtps::rtps::InstanceHandle_t& pu
   return -1;
 }
 
+Discovery discovery_from_string(const std::string& s) {
+  if (s == "simple") return Discovery::kSimple;
+  if (s == "server") return Discovery::kServer;
+  if (s == "client") return Discovery::kClient;
+  throw DdsError("discovery '" + s + "': give simple, server or client");
+}
+
+int discovery_server_port(int domain) { return 7400 + 250 * domain + 2; }
+
 Participant::Participant(const Options& options) : uav_id_(options.uav_id) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(options.qos_file) != ReturnCode_t::RETCODE_OK) {
@@ -178,11 +187,30 @@ Participant::Participant(const Options& options) : uav_id_(options.uav_id) {
   }
   std::string profile = kParticipantProfile;
   if (const char* env = std::getenv("SWARM_DDS_PARTICIPANT_PROFILE"); env && *env) profile = env;
+  if (options.discovery != Discovery::kSimple) {
+    if (profile != kParticipantProfile) {
+      throw DdsError("the Discovery Server profiles are loopback only: not with "
+                     "$SWARM_DDS_PARTICIPANT_PROFILE=" + profile);
+    }
+    profile = options.discovery == Discovery::kServer ? kServerProfile : kClientProfile;
+  }
   fdds::DomainParticipantQos pqos;
   if (factory->get_participant_qos_from_profile(profile, pqos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("QoS file " + options.qos_file + " has no participant profile " + profile);
   }
   pqos.name(options.name);
+  if (options.discovery != Discovery::kSimple) {
+    // The server's port belongs to the domain, so two domains' servers never meet.
+    const auto port = static_cast<std::uint32_t>(discovery_server_port(options.domain));
+    auto& builtin = pqos.wire_protocol().builtin;
+    if (options.discovery == Discovery::kServer) {
+      for (auto& l : builtin.metatrafficUnicastLocatorList) l.port = port;
+    } else {
+      for (auto& server : builtin.discovery_config.m_DiscoveryServers) {
+        for (auto& l : server.metatrafficUnicastLocatorList) l.port = port;
+      }
+    }
+  }
   if (!options.keystore.empty()) {
     for (const auto& [key, value] : security_properties(options.keystore, options.identity)) {
       pqos.properties().properties().emplace_back(key, value);
@@ -267,9 +295,26 @@ Participant::~Participant() {
 fdds::Topic* Participant::topic(TopicId id) { return topics_[static_cast<int>(id)]; }
 
 fdds::DataWriter* Participant::writer(TopicId id, const char* profile,
-                                      fdds::DataWriterListener* l, fdds::StatusMask mask) {
+                                      fdds::DataWriterListener* l, fdds::StatusMask mask,
+                                      int uav) {
   fdds::Publisher* pub = publisher_;
-  if (uav_topic(id)) {
+  if (uav_topic(id) && uav >= 0 && uav != uav_id_) {
+    if (secure_) {
+      throw DdsError("a secure participant speaks for one UAV only (its identity's permissions)");
+    }
+    std::lock_guard<std::mutex> lock(publishers_mutex_);
+    pub = nullptr;
+    for (const auto& [u, p] : more_publishers_) {
+      if (u == uav) pub = p;
+    }
+    if (!pub) {
+      fdds::PublisherQos uav_pub = fdds::PUBLISHER_QOS_DEFAULT;
+      uav_pub.partition().push_back(("uav" + std::to_string(uav)).c_str());
+      pub = participant_->create_publisher(uav_pub);
+      if (!pub) throw DdsError("cannot create the publisher of partition uav" + std::to_string(uav));
+      more_publishers_.emplace_back(uav, pub);
+    }
+  } else if (uav_topic(id)) {
     if (!uav_publisher_) {
       throw DdsError(std::string("a writer of ") + topic(id)->get_name() +
                      " needs the UAV id it speaks for (dds::Options::uav_id)");
@@ -282,6 +327,14 @@ fdds::DataWriter* Participant::writer(TopicId id, const char* profile,
                    topic(id)->get_name() + (secure_ ? " (not allowed by the permissions?)" : ""));
   }
   return w;
+}
+
+void Participant::remove(fdds::DataWriter* w) {
+  if (w) const_cast<fdds::Publisher*>(w->get_publisher())->delete_datawriter(w);
+}
+
+void Participant::remove(fdds::DataReader* r) {
+  if (r) const_cast<fdds::Subscriber*>(r->get_subscriber())->delete_datareader(r);
 }
 
 fdds::DataReader* Participant::reader(TopicId id, const char* profile,

@@ -77,8 +77,9 @@ class Loop {
       return result;
     }
     started_ = true;
+    result.ready_s = std::chrono::duration<double>(Clock::now() - t0_).count();
     std::fprintf(stderr, "swarm-groundstation: every UAV ready after %.2f s; flying\n",
-                 std::chrono::duration<double>(Clock::now() - t0_).count());
+                 result.ready_s);
     result.step_us.reserve(run_.steps());
     const Clock::duration period = seconds(1.0 / config_.rate_hz);
     Clock::time_point tick = Clock::now();

@@ -27,8 +27,11 @@ std::string OnboardLauncher::beside_self(const std::string& name) {
   return (self.parent_path() / name).string();
 }
 
-void OnboardLauncher::launch(int uav, const std::string& model) {
-  std::vector<std::string> args = {exe_, "--uav", std::to_string(uav), "--model", model};
+void OnboardLauncher::launch(const std::vector<int>& uavs, const std::vector<std::string>& models) {
+  std::string ids;
+  for (int u : uavs) ids += (ids.empty() ? "" : ",") + std::to_string(u);
+  std::vector<std::string> args = {exe_, "--uav", ids};
+  for (const std::string& m : models) args.insert(args.end(), {"--model", m});
   args.insert(args.end(), common_.begin(), common_.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -51,10 +54,10 @@ void OnboardLauncher::launch(int uav, const std::string& model) {
   const int rc = posix_spawn(&pid, exe_.c_str(), nullptr, &attr, argv.data(), environ);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) {
-    throw std::runtime_error("cannot start " + exe_ + " for uav " + std::to_string(uav) + ": " +
+    throw std::runtime_error("cannot start " + exe_ + " for uav " + ids + ": " +
                              std::strerror(rc));
   }
-  children_.push_back({uav, pid, false, 0});
+  children_.push_back({uavs, pid, false, 0});
 }
 
 std::vector<std::pair<int, int>> OnboardLauncher::exited() {
@@ -65,7 +68,7 @@ std::vector<std::pair<int, int>> OnboardLauncher::exited() {
     if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
       c.reaped = true;
       c.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      out.emplace_back(c.uav, c.status);
+      for (int u : c.uavs) out.emplace_back(u, c.status);
     }
   }
   return out;

@@ -45,6 +45,8 @@ namespace {
 // The command line, as given.
 struct Options {
   std::string mission_file, models_dir, out_dir, mode, shield_mode, http, require_models;
+  std::string discovery = "simple";
+  int uavs_per_process = 1;
   std::int64_t seed = -1;
   double rate = 0.0, timeout = 0.0, linger = -1.0;
   bool launch = false, http_any = false;
@@ -91,6 +93,14 @@ int parse_options(int argc, char** argv, Options& o) {
       ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--launch-onboard", o.launch, "start one swarm-onboard per UAV as a child");
   app.add_option("--models", o.models_dir, "model directory (agent<i>.actor) for --launch-onboard");
+  app.add_option("--uavs-per-process", o.uavs_per_process,
+                 "--launch-onboard: K UAVs per swarm-onboard process (swarm-onboard --uav "
+                 "0-9; for large simulations; default 1, the deployment's layout)")
+      ->check(CLI::Range(1, 128));
+  app.add_option("--discovery", o.discovery,
+                 "simple | server: simple discovery, or be the Fast DDS Discovery Server "
+                 "(127.0.0.1 only; --launch-onboard's UAVs are its clients; docs/runtime.md)")
+      ->check(CLI::IsMember({"simple", "server"}));
   app.add_option("--require-models", o.require_models,
                  "start only when UAV i flies DIR/agent<i>.actor (its checksum goes into the "
                  "mission; overrides run.model_checksums; docs/deploy.md)")
@@ -137,6 +147,13 @@ Mission build_mission(const Options& o) {
       config.model_checksums.push_back(swarm::policy::actor_checksum(
           swarm::policy::read_model_file(swarm::policy::model_path(o.require_models, i))));
     }
+  }
+  if (o.uavs_per_process > 1 && !o.launch) {
+    throw std::runtime_error("--uavs-per-process needs --launch-onboard");
+  }
+  if (o.uavs_per_process > 1 && !o.dds.keystore.empty()) {
+    throw std::runtime_error("--uavs-per-process: one UAV per process with DDS Security (each "
+                             "identity's permissions name one UAV)");
   }
   if (o.launch && o.models_dir.empty()) {
     throw std::runtime_error("--launch-onboard needs --models DIR");
@@ -194,15 +211,28 @@ std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::
   }
   std::vector<std::string> common{"--domain", std::to_string(o.dds.domain), "--qos",
                                   o.dds.qos_file, "--topic-prefix", o.dds.topic_prefix};
+  if (o.dds.discovery == swarm::dds::Discovery::kServer) {
+    common.insert(common.end(), {"--discovery", "client"});
+  }
   if (!o.dds.keystore.empty()) common.insert(common.end(), {"--security", o.dds.keystore});
   if (o.dds.insecure) common.push_back("--insecure");
   auto launcher = std::make_unique<sg::OnboardLauncher>(
       sg::OnboardLauncher::beside_self("swarm-onboard"), common);
-  for (int i = 0; i < n; ++i) {
-    const std::string model = config.models.empty()
-                                  ? swarm::policy::model_path(o.models_dir, i)
-                                  : (fs::path(o.models_dir) / config.models[i]).string();
-    launcher->launch(i, model);
+  // UAVs 0..K-1 in the first process, K..2K-1 in the next, ...
+  for (int first = 0; first < n; first += o.uavs_per_process) {
+    std::vector<int> ids;
+    std::vector<std::string> models;
+    for (int i = first; i < std::min(n, first + o.uavs_per_process); ++i) {
+      ids.push_back(i);
+      models.push_back(config.models.empty()
+                           ? swarm::policy::model_path(o.models_dir, i)
+                           : (fs::path(o.models_dir) / config.models[i]).string());
+    }
+    launcher->launch(ids, models);
+  }
+  if (o.uavs_per_process > 1) {
+    std::fprintf(stderr, "swarm-groundstation: launched %d UAVs in %d swarm-onboard processes\n",
+                 n, (n + o.uavs_per_process - 1) / o.uavs_per_process);
   }
   return launcher;
 }
@@ -295,6 +325,7 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
                 run.total_shield_interventions(), run.total_missed(), run.rejected_unknown(),
                 static_cast<unsigned long long>(node.refused()),
                 static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us);
+    std::printf("ready_s=%.3f\n", result.ready_s);
     std::printf("rejected_unauthorised=%llu\nrefused_foreign=%llu\nrefused_commands=%u\n",
                 static_cast<unsigned long long>(node.rejected_unauthorised()),
                 static_cast<unsigned long long>(result.foreign_statuses + result.foreign_actions),
@@ -359,6 +390,7 @@ int main(int argc, char** argv) {
     const Mission mission = build_mission(o);
     o.dds.qos_file = swarm::dds::find_qos_file(o.dds.qos_file);
     o.dds.name = "swarm-groundstation";
+    o.dds.discovery = swarm::dds::discovery_from_string(o.discovery);
     if (o.dds.identity.empty()) o.dds.identity = "groundstation";
     sg::GsNode node(o.dds);
     const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.wake(); });

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <thread>
 
 namespace swarm::onboard {
@@ -41,18 +42,20 @@ std::uint64_t now_ns() {
 
 }  // namespace
 
-OnboardNode::OnboardNode(const dds::Options& options, int uav_id)
-    : uav_id_(uav_id), listener_(*this), state_listener_(*this), participant_(options) {
-  state_sample_.uavs().reserve(128);  // bound from StepStates.idl
-  state_msg_.uavs.reserve(128);
+OnboardNode::OnboardNode(dds::Participant& participant, int uav_id)
+    : uav_id_(uav_id), listener_(*this), state_listener_(*this), participant_(participant) {
+  state_sample_.uavs().reserve(link::kMaxUavs);  // bound from StepStates.idl
+  state_msg_.uavs.reserve(link::kMaxUavs);
   status_msg_.model_checksum.reserve(32);  // bounds from AgentStatus.idl
   status_msg_.role.reserve(16);
   status_msg_.detail.reserve(200);
   gs_lost_note_.reserve(200);
   gs_events_.reserve(kMaxGsEvents);
   gs_events_taken_.reserve(kMaxGsEvents);
-  action_writer_ = participant_.writer(TopicId::kAction, dds::kActionWriterProfile);
-  status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile);
+  action_writer_ = participant_.writer(TopicId::kAction, dds::kActionWriterProfile, nullptr,
+                                       fdds::StatusMask::none(), uav_id_);
+  status_writer_ = participant_.writer(TopicId::kAgentStatus, dds::kStatusWriterProfile,
+                                       nullptr, fdds::StatusMask::none(), uav_id_);
   state_reader_ = participant_.reader(TopicId::kState, dds::kStateReaderProfile, &state_listener_,
                                       fdds::StatusMask::data_available());
   mission_reader_ = participant_.reader(
@@ -73,6 +76,13 @@ OnboardNode::~OnboardNode() {
   deploy_reader_->set_listener(nullptr);
   closing_ = true;
   while (callbacks_.load() > 0) std::this_thread::yield();
+  // The participant lives on (other UAVs of this process may use it): this UAV's entities go
+  // now, so the ground station sees this UAV alone leave.
+  participant_.remove(state_reader_);
+  participant_.remove(mission_reader_);
+  participant_.remove(deploy_reader_);
+  participant_.remove(action_writer_);
+  participant_.remove(status_writer_);
 }
 
 // A callback announces itself before it looks at `closing_`, and the destructor sets
@@ -150,9 +160,18 @@ void OnboardNode::on_state_data() {
     wake();
     return;
   }
-  handle_states();
+  if (failure_) return;  // this UAV has failed: the main loop rethrows
   const int before = pending_step_;
-  answer_if_due();
+  try {
+    handle_states();
+    answer_if_due();
+  } catch (...) {
+    // Never out of a DDS thread (it serves the other UAVs of this process too).
+    failure_ = std::current_exception();
+    lock = {};
+    wake();
+    return;
+  }
   // A step left waiting with a timeout shorter than the loop's idle wait: let the loop
   // time it (once per step).
   if (agent_->has_mission() && pending_step_ != before && pending_step_ > answered_step_ &&
@@ -167,6 +186,10 @@ void OnboardNode::answer_if_due() {
   const bool flying = state_ == link::Lifecycle::kActive;
   const int k = agent_->own_step();
   if (k <= answered_step_ || k >= agent_->mission().step_limit) return;
+  if (k == fail_at_step_) {
+    throw std::runtime_error("injected failure at step " + std::to_string(k) +
+                             " (--inject-failure)");
+  }
   if (k != pending_step_) {
     pending_step_ = k;
     pending_since_ = Clock::now();
@@ -506,6 +529,7 @@ int OnboardNode::run(const std::string& model_path) {
     }
     if (stop_) break;
     agent_lock.lock();
+    if (failure_) std::rethrow_exception(failure_);
     handle_missions();
     check_ground_station();
     handle_deploys();

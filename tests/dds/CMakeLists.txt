@@ -29,6 +29,16 @@ foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_ac
     FAIL_REGULAR_EXPRESSION "FAIL ")
 endforeach()
 
+# Scale of the runtime (tests/dds/scale_test.py): limits, several UAVs per process, one
+# UAV's failure, the Discovery Server; small missions.
+foreach(name too_large packed uav_failure discovery_server)
+  add_test(NAME scale_${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scale_test.py
+            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
+  set_tests_properties(scale_${name} PROPERTIES TIMEOUT 120 LABELS dds
+    FAIL_REGULAR_EXPRESSION "FAIL ")
+endforeach()
+
 # DDS Security: keystores made at test time in the build tree (never committed), by the
 # project's own tool; one more keystore with a foreign CA for the rogue tests.
 set(SWARM_TEST_KEYS ${CMAKE_BINARY_DIR}/test-keys)

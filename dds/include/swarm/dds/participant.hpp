@@ -60,6 +60,15 @@ inline constexpr const char* kDeployReaderProfile = "deploy_reader";
 // Participant profiles that carry traffic off this host: they need DDS Security
 // (Options::keystore) unless Options::insecure says otherwise.
 inline constexpr const char* kMultihostProfile = "swarm_participant_multihost";
+// Fast DDS Discovery Server on loopback (Options::discovery): the ground station serves,
+// the others are clients. The server listens on 127.0.0.1:discovery_server_port(domain).
+inline constexpr const char* kServerProfile = "swarm_participant_ds_server";
+inline constexpr const char* kClientProfile = "swarm_participant_ds_client";
+enum class Discovery { kSimple, kServer, kClient };
+// "simple" | "server" | "client"; throws DdsError on anything else.
+Discovery discovery_from_string(const std::string& s);
+// 7400 + 250 domain + 2: inside the domain's RTPS port range, at an offset no participant uses.
+int discovery_server_port(int domain);
 
 struct Options {
   int domain = 0;
@@ -76,6 +85,8 @@ struct Options {
   std::string identity;
   // Allows the multihost profile without security (on purpose, e.g. a closed test network).
   bool insecure = false;
+  // Simple discovery (the participant profile), or the Discovery Server profiles.
+  Discovery discovery = Discovery::kSimple;
 };
 
 // The DDS Security participant properties of `identity` in `keystore` (PKI-DH, Access-
@@ -97,12 +108,18 @@ class Participant {
   };
   static constexpr int kTopics = 7;
 
-  // Listener may be null; it must outlive the entity (the adapters own both).
+  // Listener may be null; it must outlive the entity (the adapters own both). A writer of
+  // actions or statuses speaks for `uav` (partition "uav<uav>"; -1: Options::uav_id): one
+  // participant may host several UAVs (swarm-onboard --uav 0-9, without DDS Security).
   eprosima::fastdds::dds::DataWriter* writer(TopicId topic, const char* profile,
                                              eprosima::fastdds::dds::DataWriterListener* l =
                                                  nullptr,
                                              eprosima::fastdds::dds::StatusMask mask =
-                                                 eprosima::fastdds::dds::StatusMask::none());
+                                                 eprosima::fastdds::dds::StatusMask::none(),
+                                             int uav = -1);
+  // Deletes one writer or reader made by this participant (before the participant goes).
+  void remove(eprosima::fastdds::dds::DataWriter* w);
+  void remove(eprosima::fastdds::dds::DataReader* r);
   eprosima::fastdds::dds::DataReader* reader(TopicId topic, const char* profile,
                                              eprosima::fastdds::dds::DataReaderListener* l =
                                                  nullptr,
@@ -140,6 +157,9 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   // Partition "uav<id>" (writers of actions and status) and "uav*" (their readers).
   eprosima::fastdds::dds::Publisher* uav_publisher_ = nullptr;
+  // Publishers of the other UAVs this participant speaks for (writer(..., uav)).
+  std::mutex publishers_mutex_;
+  std::vector<std::pair<int, eprosima::fastdds::dds::Publisher*>> more_publishers_;
   eprosima::fastdds::dds::Subscriber* uav_subscriber_ = nullptr;
   eprosima::fastdds::dds::Topic* topics_[kTopics] = {};
 };

@@ -100,6 +100,7 @@ struct RunResult {
   link::Outcome outcome = link::Outcome::kFailed;
   std::string error;  // set when the mission could not be flown (e.g. UAVs not ready)
   std::vector<double> step_us;  // per step: states out -> all actions in, us
+  double ready_s = -1.0;        // s from the mission's start to every UAV ready (-1: never)
   std::uint64_t dropped = 0;    // received messages that found no room in the inbox
   std::uint64_t rejected = 0;   // actions rejected (unknown uav or invalid), all UAVs
   std::uint32_t refused_commands = 0;  // operator commands refused (wrong mission id, ...)

@@ -1,4 +1,5 @@
-// --launch-onboard: one swarm-onboard child process per UAV, stopped (SIGTERM, then
+// --launch-onboard: one swarm-onboard child process per UAV (or per K UAVs,
+// --uavs-per-process K), stopped (SIGTERM, then
 // SIGKILL after a grace period) and reaped when the launcher goes away, so the children
 // end with the ground station on success, error or Ctrl-C alike.
 #pragma once
@@ -20,8 +21,11 @@ class OnboardLauncher {
   OnboardLauncher& operator=(const OnboardLauncher&) = delete;
 
   // Starts `exe --uav ID --model MODEL <common>`; throws std::runtime_error on failure.
-  void launch(int uav, const std::string& model);
-  // UAV ids of children that have exited so far (reaped), with their exit status.
+  void launch(int uav, const std::string& model) { launch(std::vector<int>{uav}, {model}); }
+  // One child for several UAVs: `exe --uav 0-3 --model M0 ... --model M3 <common>`.
+  void launch(const std::vector<int>& uavs, const std::vector<std::string>& models);
+  // UAV ids of children that have exited so far (reaped), with their exit status (every
+  // UAV of a child that hosted several).
   std::vector<std::pair<int, int>> exited();
   void stop_all(std::chrono::milliseconds grace);
 
@@ -30,7 +34,7 @@ class OnboardLauncher {
 
  private:
   struct Child {
-    int uav;
+    std::vector<int> uavs;
     pid_t pid;
     bool reaped;
     int status;

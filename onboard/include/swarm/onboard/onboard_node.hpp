@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -20,15 +21,23 @@ namespace swarm::onboard {
 
 class OnboardNode {
  public:
-  // Creates the participant, readers and writers; throws dds::DdsError on failure.
-  OnboardNode(const dds::Options& options, int uav_id);
+  // Creates this UAV's readers and writers in `participant`, which outlives the node; throws
+  // dds::DdsError on failure. Several UAVs in one process share one participant, each
+  // with its own readers and writers (so its own liveliness); the destructor deletes them.
+  OnboardNode(dds::Participant& participant, int uav_id);
   ~OnboardNode();
 
   // Loads the model, reports ready, flies missions until stop(). Returns the exit status:
   // 0 after stop(), 2 when the model cannot be loaded (reported as `error`). A received
   // sample never ends the process: a mission that does not fit is refused (status `error`
   // for that mission) and the process waits for the next one.
+  // An exception from this UAV's own work (its main loop, or its step answered on a DDS
+  // thread) leaves run() as an exception; the caller then destroys this node only (its
+  // writers go, so the ground station loses this UAV alone).
   int run(const std::string& model_path);
+  // Fault injection (tests, swarm-onboard --inject-failure): this UAV fails (run() throws)
+  // when it is due to answer step `step`, without answering it.
+  void fail_at_step(int step) { fail_at_step_ = step; }
   // Safe from a signal handler's helper thread: sets the flag and wakes run().
   void stop();
   // Accept models deployed over the air (ModelInbox::enable); before run(). Without it
@@ -126,6 +135,9 @@ class OnboardNode {
   int pending_step_ = -1;
   std::chrono::steady_clock::time_point pending_since_{};
   std::string error_;
+  // A failure on a DDS thread, rethrown by the main loop; guarded by agent_mutex_.
+  std::exception_ptr failure_;
+  int fail_at_step_ = -1;
   std::uint32_t error_mission_id_ = 0;  // the mission an `error` status is about (0: none)
   std::uint64_t refused_ = 0;  // received messages refused by link::check
   link::LogLimit refusal_log_;
@@ -163,8 +175,8 @@ class OnboardNode {
 
   Listener listener_;
   StateListener state_listener_;
-  // Last: destroyed first, with every reader and writer, while the rest is still whole.
-  dds::Participant participant_;
+  // The participant outlives the node; the destructor deletes this node's entities first.
+  dds::Participant& participant_;
   eprosima::fastdds::dds::DataWriter* action_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* state_reader_ = nullptr;

@@ -1,0 +1,153 @@
+#!/usr/bin/env python3
+"""Loopback DDS tests of the runtime's scale features, small enough for CI: a mission too
+large for the limits is refused before anything starts; 12 UAVs flown by 3 onboard
+processes (--uavs-per-process 4) equal the offline rollout; one UAV of a process failing
+leaves the others flying; the Fast DDS Discovery Server (the ground station serves, the UAVs
+are its clients) flies a mission.
+Domains: SWARM_TEST_DOMAIN_BASE + 228 + offset (mod 233): past the slots of
+loopback_test.py (base + 0..227), one per case. Usage: scale_test.py BIN_DIR SOURCE_DIR NAME
+"""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+from case_runner import random_models, run_case, spawn_logged  # noqa: E402
+
+BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
+QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
+OFFSETS = {"too_large": 0, "packed": 1, "uav_failure": 2, "discovery_server": 3}
+DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + 228 + OFFSETS[NAME]) % 233
+PREFIX = f"scale_{NAME}_{os.getpid()}"
+TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_scale_{NAME}_"))
+CHILDREN = []
+
+
+def fail(msg):
+    print(f"FAIL {NAME}: {msg}")
+    sys.exit(1)
+
+
+def dds_args():
+    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+
+
+def navigate(n, run_yaml):
+    """A navigate mission of n UAVs (n landmarks) with `run_yaml`, and n random actors."""
+    path = TMP / f"navigate{n}.yaml"
+    path.write_text(f"mission: navigate\nworld:\n  uavs: {n}\nrun:\n{run_yaml}")
+    models = random_models(BIN / "swarm-model", TMP / "models", "navigate",
+                           [("uav", 4 + 2 * n + 4 * (n - 1))] * n, 300)
+    return path, models
+
+
+def groundstation(mission, extra, timeout):
+    p = spawn_logged([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--out",
+                      str(TMP / "out")] + extra + dds_args(), TMP / "gs.log", CHILDREN)
+    try:
+        rc = p.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        fail(f"timed out after {timeout} s; log:\n" + (TMP / "gs.log").read_text())
+    return rc, (TMP / "gs.log").read_text()
+
+
+def summary():
+    return json.loads((TMP / "out" / "summary.json").read_text())
+
+
+def all_flown(s, n, steps):
+    if s["steps"] != steps or s["outcome"] not in ("succeeded", "failed"):
+        fail(f"mission not completed: {s['outcome']}, {s['steps']} steps")
+    if len(s["uavs"]) != n:
+        fail(f"{len(s['uavs'])} UAVs in the summary, expected {n}")
+    bad = [u for u in s["uavs"] if not u["alive"] or u["failsafe_steps"] or u["missed_deadlines"]]
+    if bad:
+        fail(f"UAVs lost or flown with failsafe: {bad}")
+
+
+def test_too_large():
+    """129 UAVs: refused when the file is read, naming the file and the key, before any
+    participant or onboard process exists (it returns at once; no 'launched' line)."""
+    mission = TMP / "huge.yaml"
+    mission.write_text("mission: navigate\nworld:\n  uavs: 129\nrun:\n  steps: 10\n")
+    rc, log = groundstation(mission, ["--launch-onboard", "--models", str(TMP)], 20)
+    if rc != 2:
+        fail(f"exit status {rc}, expected 2; log:\n{log}")
+    want = f"{mission}:3: world.uavs: value 129 is out of range [1, 128]"
+    if want not in log:
+        fail(f"missing {want!r} in:\n{log}")
+    if "waiting for UAVs" in log or "swarm-onboard[" in log:
+        fail(f"the refused mission started:\n{log}")
+    # The onboard side refuses ids beyond the same limit.
+    p = subprocess.run([str(BIN / "swarm-onboard"), "--uav", "120-128", "--model", str(TMP)],
+                       capture_output=True, text=True, timeout=20)
+    if p.returncode != 2 or "id 128 is out of range [0, 127]" not in p.stderr:
+        fail(f"swarm-onboard --uav 120-128: status {p.returncode}, {p.stderr!r}")
+
+
+def test_packed():
+    """12 UAVs in 3 processes of 4: every UAV flies every step with its own actor, and the
+    lockstep trajectory equals the offline rollout byte for byte."""
+    mission, models = navigate(12, "  mode: lockstep\n  steps: 30\n")
+    rc, log = groundstation(mission, ["--seed", "3", "--launch-onboard", "--models", str(models),
+                                      "--uavs-per-process", "4", "--timeout", "30"], 90)
+    if "launched 12 UAVs in 3 swarm-onboard processes" not in log:
+        fail(f"not packed 4 per process:\n{log}")
+    if rc not in (0, 1):
+        fail(f"exit status {rc}:\n{log}")
+    all_flown(summary(), 12, 30)
+    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
+                    str(mission), "--episodes", "1", "--seed", "3", "--dump", str(TMP / "eval")],
+                   check=True, stdout=subprocess.DEVNULL, timeout=60)
+    if (TMP / "eval" / "trajectories.csv").read_bytes() != \
+            (TMP / "out" / "trajectory.csv").read_bytes():
+        fail("the trajectory of the packed UAVs differs from the offline rollout")
+
+
+def test_uav_failure():
+    """Three UAVs in one process, UAV 1 fails at step 10 (--inject-failure): the ground
+    station loses UAV 1 alone (its writers went with it), the others fly every step."""
+    mission, models = navigate(3, "  mode: realtime\n  rate_hz: 20\n  steps: 60\n")
+    spawn_logged([str(BIN / "swarm-onboard"), "--uav", "0-2", "--model", str(models),
+                  "--inject-failure", "1@10"] + dds_args(), TMP / "onboard.log", CHILDREN)
+    rc, log = groundstation(mission, ["--seed", "5", "--timeout", "30"], 90)
+    onboard_log = (TMP / "onboard.log").read_text()
+    if "swarm-onboard[1]: failed: injected failure at step 10" not in onboard_log:
+        fail(f"UAV 1 did not fail:\n{onboard_log}")
+    s = summary()
+    if s["steps"] != 60:
+        fail(f"mission not completed after the failure: {s['outcome']}, {s['steps']} steps")
+    u = s["uavs"][1]
+    if u["alive"] or u["lost_at_step"] < 10 or u["failsafe_steps"] < 10:
+        fail(f"the failed UAV is not lost from step 10 on: {u}")
+    for i in (0, 2):
+        if not s["uavs"][i]["alive"] or s["uavs"][i]["failsafe_steps"]:
+            fail(f"UAV {i} of the same process did not fly on: {s['uavs'][i]}")
+    print(f"UAV 1 failed at step 10, lost at step {u['lost_at_step']}; UAVs 0 and 2 flew 60 steps")
+
+
+def test_discovery_server():
+    """The ground station is the Discovery Server, its 6 UAVs (2 processes) its clients."""
+    mission, models = navigate(6, "  mode: lockstep\n  steps: 20\n")
+    rc, log = groundstation(mission, ["--launch-onboard", "--models", str(models),
+                                      "--uavs-per-process", "3", "--discovery", "server",
+                                      "--timeout", "30"], 90)
+    if rc not in (0, 1):
+        fail(f"exit status {rc}:\n{log}")
+    all_flown(summary(), 6, 20)
+    ready = [line for line in log.splitlines() if line.startswith("ready_s=")]
+    if not ready or float(ready[0].split("=")[1]) <= 0:
+        fail(f"no ready_s line:\n{log}")
+    print(ready[0])
+
+
+def main():
+    cases = {"too_large": test_too_large, "packed": test_packed, "uav_failure": test_uav_failure,
+             "discovery_server": test_discovery_server}
+    run_case(f"scale_{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
+
+
+if __name__ == "__main__":
+    main()
