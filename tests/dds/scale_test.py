@@ -34,10 +34,12 @@ def dds_args():
     return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
 
 
-def navigate(n, run_yaml):
-    """A navigate mission of n UAVs (n landmarks) with `run_yaml`, and n random actors."""
+def navigate(n, steps, run_yaml):
+    """A navigate mission of n UAVs (n landmarks) and `steps` steps (the episode's length)
+    with `run_yaml`, and n random actors."""
     path = TMP / f"navigate{n}.yaml"
-    path.write_text(f"mission: navigate\nworld:\n  uavs: {n}\nrun:\n{run_yaml}")
+    path.write_text(f"mission: navigate\nworld:\n  uavs: {n}\n  episode_length: {steps}\n"
+                    f"run:\n  steps: {steps}\n{run_yaml}")
     models = random_models(BIN / "swarm-model", TMP / "models", "navigate",
                            [("uav", 4 + 2 * n + 4 * (n - 1))] * n, 300)
     return path, models
@@ -90,7 +92,7 @@ def test_too_large():
 def test_packed():
     """12 UAVs in 3 processes of 4: every UAV flies every step with its own actor, and the
     lockstep trajectory equals the offline rollout byte for byte."""
-    mission, models = navigate(12, "  mode: lockstep\n  steps: 30\n")
+    mission, models = navigate(12, 30, "  mode: lockstep\n")
     rc, log = groundstation(mission, ["--seed", "3", "--launch-onboard", "--models", str(models),
                                       "--uavs-per-process", "4", "--timeout", "30"], 90)
     if "launched 12 UAVs in 3 swarm-onboard processes" not in log:
@@ -109,7 +111,7 @@ def test_packed():
 def test_uav_failure():
     """Three UAVs in one process, UAV 1 fails at step 10 (--inject-failure): the ground
     station loses UAV 1 alone (its writers went with it), the others fly every step."""
-    mission, models = navigate(3, "  mode: realtime\n  rate_hz: 20\n  steps: 60\n")
+    mission, models = navigate(3, 60, "  mode: realtime\n  rate_hz: 20\n")
     spawn_logged([str(BIN / "swarm-onboard"), "--uav", "0-2", "--model", str(models),
                   "--inject-failure", "1@10"] + dds_args(), TMP / "onboard.log", CHILDREN)
     rc, log = groundstation(mission, ["--seed", "5", "--timeout", "30"], 90)
@@ -130,7 +132,7 @@ def test_uav_failure():
 
 def test_discovery_server():
     """The ground station is the Discovery Server, its 6 UAVs (2 processes) its clients."""
-    mission, models = navigate(6, "  mode: lockstep\n  steps: 20\n")
+    mission, models = navigate(6, 20, "  mode: lockstep\n")
     rc, log = groundstation(mission, ["--launch-onboard", "--models", str(models),
                                       "--uavs-per-process", "3", "--discovery", "server",
                                       "--timeout", "30"], 90)

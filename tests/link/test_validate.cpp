@@ -195,7 +195,7 @@ TEST(Validate, MissionPlacesCountedAndFinite) {
   link::MissionInfo m = navigate();
   m.fixed.clear();  // navigate needs a landmark
   expect_refused(m, "places");
-  m.fixed.assign(65, {0.0, 0.0});
+  m.fixed.assign(link::kMaxPlaces + 1, {0.0, 0.0});
   expect_refused(m, "places");
   for (double x : {kNaN, kInf, -kInf, 2e6}) {
     m = navigate();
@@ -218,7 +218,7 @@ TEST(Validate, OperatorCommands) {
   EXPECT_FALSE(link::check_command(c).ok());
   c.fixed.clear();
   EXPECT_FALSE(link::check_command(c).ok());
-  c.fixed.assign(65, {0.0, 0.0});
+  c.fixed.assign(link::kMaxPlaces + 1, {0.0, 0.0});
   EXPECT_FALSE(link::check_command(c).ok());
   c.command = link::Command::kStart;  // only the ground station starts missions
   c.fixed = {{0.5, 0.5}};
