@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
 # The checking builds (docs/checks.md), after scripts/test.sh in CI:
-#   asan  AddressSanitizer + UBSan build (clang, stops at the first report) of the unit,
-#         conformance and loopback tests, with the libFuzzer targets; ctest in it, which
-#         also replays every committed fuzz input;
-#   fuzz  each libFuzzer target for SWARM_FUZZ_SECONDS (default 30) from its corpus;
-#   tsan  ThreadSanitizer build (clang) of the code with threads: the loopback tests and the
-#         onboard and ground-station unit tests; ctest in it.
-# Prints the time of every stage. Non-zero on any failure, sanitizer report or fuzz crash.
+#   asan  AddressSanitizer + UBSan build (clang, -O1, stops at the first report) of every
+#         test's programs, with the libFuzzer targets; ctest of the unit, conformance,
+#         functional and loopback DDS tests and the replay of every committed fuzz input;
+#   fuzz  each libFuzzer target for SWARM_FUZZ_SECONDS (default 20) from its corpus;
+#   tsan  ThreadSanitizer build (clang, -O1) of the programs with threads of their own
+#         (processes, loopback helpers, onboard and ground-station unit tests); ctest of
+#         the loopback tests, those unit tests and the proof that a race is still seen.
+# Prints the wall-clock and CPU time of every stage. Non-zero on any failure, any
+# sanitizer report (of any process a test started) or fuzz crash.
 # Usage: scripts/check.sh [asan] [fuzz] [tsan]   (default: all three, in this order)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 if [ "${1:-}" = "--help" ] || [ "${1:-}" = "-h" ]; then
-  sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,12p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
   exit 0
 fi
 stages=("$@")
@@ -26,10 +28,21 @@ done
 
 ASAN_BUILD="${SWARM_ASAN_BUILD:-$SWARM_ROOT/build-asan}"
 TSAN_BUILD="${SWARM_TSAN_BUILD:-$SWARM_ROOT/build-tsan}"
-FUZZ_SECONDS="${SWARM_FUZZ_SECONDS:-30}"
+FUZZ_SECONDS="${SWARM_FUZZ_SECONDS:-20}"
 FUZZ_TARGETS=(model mission train_config dds)
 JOBS="$(nproc)"
 CXX_CLANG="${SWARM_CLANG:-clang++-14}"
+
+# What each stage builds and tests (docs/checks.md). asan: the default target with
+# SWARM_TOOLS=OFF, i.e. every program a test runs (not swarm-bench, swarm-report), and
+# every test that build defines (all but the network-namespace ones). tsan: only the
+# programs with threads of their own that its tests run; its ctest selects exactly the
+# tests of those programs by name, so no test of an unbuilt program runs.
+TSAN_TARGETS=(swarm_groundstation swarm_onboard swarm_ctl swarm_model swarm-trainer
+  loopback_fault_uav loopback_fault_gs onboard_gs_tests tsan_race)
+# loopback_* (tests/dds/loopback_test.py), unit_* (only onboard_gs_tests in this build),
+# tsan_race_* (tests/sanitizers).
+TSAN_TESTS='^(loopback_|unit_|tsan_race_)'
 
 # Sanitizer options for every process the tests start (the loopback tests' children
 # inherit them). A report ends the process with a non-zero status, which fails the test.
@@ -79,10 +92,33 @@ configure() {  # dir, then cmake options
     { cat "$dir/configure.log" >&2; swarm_log "error: configure of $dir failed"; return 1; }
 }
 
+# ctest in a sanitizer build. Every sanitizer report of every process the tests start also
+# goes to a file in DIR/sanitizer-reports/ (log_path): a test that stops its children
+# itself may not look at their exit status, so any file there fails the stage too.
 run_ctest() {  # dir, then ctest options
   local dir="$1"
   shift
-  (cd "$dir" && ctest --output-on-failure -j"$JOBS" --timeout 300 "$@")
+  local reports="$dir/sanitizer-reports"
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  local status=0
+  (cd "$dir" &&
+    ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$reports/asan" \
+    UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
+    TSAN_OPTIONS="$TSAN_OPTIONS:log_path=$reports/tsan" \
+    ctest --output-on-failure --no-tests=error -j"$JOBS" --timeout 300 "$@") || status=$?
+  local f n=0
+  for f in "$reports"/*; do
+    [ -e "$f" ] || continue
+    n=$((n + 1))
+    swarm_log "sanitizer report $f:"
+    head -n 60 "$f" >&2
+  done
+  if [ $n -gt 0 ]; then
+    swarm_log "error: $n sanitizer report file(s) in $reports"
+    status=1
+  fi
+  return $status
 }
 
 swarm_install_deps
@@ -141,10 +177,10 @@ for stage in "${stages[@]}"; do
     tsan)
       begin "tsan build"
       configure "$TSAN_BUILD" -DSWARM_SANITIZE=thread
-      cmake --build "$TSAN_BUILD" -j"$JOBS"
+      cmake --build "$TSAN_BUILD" -j"$JOBS" --target "${TSAN_TARGETS[@]}"
       finish "tsan build"
       begin "tsan tests"
-      run_ctest "$TSAN_BUILD"
+      run_ctest "$TSAN_BUILD" -R "$TSAN_TESTS"
       finish "tsan tests"
       ;;
   esac

@@ -20,3 +20,7 @@ if(SWARM_SANITIZE STREQUAL "")
   add_subdirectory(netns)
 endif()
 add_subdirectory(onboard_gs)
+# The proof that tests/sanitizers/tsan.supp does not hide our own races.
+if(SWARM_SANITIZE STREQUAL "thread")
+  add_subdirectory(sanitizers)
+endif()
