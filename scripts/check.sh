@@ -38,10 +38,9 @@ CXX_CLANG="${SWARM_CLANG:-clang++-14}"
 # every test that build defines (all but the network-namespace ones). tsan: only the
 # programs with threads of their own that its tests run; its ctest selects exactly the
 # tests of those programs by name, so no test of an unbuilt program runs.
-TSAN_TARGETS=(swarm_groundstation swarm_onboard swarm_ctl swarm_model swarm-trainer
-  loopback_fault_uav loopback_fault_gs onboard_gs_tests tsan_race)
+# The programs: the target swarm_tsan_programs (tests/sanitizers/CMakeLists.txt); the tests:
 # loopback_* (tests/dds/loopback_test.py), unit_* (only onboard_gs_tests in this build),
-# tsan_race_* (tests/sanitizers).
+# tsan_race_* (tests/sanitizers). A test of a program left out would fail as not built.
 TSAN_TESTS='^(loopback_|unit_|tsan_race_)'
 
 # Sanitizer options for every process the tests start (the loopback tests' children
@@ -177,7 +176,7 @@ for stage in "${stages[@]}"; do
     tsan)
       begin "tsan build"
       configure "$TSAN_BUILD" -DSWARM_SANITIZE=thread
-      cmake --build "$TSAN_BUILD" -j"$JOBS" --target "${TSAN_TARGETS[@]}"
+      cmake --build "$TSAN_BUILD" -j"$JOBS" --target swarm_tsan_programs
       finish "tsan build"
       begin "tsan tests"
       run_ctest "$TSAN_BUILD" -R "$TSAN_TESTS"

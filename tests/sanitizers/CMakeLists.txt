@@ -10,3 +10,11 @@ foreach(mode race inversion clean)
   set_tests_properties(tsan_race_${mode} PROPERTIES TIMEOUT 120 LABELS "dds;tsan"
     FAIL_REGULAR_EXPRESSION "FAIL ")
 endforeach()
+
+# What the tsan stage of scripts/check.sh builds (one target, so make builds it all in
+# parallel): the programs with threads of their own that its tests run (the loopback tests'
+# processes and helpers, swarm-model for their random models, swarm-trainer for their
+# lockstep comparison), the onboard and ground-station unit tests, and tsan_race.
+add_custom_target(swarm_tsan_programs)
+add_dependencies(swarm_tsan_programs swarm_groundstation swarm_onboard swarm_ctl swarm_model
+  swarm-trainer loopback_fault_uav loopback_fault_gs onboard_gs_tests tsan_race)
