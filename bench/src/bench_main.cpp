@@ -6,6 +6,10 @@
 //               swarm-groundstation with 3 / 10 swarm-onboard processes
 //  step3_secure_*  the same with DDS Security (PKI-DH, AES-GCM; a keystore made with
 //               scripts/swarm-keys, or --security DIR), and its ratio to the plain step3
+//  deploy3_seconds, deploy3_secure_seconds  `swarm-ctl deploy` of the shipped navigate
+//               models (about 80 KB each) to 3 idle swarm-onboard processes, until all 3
+//               report them active (swarm-ctl's deploy_seconds: from its publishing, its
+//               discovery of the UAVs included), plain and with DDS Security
 //  inference_us actor forward pass per call (navigate actor, 64x64 hidden)
 //  realtime10_missed  missed deadlines at 100 Hz, 10 UAVs, 1000 steps
 // --scale instead (docs/scale.md): realtime missions of N = 10, 30, 50 UAVs at 100 and 10 Hz
@@ -19,6 +23,8 @@
 #include "swarm/cli/parse.hpp"
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -282,6 +288,75 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
   return 0;
 }
 
+pid_t spawn_logged(std::vector<std::string> args, const std::string& log) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw std::runtime_error("cannot start " + args[0]);
+  return pid;
+}
+
+bool log_has(const std::string& log, const std::string& text) {
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str().find(text) != std::string::npos;
+}
+
+// swarm-ctl deploy of the shipped navigate models to 3 idle onboard processes (started
+// with old random models); its deploy_seconds, or "" when it did not deploy all 3.
+std::string deploy3(const fs::path& tmp, int domain, const std::string& qos,
+                    const std::string& keystore) {
+  const fs::path shipped = fs::path(exe_dir()) / ".." / ".." / "models" / "navigate";
+  std::error_code ec;
+  if (!fs::exists(shipped / "agent0.actor", ec)) return "";
+  const fs::path dir = tmp / ("deploy" + std::to_string(domain));
+  fs::create_directories(dir / "store");
+  const std::string old = make_models(dir / "old", 3);
+  const std::string ctl = exe_dir() + "/swarm-ctl";
+  const std::string key = (dir / "operator").string();
+  int rc = 0;
+  run_capture({ctl, "keygen", "--out", key}, &rc);
+  if (rc != 0) throw std::runtime_error("swarm-ctl keygen failed");
+  std::vector<std::string> dds = {"--domain", std::to_string(domain), "--qos", qos,
+                                  "--topic-prefix", "swarm_bench_deploy"};
+  if (!keystore.empty()) dds.insert(dds.end(), {"--security", keystore});
+  std::vector<pid_t> uavs;
+  for (int i = 0; i < 3; ++i) {
+    std::vector<std::string> a = {exe_dir() + "/swarm-onboard", "--uav", std::to_string(i),
+                                  "--model", old + "/agent" + std::to_string(i) + ".actor",
+                                  "--operator-key", key + ".pub", "--model-store",
+                                  (dir / "store").string()};
+    a.insert(a.end(), dds.begin(), dds.end());
+    uavs.push_back(spawn_logged(a, (dir / ("uav" + std::to_string(i) + ".log")).string()));
+  }
+  // Idle and ready first: the figure is the deployment, not the processes' start.
+  const auto until = Clock::now() + std::chrono::seconds(30);
+  for (int i = 0; i < 3; ++i) {
+    const std::string log = (dir / ("uav" + std::to_string(i) + ".log")).string();
+    while (!log_has(log, "; ready") && Clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // poll, bounded
+    }
+  }
+  std::vector<std::string> a = {ctl};
+  a.insert(a.end(), dds.begin(), dds.end());
+  a.insert(a.end(), {"--timeout", "20", "deploy", "--models", shipped.lexically_normal().string(),
+                     "--key", key + ".key"});
+  const auto kv = key_values(run_capture(a, &rc));
+  for (pid_t pid : uavs) kill(pid, SIGTERM);
+  for (pid_t pid : uavs) waitpid(pid, nullptr, 0);
+  const auto it = kv.find("deployed");
+  if (it == kv.end() || it->second != "3/3") return "";
+  return kv.count("deploy_seconds") ? kv.at("deploy_seconds") : "";
+}
+
 double inference_us(const fs::path& tmp) {
   const swarm::policy::Actor actor =
       swarm::policy::load_actor(make_models(tmp / "models3", 3) + "/agent0.actor");
@@ -360,6 +435,13 @@ int main(int argc, char** argv) {
       const double plain = std::atof(s3["step_median_us"].c_str());
       const double secure = std::atof(sec["step_median_us"].c_str());
       if (plain > 0.0 && secure > 0.0) std::printf("step3_secure_ratio=%.2f\n", secure / plain);
+    }
+    std::fflush(stdout);
+    const std::string deployed = deploy3(tmp, options.domain + 1, options.qos_file, "");
+    std::printf("deploy3_seconds=%s\n", deployed.empty() ? "failed" : deployed.c_str());
+    if (!keystore.empty()) {
+      const std::string sec = deploy3(tmp, options.domain + 4, options.qos_file, keystore);
+      std::printf("deploy3_secure_seconds=%s\n", sec.empty() ? "failed" : sec.c_str());
     }
     std::fflush(stdout);
     auto s10 = mission(tmp, 10, "lockstep", steps, options.domain + 2, options.qos_file);

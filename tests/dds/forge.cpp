@@ -9,6 +9,7 @@
 //     next step's states with other positions plus an abort of the real mission.
 // It prints what it sent ("forged ...") on stdout when it ends (--run-for, or SIGTERM).
 #include <CLI/CLI.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include <atomic>
@@ -126,9 +127,21 @@ void forge_gs(swarm::dds::Participant& p, int uavs, Counts& n) {
   swarm::msg::StepStates s;
   int last = -1;
   bool commanded = false;
+  bool matched = false;
   auto next_assert = Clock::now();
   while (!g_stop) {
     state_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 20000000));
+    if (!matched) {
+      // Its own state writer and the real ground station's: from now on it sees every step
+      // the ground station publishes (the test starts the mission only then).
+      fdds::SubscriptionMatchedStatus st;
+      state_r->get_subscription_matched_status(st);
+      if (st.current_count >= 2) {
+        matched = true;
+        std::printf("matched the ground station's state writer\n");
+        std::fflush(stdout);
+      }
+    }
     if (Clock::now() >= next_assert) {  // a forger can keep its liveliness too
       mission_w->assert_liveliness();
       next_assert = Clock::now() + std::chrono::milliseconds(100);

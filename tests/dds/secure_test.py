@@ -9,6 +9,7 @@ Usage: secure_test.py BIN_DIR SOURCE_DIR KEYSTORE TEST_NAME
 import json
 import os
 import pathlib
+import signal
 import subprocess
 import sys
 import tempfile
@@ -19,7 +20,7 @@ from case_runner import random_models, run_case, spawn_logged  # noqa: E402  (te
 BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
                         pathlib.Path(sys.argv[3]), sys.argv[4])
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
-OFFSETS = {"lockstep": 0, "deploy_fly": 1, "deploy_refused": 2}
+OFFSETS = {"lockstep": 0, "deploy_fly": 1, "deploy_refused": 2, "idle_stop": 3}
 # SWARM_TEST_DOMAIN_BASE (default 0) plus a per-PID slot, as in loopback_test.py.
 DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + (os.getpid() % 19) * 12
           + OFFSETS[NAME]) % 233
@@ -194,9 +195,48 @@ def test_deploy_refused():
     offline_matches(old, "out")
 
 
+def cpu_seconds(pid):
+    """User + system CPU time of a process so far (/proc/PID/stat fields 14 and 15)."""
+    fields = pathlib.Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def test_idle_stop():
+    """A secure onboard waiting for a mission, next to a participant of a foreign CA whose
+    handshakes keep failing: it stays nearly idle and exits 0 within 3 s of SIGTERM. (Seen
+    once: an idle secure onboard ignored SIGTERM for more than 10 s at 33% CPU.)"""
+    models = make_models("models", 100)
+    foreign = KEYS.parent / "foreign"
+    rogue = spawn([str(BIN / "swarm-onboard"), "--uav", "0", "--model", str(models / "agent0.actor"),
+                   "--security", str(foreign)] + dds_args(secure=False), "rogue.log")
+    uav = spawn([str(BIN / "swarm-onboard"), "--uav", "0", "--model", str(models / "agent0.actor")]
+                + dds_args(), "onboard0.log")
+    if not wait_for_line("onboard0.log", "ready", 30):
+        fail(f"the secure onboard did not start:\n{log_text('onboard0.log')}")
+    time.sleep(1.0)  # idle on purpose: the CPU it uses while waiting is what is measured
+    c0, t0 = cpu_seconds(uav.pid), time.monotonic()
+    time.sleep(2.0)
+    cpu = (cpu_seconds(uav.pid) - c0) / (time.monotonic() - t0)
+    uav.send_signal(signal.SIGTERM)
+    t_term = time.monotonic()
+    try:
+        rc = uav.wait(timeout=3)
+    except subprocess.TimeoutExpired:
+        fail(f"still running 3 s after SIGTERM (CPU {cpu:.0%} while idle):\n"
+             + log_text("onboard0.log"))
+    took = time.monotonic() - t_term
+    if rc != 0 or "stopped" not in log_text("onboard0.log"):
+        fail(f"exit status {rc} after SIGTERM:\n{log_text('onboard0.log')}")
+    if cpu > 0.25:
+        fail(f"an idle secure onboard used {cpu:.0%} of a CPU")
+    rogue.send_signal(signal.SIGTERM)
+    print(f"figure idle_stop: idle secure onboard used {cpu:.1%} of a CPU, exited 0 "
+          f"{took:.2f} s after SIGTERM")
+
+
 def main():
     cases = {"lockstep": test_lockstep, "deploy_fly": test_deploy_fly,
-         "deploy_refused": test_deploy_refused}
+         "deploy_refused": test_deploy_refused, "idle_stop": test_idle_stop}
     run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
 
 

@@ -188,17 +188,23 @@ def test_forged_uav():
 
 
 def test_forged_gs():
-    """A second ground station: a START of another kind before the real mission (each
-    onboard refuses it and stays up), then during it an abort, another start, and states a
-    step ahead. The onboards follow only their ground station; none exits."""
+    """A second ground station: a START of another kind before the real mission (the
+    onboards started before it refuse it and stay up), then during it an abort, another
+    start, and states a step ahead. The onboards follow only their ground station; none
+    exits."""
     models = make_models()
     mf = mission_copy("navigate200", 200)
     forger = spawn([str(BIN / "loopback_forge"), "--forge", "gs"] + dds_args(), "forge.log")
     need_line("forge.log", "forged mission start 777", 20, "the forger did not start")
-    uavs = [onboard(i, models) for i in range(3)]
-    for i in range(3):
+    uavs = [onboard(i, models) for i in range(2)]
+    for i in range(2):
         need_line(f"onboard{i}.log", "cannot fly mission 777", 20, "the forged start was not refused")
     gs = groundstation(mf, 12)
+    # The last UAV only once the forger hears the ground station's steps: the 200 lockstep
+    # steps take a fraction of a second, less than a late discovery.
+    need_line("forge.log", "matched the ground station's state writer", 20,
+              "the forger never matched the ground station")
+    uavs.append(onboard(2, models))  # it gets both starts, in either order
     rc = finish(gs, 60)
     forger.send_signal(signal.SIGTERM)
     forger.wait(timeout=10)
