@@ -375,7 +375,9 @@ double inference_us(const fs::path& tmp) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"swarm-bench: DDS round trip, closed-loop step time, inference time"};
+  CLI::App app{
+      "swarm-bench: DDS round trip, closed-loop step time (plain and secure), deploy time, "
+      "inference time"};
   swarm::dds::Options options;
   options.domain = 200;
   bool is_echo = false;

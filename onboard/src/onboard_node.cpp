@@ -446,7 +446,8 @@ void OnboardNode::handle_states() {
     }
     // States of this mission from its own ground station: it is there, whatever its
     // mission writer's liveliness said (a lossy link can lapse it); fly on before answering.
-    if (gs_hold_ && agent_->has_mission() && state_msg_.mission_id == agent_->mission().mission_id) {
+    if (gs_hold_ && agent_->has_mission() &&
+        state_msg_.mission_id == agent_->mission().mission_id) {
       resume("its step states");
     }
     agent_->on_states(state_msg_);
