@@ -2,7 +2,8 @@
 # SplitMix64 and file reader; no DDS.
 add_library(swarm_policy
   src/actor.cpp
-  src/model_file.cpp)
+  src/model_file.cpp
+  src/model_set.cpp)
 add_library(swarm::policy ALIAS swarm_policy)
 target_include_directories(swarm_policy PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -34,6 +34,7 @@
 #include "swarm/process/signals.hpp"
 #include "swarm/plan/recon_config.hpp"
 #include "swarm/policy/actor.hpp"
+#include "swarm/policy/model_set.hpp"
 #include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
 
@@ -142,6 +143,9 @@ Mission build_mission(const Options& o) {
   if (o.rate > 0.0) config.rate_hz = o.rate;
   if (o.timeout > 0.0) config.ready_timeout = o.timeout;
   if (!o.require_models.empty()) {
+    // Navigate: models for another UAV count are refused before the mission starts (issue 11 part 3).
+    if (m.file.params.mission == swarm::world::Mission::kNavigate) swarm::policy::require_agent_count(o.require_models, swarm::policy::model_files(o.require_models),
+                                       swarm::world::num_agents(m.file.params), o.mission_file);
     config.model_checksums.clear();
     for (int i = 0; i < swarm::world::num_agents(m.file.params); ++i) {
       config.model_checksums.push_back(swarm::policy::actor_checksum(
@@ -157,6 +161,18 @@ Mission build_mission(const Options& o) {
   }
   if (o.launch && o.models_dir.empty()) {
     throw std::runtime_error("--launch-onboard needs --models DIR");
+  }
+  // Navigate flies one actor per UAV trained for the same N: the children's models fit this
+  // mission's UAV count, or nothing starts.
+  if (o.launch && m.file.params.mission == swarm::world::Mission::kNavigate) {
+    std::vector<std::string> files;
+    if (config.models.empty()) {
+      files = swarm::policy::model_files(o.models_dir);
+    } else {
+      for (const std::string& f : config.models) files.push_back((fs::path(o.models_dir) / f).string());
+    }
+    swarm::policy::require_agent_count(o.models_dir, files, swarm::world::num_agents(m.file.params),
+                                       o.mission_file);
   }
   if (!o.launch && !o.models_dir.empty()) {
     std::fprintf(stderr, "swarm-groundstation: warning: --models does nothing without "

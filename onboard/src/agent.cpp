@@ -75,6 +75,10 @@ std::string Agent::fit(const link::MissionInfo& m) const {
     return "model role " + actor_.meta.role + ", mission assigns role " +
            world::to_string(mine->role);
   }
+  if (m.kind == world::Mission::kNavigate && actor_.meta.num_agents != world::num_agents(params)) {
+    return "model trained for " + std::to_string(actor_.meta.num_agents) + " agents, mission has " +
+           std::to_string(world::num_agents(params));
+  }
   const int dim = world::obs_dim(params, uav_id_);
   if (runner_->obs_dim() != dim) {
     return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", mission needs " +

@@ -16,3 +16,22 @@ target_compile_definitions(trainer_tests PRIVATE
   SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SWARM_TRAINER_BIN="$<TARGET_FILE:swarm-trainer>")
 gtest_discover_tests(trainer_tests TEST_PREFIX "unit_" DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
+# A navigate mission with N UAVs flown with models made for another N is refused before
+# anything runs, naming both counts (issue 11 part 3): swarm-trainer eval, and the ground
+# station with --launch-onboard (refused before it joins any DDS domain).
+add_test(NAME functional_eval_refuses_models_of_another_n
+  COMMAND sh -c "set -e; rc=0; \"$1\" eval --models \"$2/models/navigate\" \
+      --mission \"$2/config/missions/navigate6.yaml\" --episodes 1 2> \"$3/n_mismatch.err\" || rc=$?; \
+    test $rc -ne 0; grep -q '3 model files (trained for 3 agents) but .*navigate6.yaml has 6 agents' \"$3/n_mismatch.err\""
+    sh $<TARGET_FILE:swarm-trainer> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+if(TARGET swarm_groundstation)
+  add_test(NAME functional_groundstation_refuses_models_of_another_n
+    COMMAND sh -c "set -e; rc=0; \"$1\" --mission \"$2/config/missions/navigate6.yaml\" --launch-onboard \
+        --models \"$2/models/navigate\" 2> \"$3/gs_n_mismatch.err\" || rc=$?; \
+      test $rc -ne 0; grep -q '3 model files (trained for 3 agents) but .*navigate6.yaml has 6 agents' \"$3/gs_n_mismatch.err\"; \
+      rc=0; \"$1\" --mission \"$2/config/missions/navigate6.yaml\" --require-models \"$2/models/navigate\" \
+        2> \"$3/gs_n_mismatch.err\" || rc=$?; \
+      test $rc -ne 0; grep -q '3 model files (trained for 3 agents) but .*navigate6.yaml has 6 agents' \"$3/gs_n_mismatch.err\""
+      sh $<TARGET_FILE:swarm_groundstation> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+endif()

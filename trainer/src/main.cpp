@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "swarm/policy/actor.hpp"
+#include "swarm/policy/model_set.hpp"
 #include "swarm/trainer/bench.hpp"
 #include "swarm/trainer/config.hpp"
 #include "swarm/plan/recon_config.hpp"
@@ -127,9 +128,15 @@ int cmd_eval(const EvalArgs& a) {
   if (!have_params) throw std::runtime_error("eval: give --models DIR or --mission FILE");
   const int n = world::num_agents(params);
   if (kind == trainer::PolicyKind::kActor) {
-    if (static_cast<int>(actors.size()) != n)
+    // Navigate flies one actor per UAV trained for the same N: models for another N are
+    // refused, naming both counts (issue 11 part 3).
+    if (params.mission == world::Mission::kNavigate) {
+      policy::require_agent_count(a.models, policy::model_files(a.models), n,
+                                  a.mission.empty() ? "the mission stored in the models" : a.mission);
+    } else if (static_cast<int>(actors.size()) != n) {
       throw std::runtime_error(a.models + ": " + std::to_string(actors.size()) + " actor files for " +
                                std::to_string(n) + " agents");
+    }
     for (int i = 0; i < n; ++i) {
       if (actors[i].meta.obs_dim != world::obs_dim(params, i))
         throw std::runtime_error(policy::model_path(a.models, i) + ": obs_dim " +
