@@ -1,7 +1,8 @@
 # swarm-report: docs/results.md and its plots from the runs of scripts/reproduce.sh.
+find_package(ZLIB REQUIRED)  # the committed runs' train.csv.gz
 add_executable(swarm-report swarm_report.cpp runs.cpp report.cpp sections.cpp)
 target_link_libraries(swarm-report PRIVATE swarm::plot swarm::trainer swarm::warnings swarm::cli
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # An expected run that is absent is an error naming it, never a row of zeros.
 add_test(NAME report_missing_run_is_an_error

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 
 #include "swarm/trainer/config.hpp"
@@ -17,18 +18,30 @@ std::string label(const std::string& variant) {
   if (variant == "maddpg") return "MADDPG";
   if (variant == "improved") return "improved (paper)";
   if (variant == "alloc") return "improved (alloc)";
+  if (variant == "alloc30") return "improved (alloc, 0.3 m)";
   return variant;
 }
 
 Report::Report(Options o) : opt_(std::move(o)) {}
 
 void Report::load() {
-  const std::regex re("(navigate|roundup)_([a-z0-9]+)");
-  for (const auto& v : opt_.variants) {
+  // <mission>_<variant>, or <mission>_<variant>:SEEDS (comma-separated) for a variant with
+  // seeds of its own (navigate6: seed 1 only).
+  const std::regex re("(navigate6|navigate|roundup)_([a-z0-9]+)(:([0-9]+(,[0-9]+)*))?");
+  for (auto& v : opt_.variants) {
     std::smatch m;
     if (!std::regex_match(v, m, re))
-      throw std::runtime_error("--variants: '" + v + "' is not <navigate|roundup>_<variant>");
-    for (int seed : opt_.seeds) {
+      throw std::runtime_error("--variants: '" + v + "' is not <navigate|navigate6|roundup>_<variant>[:SEEDS]");
+    std::vector<int> seeds = opt_.seeds;
+    if (m[4].matched) {
+      seeds.clear();
+      std::stringstream ss(m[4].str());
+      for (std::string x; std::getline(ss, x, ',');) seeds.push_back(std::stoi(x));
+      own_seeds_[m[1].str() + "_" + m[2].str()] = seeds;
+    }
+    const std::string mission = m[1], variant = m[2];
+    v = mission + "_" + variant;
+    for (int seed : seeds) {
       const fs::path dir = opt_.runs / (v + "_s" + std::to_string(seed));
       if (!fs::exists(dir / "eval.json")) {
         if (!opt_.allow_missing)
@@ -36,10 +49,18 @@ void Report::load() {
         missing_.push_back(dir.filename().string());
         continue;
       }
-      runs_.push_back(read_run(dir, m[1], m[2], seed));
+      runs_.push_back(read_run(dir, mission, variant, seed));
     }
   }
   if (runs_.empty()) throw std::runtime_error(opt_.runs.string() + ": no finished runs");
+  if (!opt_.experiments.empty()) {
+    std::vector<fs::path> dirs;
+    for (const auto& e : fs::directory_iterator(opt_.experiments)) {
+      if (fs::exists(e.path() / "eval.json")) dirs.push_back(e.path());
+    }
+    std::sort(dirs.begin(), dirs.end());
+    for (const auto& d : dirs) experiment_runs_.push_back(read_run(d, "navigate", d.filename().string(), 1));
+  }
   const int ep = runs_.front().episodes();
   window_ = std::max(1, ep / 60);
 }
@@ -52,6 +73,10 @@ std::vector<const Run*> Report::group(const std::string& mission, const std::str
   return g;
 }
 
+bool Report::has_runs(const std::string& mission) const {
+  return std::any_of(runs_.begin(), runs_.end(), [&](const Run& r) { return r.mission == mission; });
+}
+
 std::vector<std::string> Report::variants_of(const std::string& mission) const {
   std::vector<std::string> out;
   for (const auto& v : opt_.variants) {
@@ -61,7 +86,9 @@ std::vector<std::string> Report::variants_of(const std::string& mission) const {
 }
 
 json Report::baseline(const std::string& mission, const std::string& policy) const {
-  return read_json(opt_.runs / ("baseline_" + mission + "_" + policy + ".json"));
+  const fs::path p = opt_.runs / ("baseline_" + mission + "_" + policy + ".json");
+  if (opt_.allow_missing && !fs::exists(p)) return json::object();  // its figures print as missing
+  return read_json(p);
 }
 
 void Report::record(const std::string& name, double value, int prec) { figures_[name] = fmt(value, prec); }
@@ -100,10 +127,19 @@ void Report::plots() {
   std::vector<plot::Series> tvp = curves("roundup", "pursuer_reward", ": pursuers");
   for (auto& s : curves("roundup", "target_reward", ": target")) tvp.push_back(s);
   line("roundup_target_vs_pursuers.svg", "Roundup: target versus pursuers", "reward", tvp);
-  for (const std::string m : {"navigate", "roundup"}) {
+  for (const std::string m : {"navigate", "roundup", "navigate6"}) {
+    if (m == "navigate6" && !has_runs(m)) continue;
     line("collisions_" + m + ".svg", m + ": UAV-UAV collisions per episode (training)",
          "overlapping pairs summed over the " + std::to_string(steps) + " steps", curves(m, "uav_collisions", ""));
   }
+  if (has_runs("navigate6"))
+    line("navigate6_R.svg", "Navigate with 6 UAVs: literature-scale return R", "R", curves("navigate6", "R", ""));
+  // Fig. 11 for the experiments too (one seed each), from their committed training logs.
+  std::vector<plot::Series> ex;
+  for (const Run& r : experiment_runs_) ex.push_back(over_seeds({&r}, "uav_collisions", r.variant, window_, stride));
+  if (!ex.empty())
+    line("collisions_experiments.svg", "navigate experiments: UAV-UAV collisions per episode (training)",
+         "overlapping pairs summed over the " + std::to_string(steps) + " steps", ex);
   line("roundup_captures.svg", "Roundup: captures per episode (training)", "captures",
        curves("roundup", "captures", ""));
   // "The learning efficiency is obviously improved": episodes to 90% of the R rise.
@@ -138,6 +174,10 @@ void Report::header() {
   md_ << "Each run trains for " << (lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi))
       << " episodes of " << steps_per_episode() << " steps; seeds:";
   for (std::size_t i = 0; i < opt_.seeds.size(); ++i) md_ << (i ? ", " : " ") << opt_.seeds[i];
+  for (const auto& [v, seeds] : own_seeds_) {
+    md_ << "; " << v << ":";
+    for (std::size_t i = 0; i < seeds.size(); ++i) md_ << (i ? ", " : " ") << seeds[i];
+  }
   md_ << ". Every policy is evaluated on the same " << e0.value("episodes", 0) << " episodes (seed "
       << e0.value("seed", 0) << "; deterministic actors, no noise). Tables give the mean over seeds ± the "
       << "standard deviation across seeds unless they say 95% CI (Student t over the seeds); baselines give the "
@@ -162,8 +202,12 @@ void Report::header() {
 }
 
 void Report::mission_table(const std::string& mission) {
-  const bool nav = mission == "navigate";
-  md_ << "## " << (nav ? "Navigate (cooperative navigation)" : "Roundup (round-up confrontation), target trained alongside")
+  const bool nav = mission.rfind("navigate", 0) == 0;
+  if (variants_of(mission).empty()) return;
+  md_ << "## "
+      << (mission == "navigate6" ? "Navigate with 6 UAVs (config/missions/navigate6.yaml: 6 UAVs, 6 landmarks)"
+          : nav              ? "Navigate (cooperative navigation)"
+                             : "Roundup (round-up confrontation), target trained alongside")
       << "\n\n| policy | R | UAV-UAV collisions / episode | "
       << (nav ? "landmarks occupied (last step) | success rate |\n|---|---|---|---|---|\n"
               : "captures / episode | first capture step | obstacle contacts / episode |\n|---|---|---|---|---|---|\n");
@@ -193,7 +237,7 @@ void Report::mission_table(const std::string& mission) {
     const std::string name = "baseline." + mission + "." + policy;
     const double R = eval_value(b, "R").value_or(NAN);
     record(name + ".R", R, 1);
-    md_ << "| " << policy << " | " << fmt(R, 1) << " ± " << fmt(b.at("R").value("ci95", NAN), 1);
+    md_ << "| " << policy << " | " << fmt(R, 1) << " ± " << fmt(b.contains("R") ? b.at("R").value("ci95", NAN) : NAN, 1);
     for (const auto& k : keys) {
       record(name + "." + k, eval_value(b, k).value_or(NAN), 2);
       md_ << " | " << fmt(eval_value(b, k).value_or(NAN));
@@ -208,7 +252,9 @@ void Report::mission_table(const std::string& mission) {
     }
   }
   md_ << "\n\n";
-  if (nav) {
+  if (mission == "navigate6") {
+    md_ << "![literature-scale return, 6 UAVs](results/navigate6_R.svg)\n\n";
+  } else if (nav) {
     md_ << "![training reward](results/navigate_reward.svg)\n\n![literature-scale return](results/navigate_R.svg)\n\n";
   } else {
     md_ << "![pursuers](results/roundup_pursuers.svg)\n\n![target](results/roundup_target.svg)\n\n"

@@ -16,7 +16,7 @@ namespace swarm::report {
 struct Options {
   std::filesystem::path runs, out, experiments, experiment_configs, notes;
   std::filesystem::path configs = "config/train";  // <mission>_<variant>.yaml of each run
-  std::vector<std::string> variants;  // <mission>_<variant>, e.g. navigate_alloc
+  std::vector<std::string> variants;  // <mission>_<variant>[:SEEDS], e.g. navigate_alloc, navigate6_improved:1
   std::vector<int> seeds;
   bool allow_missing = false;  // print a missing run as missing instead of failing
 };
@@ -32,6 +32,7 @@ class Report {
  private:
   std::vector<const Run*> group(const std::string& mission, const std::string& variant) const;
   std::vector<std::string> variants_of(const std::string& mission) const;
+  bool has_runs(const std::string& mission) const;  // any run of it was read
   nlohmann::json baseline(const std::string& mission, const std::string& policy) const;
   int steps_per_episode() const;
   void header();
@@ -48,6 +49,8 @@ class Report {
   std::vector<Run> runs_;
   std::vector<std::string> missing_;
   std::map<std::string, std::string> figures_;  // name -> formatted figure
+  std::map<std::string, std::vector<int>> own_seeds_;  // variants with seeds of their own
+  std::vector<Run> experiment_runs_;  // the experiments that have results (Fig. 11)
   std::ostringstream md_;
   int window_ = 1;
 };

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <zlib.h>
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -22,9 +24,33 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-void read_csv(const fs::path& path, Run& r) {
+// train.csv, or train.csv.gz when only that exists (the committed runs and experiments keep
+// their training logs compressed).
+std::string read_csv_text(fs::path& path) {
+  if (!fs::exists(path) && fs::exists(path.string() + ".gz")) {
+    path += ".gz";
+    gzFile f = gzopen(path.c_str(), "rb");
+    if (f == nullptr) throw std::runtime_error(path.string() + ": cannot open");
+    std::string text;
+    char buf[1 << 16];
+    int n = 0;
+    while ((n = gzread(f, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+    int err = 0;
+    const char* msg = gzerror(f, &err);
+    const std::string why = n < 0 ? msg : "";
+    gzclose(f);
+    if (n < 0) throw std::runtime_error(path.string() + ": " + why);
+    return text;
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void read_csv(fs::path path, Run& r) {
+  std::istringstream in(read_csv_text(path));
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = split(line);

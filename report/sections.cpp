@@ -79,7 +79,7 @@ void Report::safety_table() {
       {"collisions_beyond_floor", 3}, {"obstacle_contacts", 2}, {"avoidable_obstacle_contacts", 3},
       {"obstacle_contacts_beyond_floor", 3}, {"captures", 2}, {"success_rate", 2}, {"safe_success_rate", 2},
       {"shield_interventions", 2}};
-  for (const std::string mission : {"navigate", "roundup"}) {
+  for (const std::string mission : {"navigate", "roundup", "navigate6"}) {
     for (const auto& v : variants_of(mission)) {
       const auto g = group(mission, v);
       for (const std::string ev : {"eval", "eval_shield"}) {
@@ -106,12 +106,14 @@ void Report::safety_table() {
           md_ << " | " << cell(a, prec);
           if (a.n > 0 && have_k.size() < g.size()) md_ << " (" << have_k.size() << " of " << g.size() << ")";
         }
-        // Interventions per action flown: shielded agents x steps (3 navigate UAVs, 3 roundup pursuers).
+        // Interventions per action flown: shielded agents x steps (3 navigate UAVs, 3 roundup
+        // pursuers, 6 navigate6 UAVs).
         std::vector<const Run*> measured;
         for (const Run* r : g) if (r->evals.count(ev) > 0) measured.push_back(r);
         const Across iv = across(measured, ev, "shield_interventions");
         const Across len = across(measured, ev, "episode_length");
-        const double per_ep = on && iv.n && len.n ? len.mean * 3.0 : NAN;
+        const double shielded = mission == "navigate6" ? 6.0 : 3.0;
+        const double per_ep = on && iv.n && len.n ? len.mean * shielded : NAN;
         record(mission + "." + v + (on ? ".shield." : ".") + "shield_rate", per_ep > 0 ? iv.mean / per_ep : NAN, 3);
         md_ << " | " << (on ? figures_[mission + "." + v + ".shield.shield_rate"] : "0") << " |\n";
       }
@@ -120,6 +122,11 @@ void Report::safety_table() {
   md_ << "\n## Collisions over training (the paper's Fig. 11)\n\n"
       << "![navigate collisions](results/collisions_navigate.svg)\n\n"
       << "![roundup collisions](results/collisions_roundup.svg)\n\n";
+  if (has_runs("navigate6"))
+    md_ << "![navigate, 6 UAVs, collisions](results/collisions_navigate6.svg)\n\n";
+  if (!experiment_runs_.empty())
+    md_ << "The experiments of the table below (one seed each, from their committed training logs):\n\n"
+        << "![navigate experiments collisions](results/collisions_experiments.svg)\n\n";
 }
 
 void Report::claims() {
@@ -138,6 +145,16 @@ void Report::claims() {
         << "random about -230): " << verdict(r >= -125) << " (R = " << fmt(r, 1) << ").\n"
         << "- Navigate, " << label(v) << " has at most half of MADDPG's UAV-UAV collisions: " << verdict(c <= 0.5 * cm)
         << " (" << fmt(c) << " versus " << fmt(cm) << " per episode).\n";
+  }
+  {  // navigate with 6 UAVs: improved against MADDPG, the same episode budget
+    const double r6 = get("navigate6.improved.R"), rm6 = get("navigate6.maddpg.R");
+    const double c6 = get("navigate6.improved.collisions"), cm6 = get("navigate6.maddpg.collisions");
+    if (std::isfinite(r6) && std::isfinite(rm6) && std::isfinite(c6) && std::isfinite(cm6)) {
+      md_ << "- Navigate with 6 UAVs, improved (paper) reaches a higher R than MADDPG: " << verdict(r6 > rm6) << " ("
+          << fmt(r6, 1) << " versus " << fmt(rm6, 1) << ").\n"
+          << "- Navigate with 6 UAVs, improved (paper) has at most half of MADDPG's UAV-UAV collisions: "
+          << verdict(c6 <= 0.5 * cm6) << " (" << fmt(c6) << " versus " << fmt(cm6) << " per episode).\n";
+    }
   }
   const double ci = get("roundup.improved.captures"), cmad = get("roundup.maddpg.captures");
   if (std::isfinite(ci) && std::isfinite(cmad)) {
@@ -249,6 +266,7 @@ void Report::write() {
   header();
   mission_table("navigate");
   mission_table("roundup");
+  mission_table("navigate6");
   common_targets();
   safety_table();
   claims();

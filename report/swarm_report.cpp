@@ -24,14 +24,16 @@ std::vector<std::string> words(const std::string& s) {
 int main(int argc, char** argv) {
   CLI::App app{"swarm-report: docs/results.md and plots from the runs of scripts/reproduce.sh"};
   std::string runs, out, experiments, experiment_configs, notes, configs = "config/train";
-  std::string variants = "navigate_maddpg navigate_improved navigate_alloc roundup_maddpg roundup_improved";
+  std::string variants =
+      "navigate_maddpg navigate_improved navigate_alloc navigate_alloc30 roundup_maddpg roundup_improved "
+      "navigate6_maddpg:1 navigate6_improved:1";
   std::string seeds = "1 2 3";
   bool allow_missing = false;
   app.add_option("--runs", runs, "folder with <mission>_<variant>_s<seed>/ runs and baseline_*.json")
       ->required()
       ->check(CLI::ExistingDirectory);
   app.add_option("--out", out, "folder that receives results.md and results/")->required();
-  app.add_option("--variants", variants, "expected <mission>_<variant> runs, space-separated")
+  app.add_option("--variants", variants, "expected <mission>_<variant>[:SEEDS] runs, space-separated (SEEDS: comma-separated seeds of its own)")
       ->capture_default_str();
   app.add_option("--seeds", seeds, "expected seeds, space-separated")->capture_default_str();
   app.add_option("--configs", configs, "training configs <mission>_<variant>.yaml (steps per episode of old runs)")

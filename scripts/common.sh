@@ -13,6 +13,7 @@ SWARM_PACKAGES=(
   clang-14 libclang-rt-14-dev  # scripts/check.sh: sanitizer and libFuzzer builds (runtimes)
   libcpp-httplib-dev pkg-config chromium chromium-driver python3-selenium
   libsodium-dev  # Ed25519 signatures of models deployed over the air (docs/deploy.md)
+  zlib1g-dev     # swarm-report reads the committed train.csv.gz (docs/results.md's plots)
   nftables       # packet loss and link cuts in the network-namespace tests (tests/netns)
 )
 

@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # Reproduces docs/results.md: trains every variant (navigate: maddpg, improved with the
-# paper's reward, improved with the `alloc` reading; roundup: maddpg, improved) for several
-# seeds, evaluates every run (with and without the collision shield; roundup also against
+# paper's reward, improved with the `alloc` reading and a 0.2 m or 0.3 m margin; roundup:
+# maddpg, improved; navigate with 6 UAVs: maddpg, improved, seed 1) for several seeds, evaluates every run (with and without the collision shield; roundup also against
 # the scripted fleeing target and every run's trained target), the random, no-op and
 # oracle baselines on the same episodes, and writes the report with its plots. Long: run it
 # in the background (about 50 minutes on an idle 2-core machine for the full grid).
 #
-#   scripts/reproduce.sh [--episodes N] [--seeds "1 2 3"] [--eval-episodes N] [--jobs J] [--no-train]
+#   scripts/reproduce.sh [--episodes N] [--seeds "1 2 3"] [--eval-episodes N] [--jobs J] [--no-train] [--restore]
 #
+# Each run trains for its config's `episodes` (60,000; navigate6: 30,000) unless --episodes.
 # --no-train: train nothing; evaluate and report the runs that are finished (the report
 # lists the missing ones).
+# --restore: first copy the committed runs (docs/results/runs/) that out/reproduce/ lacks
+# back into it, as finished runs of the current configs, so that --no-train on a fresh
+# clone reports them (and evaluates again those whose actors are kept).
+# --run VARIANT SEED: train (unless finished) and evaluate that one run of the grid, then stop
+# (no report): to fill the grid one run at a time.
 #
 # With the full settings (the defaults) runs go to out/reproduce/, are copied (results,
 # logs, actors) to docs/results/runs/, and the report goes to docs/results.md and
@@ -19,12 +25,14 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-episodes=60000
+episodes=""  # "": each config's own
 seeds="1 2 3"
 eval_episodes=1000
 eval_seed=100000  # evaluation episodes differ from every training episode
 jobs=$(nproc)
 no_train=0
+restore=0
+only=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --episodes) episodes=$2; shift 2 ;;
@@ -32,18 +40,22 @@ while [ $# -gt 0 ]; do
     --eval-episodes) eval_episodes=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --no-train) no_train=1; shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    --restore) restore=1; shift ;;
+    --run) only="$2 $3"; shift 3 ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
   esac
 done
-variants="navigate_maddpg navigate_improved navigate_alloc roundup_maddpg roundup_improved"
+# <mission>_<variant>, or <mission>_<variant>:SEEDS for a variant with its own seeds (comma-separated).
+variants="navigate_maddpg navigate_improved navigate_alloc navigate_alloc30 roundup_maddpg roundup_improved \
+navigate6_maddpg:1 navigate6_improved:1"
 
 swarm_install_deps
 swarm_build >/dev/null
 bin="$SWARM_BUILD/bin"
 # Relative paths from the project's root, so logs and reports name no machine's folders.
 cd "$SWARM_ROOT"
-if [ "$episodes" = 60000 ] && [ "$seeds" = "1 2 3" ] && [ "$eval_episodes" = 1000 ]; then
+if [ -z "$episodes" ] && [ "$seeds" = "1 2 3" ] && [ "$eval_episodes" = 1000 ]; then
   runs="out/reproduce"
   report_dir="docs"
 else
@@ -69,12 +81,22 @@ evaluate() {  # dir json-name [extra eval options...]
   mv "$dir/$name.json.tmp" "$dir/$name.json"
 }
 
+config_episodes() {  # variant: its config's train.episodes
+  awk '/^  episodes:/ {print $2; exit}' "config/train/$1.yaml"
+}
+
+run_key() {  # variant: what a finished run was made with
+  local ep=${episodes:-$(config_episodes "$1")}
+  echo "config $(sha256sum "config/train/$1.yaml" | cut -c1-16) episodes $ep eval $eval_episodes seed $eval_seed"
+}
+
 train_one() {  # variant seed
   local mission=${1%%_*}
   local dir="$runs/$1_s$2"
+  local ep=${episodes:-$(config_episodes "$1")}
   # What the run was made with: a finished run counts only for the same key.
   local key
-  key="config $(sha256sum "config/train/$1.yaml" | cut -c1-16) episodes $episodes eval $eval_episodes seed $eval_seed"
+  key=$(run_key "$1")
   if [ -f "$dir/eval.json" ] && [ "$(cat "$dir/run.key" 2>/dev/null)" = "$key" ]; then
     swarm_log "done already: $dir"
   elif [ "$no_train" = 1 ]; then
@@ -83,9 +105,9 @@ train_one() {  # variant seed
   else
     rm -f "$dir"/eval*.json "$dir/run.key" "$dir/eval.key" "$dir/eval.log"
     mkdir -p "$dir"
-    swarm_log "training $1 seed $2 ($episodes episodes) -> $dir"
+    swarm_log "training $1 seed $2 ($ep episodes) -> $dir"
     nice -n 19 "$bin/swarm-trainer" train --config "config/train/$1.yaml" --seed "$2" \
-      --episodes "$episodes" --out "$dir" >"$dir/train.log" 2>&1
+      --episodes "$ep" --out "$dir" >"$dir/train.log" 2>&1
     if [ "$shield" = 1 ]; then evaluate "$dir" eval --shield off; else evaluate "$dir" eval; fi
     printf '%s\n' "$key" >"$dir/run.key"
     swarm_log "finished $1 seed $2"
@@ -104,12 +126,38 @@ train_one() {  # variant seed
   if [ "$shield" = 1 ] && [ ! -f "$dir/eval_shield.json" ]; then evaluate "$dir" eval_shield --shield on; fi
   if [ "$mission" = roundup ] && [ ! -f "$dir/eval_flee.json" ]; then evaluate "$dir" eval_flee --target flee; fi
 }
-export -f train_one evaluate swarm_log
+export -f train_one evaluate swarm_log config_episodes run_key
 export runs bin episodes eval_episodes eval_seed shield no_train SWARM_ROOT
 
+variant_seeds() {  # entry of $variants: its seeds
+  case "$1" in *:*) echo "${1#*:}" | tr ',' ' ' ;; *) echo "$seeds" ;; esac
+}
+
+if [ "$restore" = 1 ]; then
+  for entry in $variants; do
+    variant=${entry%%:*}
+    for seed in $(variant_seeds "$entry"); do
+      src="docs/results/runs/${variant}_s$seed" dir="$runs/${variant}_s$seed"
+      [ -f "$src/eval.json" ] && [ ! -e "$dir" ] || continue
+      mkdir -p "$dir"
+      cp "$src"/* "$dir/"
+      rm -f "$dir/train.csv.gz"
+      gzip -dc "$src/train.csv.gz" >"$dir/train.csv"
+      run_key "$variant" >"$dir/run.key"
+      swarm_log "restored $dir from $src"
+    done
+  done
+  for b in docs/results/runs/baseline_*.json; do [ -e "$runs/$(basename "$b")" ] || cp "$b" "$runs/"; done
+fi
+
+if [ -n "$only" ]; then
+  train_one $only
+  exit 0
+fi
+
 jobs_list=()
-for variant in $variants; do
-  for seed in $seeds; do jobs_list+=("$variant $seed"); done
+for entry in $variants; do
+  for seed in $(variant_seeds "$entry"); do jobs_list+=("${entry%%:*} $seed"); done
 done
 printf '%s\n' "${jobs_list[@]}" | xargs -P "$jobs" -L 1 bash -c 'train_one "$0" "$1"'
 
@@ -127,9 +175,12 @@ done
 # Baselines on the same evaluation episodes (they need any run's models only for the
 # mission description).
 first_seed=${seeds%% *}
-for mission in navigate roundup; do
+for mission in navigate roundup navigate6; do
+  s=$first_seed
+  [ "$mission" = navigate6 ] && s=1  # its only seed
+  [ -f "$runs/${mission}_improved_s$s/agent0.actor" ] || { swarm_log "no ${mission}_improved_s$s: no $mission baselines"; continue; }
   for policy in random noop oracle; do
-    "$bin/swarm-trainer" eval --models "$runs/${mission}_improved_s$first_seed" \
+    "$bin/swarm-trainer" eval --models "$runs/${mission}_improved_s$s" \
       --episodes "$eval_episodes" --seed "$eval_seed" --policy "$policy" \
       --json "$runs/baseline_${mission}_${policy}.json" >/dev/null
   done
