@@ -76,8 +76,8 @@ std::string Agent::fit(const link::MissionInfo& m) const {
            world::to_string(mine->role);
   }
   if (m.kind == world::Mission::kNavigate && actor_.meta.num_agents != world::num_agents(params)) {
-    return "model trained for " + std::to_string(actor_.meta.num_agents) + " agents, mission has " +
-           std::to_string(world::num_agents(params));
+    return "model trained for " + std::to_string(actor_.meta.num_agents) + " UAVs, mission has " +
+           std::to_string(world::num_agents(params)) + " UAVs";
   }
   const int dim = world::obs_dim(params, uav_id_);
   if (runner_->obs_dim() != dim) {

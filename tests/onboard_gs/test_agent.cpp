@@ -173,7 +173,7 @@ TEST(OnboardAgent, RefusesMissionsItsModelDoesNotFit) {
   four.num_uavs = 4;
   four.fixed.push_back({0.0, 0.0});
   four.uavs.push_back({3, world::Role::kUav, ""});
-  EXPECT_NE(agent.accept(four).find("obs_dim"), std::string::npos);
+  EXPECT_NE(agent.accept(four).find("model trained for 3 UAVs, mission has 4"), std::string::npos);
   MissionInfo checksum = mission_of(s);
   checksum.uavs[0].model_checksum = "0000000000000000";
   EXPECT_NE(agent.accept(checksum).find("checksum"), std::string::npos);

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "swarm/policy/actor.hpp"
 #include "swarm/policy/model_set.hpp"
@@ -61,16 +64,16 @@ TEST(ModelSet, MatchingCountIsAccepted) {
 TEST(ModelSet, ThreeModelsForSixUavsNameBothCounts) {
   const std::string dir = make_set("3for6", 3, 3);
   const std::string why = refusal(dir, 6);
-  EXPECT_NE(why.find("3 model files (trained for 3 agents)"), std::string::npos) << why;
-  EXPECT_NE(why.find("m6.yaml has 6 agents"), std::string::npos) << why;
+  EXPECT_NE(why.find("3 model files (trained for 3 UAVs)"), std::string::npos) << why;
+  EXPECT_NE(why.find("m6.yaml has 6 UAVs"), std::string::npos) << why;
   std::filesystem::remove_all(dir);
 }
 
 TEST(ModelSet, SixModelsForThreeUavsAreRefused) {
   const std::string dir = make_set("6for3", 6, 6);
   const std::string why = refusal(dir, 3);
-  EXPECT_NE(why.find("6 model files (trained for 6 agents)"), std::string::npos) << why;
-  EXPECT_NE(why.find("has 3 agents"), std::string::npos) << why;
+  EXPECT_NE(why.find("6 model files (trained for 6 UAVs)"), std::string::npos) << why;
+  EXPECT_NE(why.find("has 3 UAVs"), std::string::npos) << why;
   std::filesystem::remove_all(dir);
 }
 
@@ -83,8 +86,25 @@ TEST(ModelSet, AFileTrainedForAnotherCountIsNamed) {
   m.obs_dim = 18;
   save_actor(model_path(dir, 4), make_actor(m, {8}, 9));
   const std::string why = refusal(dir, 6);
-  EXPECT_NE(why.find("agent4.actor: trained for a mission of 3 agents"), std::string::npos) << why;
-  EXPECT_NE(why.find("has 6 agents"), std::string::npos) << why;
+  EXPECT_NE(why.find("agent4.actor: trained for a mission of 3 UAVs"), std::string::npos) << why;
+  EXPECT_NE(why.find("has 6 UAVs"), std::string::npos) << why;
+  std::filesystem::remove_all(dir);
+}
+
+// A file that cannot be read is named with its UAV (the ground station names it before launching).
+TEST(ModelSet, ACorruptFileIsNamedWithItsUav) {
+  const std::string dir = make_set("corrupt", 3, 3);
+  std::vector<std::uint8_t> bytes = read_model_file(model_path(dir, 1));
+  bytes[bytes.size() / 2] ^= 0xFF;
+  {
+    std::FILE* f = std::fopen(model_path(dir, 1).c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+  }
+  const std::string why = refusal(dir, 3);
+  EXPECT_EQ(why.rfind("uav 1: ", 0), 0u) << why;
+  EXPECT_NE(why.find("checksum mismatch"), std::string::npos) << why;
   std::filesystem::remove_all(dir);
 }
 

@@ -23,15 +23,15 @@ gtest_discover_tests(trainer_tests TEST_PREFIX "unit_" DISCOVERY_TIMEOUT 30 PROP
 add_test(NAME functional_eval_refuses_models_of_another_n
   COMMAND sh -c "set -e; rc=0; \"$1\" eval --models \"$2/models/navigate\" \
       --mission \"$2/config/missions/navigate6.yaml\" --episodes 1 2> \"$3/n_mismatch.err\" || rc=$?; \
-    test $rc -ne 0; grep -q '3 model files (trained for 3 agents) but .*navigate6.yaml has 6 agents' \"$3/n_mismatch.err\""
+    test $rc -ne 0; grep -q '3 model files (trained for 3 UAVs) but .*navigate6.yaml has 6 UAVs' \"$3/n_mismatch.err\""
     sh $<TARGET_FILE:swarm-trainer> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 if(TARGET swarm_groundstation)
   add_test(NAME functional_groundstation_refuses_models_of_another_n
     COMMAND sh -c "set -e; rc=0; \"$1\" --mission \"$2/config/missions/navigate6.yaml\" --launch-onboard \
         --models \"$2/models/navigate\" 2> \"$3/gs_n_mismatch.err\" || rc=$?; \
-      test $rc -ne 0; grep -q '3 model files (trained for 3 agents) but .*navigate6.yaml has 6 agents' \"$3/gs_n_mismatch.err\"; \
+      test $rc -ne 0; grep -q '3 model files (trained for 3 UAVs) but .*navigate6.yaml has 6 UAVs' \"$3/gs_n_mismatch.err\"; \
       rc=0; \"$1\" --mission \"$2/config/missions/navigate6.yaml\" --require-models \"$2/models/navigate\" \
         2> \"$3/gs_n_mismatch.err\" || rc=$?; \
-      test $rc -ne 0; grep -q '3 model files (trained for 3 agents) but .*navigate6.yaml has 6 agents' \"$3/gs_n_mismatch.err\""
+      test $rc -ne 0; grep -q '3 model files (trained for 3 UAVs) but .*navigate6.yaml has 6 UAVs' \"$3/gs_n_mismatch.err\""
       sh $<TARGET_FILE:swarm_groundstation> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 endif()
