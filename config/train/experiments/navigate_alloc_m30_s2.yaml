@@ -1,6 +1,6 @@
-# navigate, improved with the alloc reading and a 0.3 m margin: navigate_alloc.yaml with reward_margin 0.3 (the experiment navigate_alloc_m30's parameters,
-# whose seed 1 had the fewest collisions at R -137.2; issue 10's safety target over 3 seeds). 3 UAVs learn.
-mission: ../missions/navigate.yaml   # relative to this file
+# Experiment (issue 10): navigate_alloc_m30 (the `alloc` reading, reward_margin 0.3 m) with seed 2, to see whether its seed 1 (the fewest collisions) holds.
+# 3 UAVs learn. Read by swarm-trainer train (trainer/include/swarm/trainer/config.hpp).
+mission: ../../missions/navigate.yaml   # relative to this file
 train:
   algorithm: improved
   actor_hidden: [128, 128]
@@ -20,9 +20,9 @@ train:
   grad_clip: 0.5         # global L2 norm (openai clips at 0.5)
   actor_reg: 0.001       # weight of mean(pre-tanh output^2) (openai's p_reg)
   reward: alloc
-  reward_margin: 0.3       # m added to 2 x uav.size in the alloc collision penalty
+  reward_margin: 0.3      # m added to 2 x uav.size in the alloc collision penalty
   episodes: 60000
   episode_length: 25     # steps
-  seed: 1
+  seed: 2
   checkpoint_every: 1000 # episodes
   threads: 1
