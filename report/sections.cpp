@@ -144,7 +144,8 @@ void Report::claims() {
     md_ << "- Navigate, " << label(v) << " reaches R >= -125 (EPyMARL's MADDPG about -133, MAPPO about -120, "
         << "random about -230): " << verdict(r >= -125) << " (R = " << fmt(r, 1) << ").\n"
         << "- Navigate, " << label(v) << " has at most half of MADDPG's UAV-UAV collisions: " << verdict(c <= 0.5 * cm)
-        << " (" << fmt(c) << " versus " << fmt(cm) << " per episode).\n";
+        << " (" << fmt(c) << " versus " << fmt(cm) << " per episode, ratio " << fmt(c / cm) << ").\n";
+    record("navigate." + v + ".collision_ratio", c / cm, 2);
   }
   {  // navigate with 6 UAVs: improved against MADDPG, the same episode budget
     const double r6 = get("navigate6.improved.R"), rm6 = get("navigate6.maddpg.R");
@@ -153,7 +154,9 @@ void Report::claims() {
       md_ << "- Navigate with 6 UAVs, improved (paper) reaches a higher R than MADDPG: " << verdict(r6 > rm6) << " ("
           << fmt(r6, 1) << " versus " << fmt(rm6, 1) << ").\n"
           << "- Navigate with 6 UAVs, improved (paper) has at most half of MADDPG's UAV-UAV collisions: "
-          << verdict(c6 <= 0.5 * cm6) << " (" << fmt(c6) << " versus " << fmt(cm6) << " per episode).\n";
+          << verdict(c6 <= 0.5 * cm6) << " (" << fmt(c6) << " versus " << fmt(cm6) << " per episode, ratio "
+          << fmt(c6 / cm6) << ").\n";
+      record("navigate6.improved.collision_ratio", c6 / cm6, 2);
     }
   }
   const double ci = get("roundup.improved.captures"), cmad = get("roundup.maddpg.captures");
