@@ -144,8 +144,10 @@ Mission build_mission(const Options& o) {
   if (o.timeout > 0.0) config.ready_timeout = o.timeout;
   if (!o.require_models.empty()) {
     // Navigate: models for another UAV count are refused before the mission starts (issue 11 part 3).
-    if (m.file.params.mission == swarm::world::Mission::kNavigate) swarm::policy::require_agent_count(o.require_models, swarm::policy::model_files(o.require_models),
-                                       swarm::world::num_agents(m.file.params), o.mission_file);
+    if (m.file.params.mission == swarm::world::Mission::kNavigate) {
+      swarm::policy::require_agent_count(o.require_models, swarm::policy::model_files(o.require_models),
+                                         swarm::world::num_agents(m.file.params), o.mission_file);
+    }
     config.model_checksums.clear();
     for (int i = 0; i < swarm::world::num_agents(m.file.params); ++i) {
       config.model_checksums.push_back(swarm::policy::actor_checksum(
