@@ -28,6 +28,13 @@ WriterId writer_id(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
 
 GsNode::GsNode(const dds::Options& options)
     : listener_(*this), action_listener_(*this), participant_(options) {
+  // Before any reader exists: its listener may run (writer_lost/_back) as soon as it is
+  // created, on a Fast DDS thread (TSan found the reserve racing with writer_back).
+  state_sample_.uavs().reserve(128);  // StepStates.idl bound: publishing never allocates
+  lost_.reserve(kMaxWriters);
+  back_.reserve(kMaxWriters);
+  lost_taken_.reserve(kMaxWriters);
+  back_taken_.reserve(kMaxWriters);
   mission_writer_ = participant_.writer(TopicId::kMission, dds::kMissionWriterProfile);
   state_writer_ = participant_.writer(TopicId::kState, dds::kStateWriterProfile);
   status_writer_ = participant_.writer(TopicId::kMissionStatus, dds::kMissionStatusWriterProfile);
@@ -39,11 +46,6 @@ GsNode::GsNode(const dds::Options& options)
                                          << fdds::StatusMask::subscription_matched());
   command_reader_ = participant_.reader(TopicId::kCommand, dds::kCommandReaderProfile, &listener_,
                                         fdds::StatusMask::data_available());
-  state_sample_.uavs().reserve(128);  // StepStates.idl bound: publishing never allocates
-  lost_.reserve(kMaxWriters);
-  back_.reserve(kMaxWriters);
-  lost_taken_.reserve(kMaxWriters);
-  back_taken_.reserve(kMaxWriters);
 }
 
 GsNode::~GsNode() {
