@@ -6,6 +6,7 @@ add_library(swarm_world
   src/config.cpp
   src/episode.cpp
   src/file.cpp
+  src/groups.cpp
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

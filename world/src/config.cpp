@@ -247,6 +247,16 @@ MissionParams parse_world(MapReader& w, Mission mission) {
     read_kind(pursuer, p.uav);
     MapReader target = w.child("target");
     read_kind(target, p.target);
+    p.strike = w.get_bool("strike", p.strike);
+    p.group_size = w.get_int("group_size", p.group_size, 0, kMaxGroupSize);
+    if (p.group_size > 0 && p.num_uavs != p.group_size * p.num_targets) {
+      w.fail("group_size", std::to_string(p.group_size) + " x " + std::to_string(p.num_targets) +
+                               " targets is not the " + std::to_string(p.num_uavs) + " pursuers");
+    }
+    if (p.group_size > 0 && p.num_targets > kMaxGroupTargets) {
+      w.fail("group_size", "groups fly at most " + std::to_string(kMaxGroupTargets) + " targets, not " +
+                               std::to_string(p.num_targets));
+    }
   }
   p.agent_spawn = w.get_double("agent_spawn", p.agent_spawn, 1e-6, 100.0);
   p.dt = w.get_double("dt", p.dt, 1e-6, 1.0);
@@ -348,6 +358,9 @@ std::string mission_yaml(const MissionParams& p, const std::string& comment) {
        << "\n  obstacles: " << p.num_obstacles << "\n  obstacle_size: " << num(p.obstacle_size)
        << "\n  obstacle_spawn: " << num(p.obstacle_spawn)
        << "\n  pursuer: " << kind_yaml(p.uav) << "\n  target: " << kind_yaml(p.target) << "\n";
+    // Absent in older model files, and in every world without strikes or groups.
+    if (p.strike) os << "  strike: true\n";
+    if (p.group_size > 0) os << "  group_size: " << p.group_size << "\n";
   }
   os << "  agent_spawn: " << num(p.agent_spawn) << "\n  dt: " << num(p.dt)
      << "\n  damping: " << num(p.damping) << "\n  contact_force: " << num(p.contact_force)

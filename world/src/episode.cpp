@@ -17,6 +17,8 @@ void EpisodeMetrics::start(int num_agents) {
   captures = 0;
   landmarks_occupied = 0;
   first_capture_step = -1;
+  targets_struck = 0;
+  last_strike_step = -1;
   returns.assign(static_cast<std::size_t>(std::max(0, num_agents)), 0.0);
 }
 
@@ -30,6 +32,8 @@ void EpisodeMetrics::add(int step, const StepMetrics& m, const double* rewards) 
   captures += m.captures;
   landmarks_occupied = m.landmarks_occupied;
   if (m.captures > 0 && first_capture_step < 0) first_capture_step = step;
+  targets_struck += m.strikes;
+  if (m.strikes > 0) last_strike_step = step;
 }
 
 double EpisodeMetrics::d_per_step() const { return d_sum / std::max(1, steps); }
@@ -38,7 +42,12 @@ bool episode_success(const MissionParams& p, const EpisodeMetrics& m) {
   if (p.mission == Mission::kNavigate) {
     return m.steps > 0 && m.landmarks_occupied == p.num_landmarks;
   }
+  if (p.strike) return all_struck(p, m);
   return m.captures > 0;
+}
+
+bool all_struck(const MissionParams& p, const EpisodeMetrics& m) {
+  return p.mission == Mission::kRoundup && p.strike && m.targets_struck == p.num_targets;
 }
 
 namespace {

@@ -145,6 +145,11 @@ void validate(const MissionParams& p) {
         "standard or paper in roundup (alloc is a navigate reading)");
   check(std::isfinite(p.reward_margin) && p.reward_margin >= 0 && p.reward_margin <= 1.0,
         "reward_margin", "in [0, 1] m");
+  check(!p.strike || p.mission == Mission::kRoundup, "strike", "false outside roundup");
+  check(p.group_size == 0 ||
+            (p.mission == Mission::kRoundup && p.group_size >= 1 && p.group_size <= kMaxGroupSize &&
+             p.num_targets <= kMaxGroupTargets && p.num_uavs == p.group_size * p.num_targets),
+        "group_size", "0, or in roundup in [1, 8] with pursuers = group_size x targets and at most 4 targets");
   check(episode_record_bytes(p.episode_length, num_agents(p)) <= kMaxEpisodeBytes,
         "episode_length", "such that (episode_length + 1) x agents x 64 bytes fits in 1 GiB");
 }
@@ -204,6 +209,7 @@ State reset(const MissionParams& p, Rng& rng) {
     l.y = rng.uniform(-r, r);
   }
   s.force.assign(n, Vec2{});
+  s.struck_at.assign(p.mission == Mission::kRoundup ? static_cast<std::size_t>(p.num_targets) : 0, 0);
   s.t = 0;
   return s;
 }
@@ -211,6 +217,12 @@ State reset(const MissionParams& p, Rng& rng) {
 int step(const MissionParams& p, State& s, const Vec2* u) {
   const int n = num_agents(p);
   if (static_cast<int>(s.force.size()) != n) s.force.assign(n, Vec2{});
+  if (p.strike && s.struck_at.size() != static_cast<std::size_t>(p.num_targets)) {
+    s.struck_at.assign(static_cast<std::size_t>(p.num_targets), 0);
+  }
+  // With strike, a target struck before this step is out of the world: no force acts on it
+  // and it exerts none (a target is struck at the end of a step, so before this one).
+  auto out = [&](int i) { return i >= p.num_uavs && p.mission == Mission::kRoundup && struck(p, s, i); };
   int repaired = 0;
   // Action forces: F = u * accel, u clamped to [-1,1]; non-finite components become 0.
   for (int i = 0; i < n; ++i) {
@@ -228,8 +240,10 @@ int step(const MissionParams& p, State& s, const Vec2* u) {
   const bool obstacles_collide = p.mission == Mission::kRoundup;
   const int f = num_fixed(p);
   for (int a = 0; a < n; ++a) {
+    if (p.strike && out(a)) continue;
     const double size_a = kind_of(p, a).size;
     for (int b = a + 1; b < n; ++b) {
+      if (p.strike && out(b)) continue;
       contact(p, s.p[a], s.p[b], size_a + kind_of(p, b).size, &s.force[a], &s.force[b]);
     }
     if (obstacles_collide) {
@@ -241,6 +255,7 @@ int step(const MissionParams& p, State& s, const Vec2* u) {
   // Integration, PettingZoo v3 order: position from the old velocity, then damping, force,
   // speed cap. Mass is 1 for every entity.
   for (int i = 0; i < n; ++i) {
+    if (p.strike && out(i)) continue;  // struck: stays where it was struck, at rest
     Vec2& pos = s.p[i];
     Vec2& vel = s.v[i];
     pos += vel * p.dt;
@@ -253,6 +268,20 @@ int step(const MissionParams& p, State& s, const Vec2* u) {
     }
   }
   ++s.t;
+  if (p.strike) {
+    // A capture (a pursuer overlapping a target, as metrics() counts it) strikes the target.
+    const double capture_dist = p.uav.size + p.target.size;
+    for (int t = p.num_uavs; t < n; ++t) {
+      if (struck(p, s, t)) continue;
+      for (int a = 0; a < p.num_uavs; ++a) {
+        if (overlap(s.p[t], s.p[a], capture_dist)) {
+          s.struck_at[static_cast<std::size_t>(t - p.num_uavs)] = s.t;
+          s.v[t] = Vec2{};
+          break;
+        }
+      }
+    }
+  }
   return repaired;
 }
 
@@ -403,10 +432,15 @@ void roundup_rewards(const MissionParams& p, const State& s, RewardScheme scheme
   const double capture_dist = p.uav.size + p.target.size;
   int capture_pairs = 0;
   for (int t = np; t < n; ++t) {
+    if (struck_before(p, s, t)) continue;
     for (int a = 0; a < np; ++a) capture_pairs += overlap(s.p[t], s.p[a], capture_dist);
   }
   for (int t = np; t < n; ++t) {
     double r = 0.0;
+    if (struck_before(p, s, t)) {
+      out[t] = 0.0;  // out of the world
+      continue;
+    }
     for (int a = 0; a < np; ++a) {
       if (overlap(s.p[a], s.p[t], capture_dist)) r -= 10.0;
       // Paper Eq. 5: the target gains 0.1 x its distance to each pursuer.
@@ -425,6 +459,7 @@ void roundup_rewards(const MissionParams& p, const State& s, RewardScheme scheme
     // collision with another pursuer or with an obstacle.
     double r = 0.0;
     for (int t = np; t < n; ++t) {
+      if (struck_before(p, s, t)) continue;
       const double d = norm(s.p[a] - s.p[t]);
       r += d < capture_dist ? 10.0 : 1.0 / d;
     }
@@ -475,6 +510,8 @@ StepMetrics metrics(const MissionParams& p, const State& s) {
     }
   }
   for (int t = np; t < n; ++t) {
+    if (struck_before(p, s, t)) continue;
+    if (struck(p, s, t)) ++m.strikes;  // struck in this step
     double best = std::numeric_limits<double>::infinity();
     for (int a = 0; a < np; ++a) {
       const double d = norm(s.p[a] - s.p[t]);
@@ -486,6 +523,13 @@ StepMetrics metrics(const MissionParams& p, const State& s) {
   // The pursuers' standard (MPE simple_tag) reward, summed over the pursuers.
   m.literature_reward = 10.0 * m.captures * np;
   return m;
+}
+
+int targets_struck(const MissionParams& p, const State& s) {
+  int k = 0;
+  if (!p.strike) return 0;
+  for (int at : s.struck_at) k += at > 0 ? 1 : 0;
+  return k;
 }
 
 Vec2 mpe_action_to_u(const double* a5) {

@@ -36,6 +36,8 @@ struct EpisodeMetrics {
   int captures = 0;             // summed over steps
   int landmarks_occupied = 0;   // at the last step added
   int first_capture_step = -1;  // first step (1-based) with a capture, -1 = none
+  int targets_struck = 0;       // roundup with strike: targets struck in the episode
+  int last_strike_step = -1;    // the step (1-based) of the latest strike, -1 = none
   std::vector<double> returns;  // per agent, sum of the rewards passed to add()
 
   // Zeroes everything for an episode of num_agents agents.
@@ -47,8 +49,11 @@ struct EpisodeMetrics {
 };
 
 // The success rule. Navigate: at least one step and every landmark occupied at the last
-// step; roundup: at least one capture in the episode.
+// step; roundup: at least one capture in the episode; roundup with strike: every target
+// struck (all_struck).
 bool episode_success(const MissionParams& p, const EpisodeMetrics& m);
+// Roundup with strike: every target struck in the episode.
+bool all_struck(const MissionParams& p, const EpisodeMetrics& m);
 // The mission succeeded: the goal met (episode_success) and the collisions and obstacle
 // contacts within the mission file's `success:` rule. The ground station's outcome and
 // `swarm-trainer eval`'s "success rate (goal + safe)" both use the overload below with the

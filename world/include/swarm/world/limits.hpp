@@ -20,6 +20,10 @@ constexpr int kMaxPlaces = 128;
 // Bytes of one model file sent over DDS to a UAV (ModelDeploy.data is
 // sequence<octet, 262144>; a shipped actor is about 80 KB).
 constexpr int kMaxModelFileBytes = 262144;
+// Roundup in groups (MissionParams::group_size): pursuers per group, and targets (the
+// assignment searches every partition, so it stays small: 12!/(3!^4) = 369,600 at most).
+constexpr int kMaxGroupSize = 8;
+constexpr int kMaxGroupTargets = 4;
 // Steps in one episode.
 constexpr int kMaxEpisodeLength = 1000000;
 

@@ -62,6 +62,15 @@ struct MissionParams {
   // alloc: the penalty grows linearly across the margin (0 at 2 x uav.size + reward_margin,
   // -10 at 2 x uav.size) instead of a full -10 inside it; overlap is always -10.
   bool reward_margin_ramp = false;
+  // Roundup, several targets (docs/world.md "Strikes and groups"). strike: a capture ends
+  // that target (the paper's "suicidal destruction"): from the step after it is struck it
+  // no longer moves, collides, scores or counts as captured. Off (the MPE world, the
+  // golden episodes) by default.
+  bool strike = false;
+  // 0: every agent observes the whole world (MPE). g > 0: the pursuers fly in groups of g,
+  // one target each (num_uavs = g x num_targets), each observing only its own group
+  // (observe_group, swarm/world/groups.hpp), so a g-pursuer actor flies any k.
+  int group_size = 0;
 };
 
 // Roundup pursuers get these parameters when a mission file does not say otherwise.
@@ -86,6 +95,9 @@ struct State {
   std::vector<Vec2> v;      // m/s
   std::vector<Vec2> fixed;  // m
   int t = 0;                // steps taken since reset
+  // Roundup with strike: per target (agent num_uavs + j), the step that struck it (0 = not
+  // struck). Sized by reset(); always 0 without strike.
+  std::vector<int> struck_at;
   std::vector<Vec2> force;  // scratch for step(), sized by reset() so step() never allocates
 };
 
@@ -126,8 +138,23 @@ struct StepMetrics {
   int landmarks_occupied = 0; // landmarks whose nearest UAV is closer than occupy_radius
   double nearest_sum = 0.0;   // D_t: sum over landmarks of the nearest UAV's distance, m
   double literature_reward = 0.0;  // this step's share of the literature-scale return R
+  int strikes = 0;            // roundup with strike: targets struck in this step
 };
 StepMetrics metrics(const MissionParams& p, const State& s);
+
+// Roundup with strike: target `target` (agent index) was struck in a step before the
+// state's current one (then it no longer moves, collides or scores). Always false without
+// strike, so the MPE world is unchanged.
+inline bool struck_before(const MissionParams& p, const State& s, int target) {
+  if (!p.strike) return false;
+  const int at = s.struck_at[static_cast<std::size_t>(target - p.num_uavs)];
+  return at > 0 && at < s.t;
+}
+// Struck at any step up to the state's (inclusive).
+inline bool struck(const MissionParams& p, const State& s, int target) {
+  return p.strike && s.struck_at[static_cast<std::size_t>(target - p.num_uavs)] > 0;
+}
+int targets_struck(const MissionParams& p, const State& s);
 
 // Maps an MPE continuous action [noop, left, right, down, up] to the project's u (spec 3).
 Vec2 mpe_action_to_u(const double* a5);
