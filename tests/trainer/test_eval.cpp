@@ -177,3 +177,52 @@ TEST(TrainerEval, SuccessRuleCountsCollisions) {
   e.landmarks_occupied = p.num_landmarks - 1;
   EXPECT_FALSE(st::safe_success(p, e, lenient));
 }
+
+// Several targets in groups of three (world/groups.hpp) with the shipped 3-pursuer actors.
+namespace {
+
+std::vector<swarm::policy::Actor> shipped_roundup() {
+  std::vector<swarm::policy::Actor> v;
+  for (int i = 0; i < 4; ++i) v.push_back(swarm::policy::load_actor(swarm::policy::model_path(SWARM_SOURCE_DIR "/models/roundup", i)));
+  return v;
+}
+
+}  // namespace
+
+TEST(TrainerEvalGroups, OneGroupFliesAsTheWholeWorld) {
+  // k = 1 in one group of three: the same episodes, bit for bit, as without groups.
+  sw::MissionParams flat = sw::load_mission_file(SWARM_SOURCE_DIR "/config/missions/roundup_1target.yaml").params;
+  sw::MissionParams grouped = flat;
+  flat.group_size = 0;
+  const auto actors = shipped_roundup();
+  st::JointPolicy a(actors), b(actors);
+  for (std::uint64_t e = 0; e < 20; ++e) {
+    const st::EpisodeStats x = st::rollout_episode(flat, a, 3, e);
+    const st::EpisodeStats y = st::rollout_episode(grouped, b, 3, e);
+    EXPECT_EQ(x.returns, y.returns) << "episode " << e;
+    EXPECT_EQ(x.captures, y.captures);
+    EXPECT_EQ(x.last_strike_step, y.last_strike_step);
+    EXPECT_EQ(y.reassignments, 0);
+  }
+}
+
+TEST(TrainerEvalGroups, TwoTargetsAreStruckAndGroupsReassigned) {
+  const sw::MissionFile m = sw::load_mission_file(SWARM_SOURCE_DIR "/config/missions/roundup_2targets.yaml");
+  st::JointPolicy pol(shipped_roundup());
+  pol.set_target_flee();
+  const st::EvalSummary s = st::evaluate(m.params, pol, 1, 40, nullptr, {}, m.success);
+  EXPECT_GT(s.all_struck_rate, 0.3);  // 3-pursuer actors on their group's observation catch both
+  EXPECT_GT(s.targets_struck.mean, 1.0);
+  EXPECT_LE(s.targets_struck.mean, 2.0);
+  EXPECT_GT(s.reassignments.mean, 0.0);  // a struck target's group moved to the other one
+  EXPECT_GT(s.last_strike_step.mean, 0.0);
+  EXPECT_DOUBLE_EQ(s.success_rate, s.all_struck_rate);  // with strike, the goal is every target struck
+  const nlohmann::json j = nlohmann::json::parse(st::summary_json(s));
+  EXPECT_EQ(j["all_struck"].get<double>(), s.all_struck_rate);
+  EXPECT_EQ(j["targets_struck"]["mean"].get<double>(), s.targets_struck.mean);
+  // The 3-pursuer actors only: 8 actor files do not fly a mission in groups.
+  auto eight = shipped_roundup();
+  for (int i = 0; i < 4; ++i) eight.push_back(eight[i]);
+  st::JointPolicy wrong(eight);
+  EXPECT_THROW(st::evaluate(m.params, wrong, 1, 1), std::invalid_argument);
+}

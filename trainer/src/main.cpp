@@ -91,6 +91,18 @@ void apply_target(const EvalArgs& a, const world::MissionParams& params, trainer
     return;
   }
   std::vector<policy::Actor> targets;
+  if (params.group_size > 0) {
+    // In groups: the target actor of a group_size-pursuer world flies every target.
+    const std::string path = policy::model_path(a.target_models, params.group_size);
+    if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such target model (--target-models)");
+    targets.push_back(policy::load_actor(path));
+    if (targets.back().meta.obs_dim != world::group_obs_dim(params, params.num_uavs))
+      throw std::runtime_error(path + ": obs_dim " + std::to_string(targets.back().meta.obs_dim) +
+                               " but a target of this mission's groups sees " +
+                               std::to_string(world::group_obs_dim(params, params.num_uavs)));
+    pol.set_target_models(targets);
+    return;
+  }
   for (int i = params.num_uavs; i < world::num_agents(params); ++i) {
     const std::string path = policy::model_path(a.target_models, i);
     if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such target model (--target-models)");
@@ -127,7 +139,20 @@ int cmd_eval(const EvalArgs& a) {
   }
   if (!have_params) throw std::runtime_error("eval: give --models DIR or --mission FILE");
   const int n = world::num_agents(params);
-  if (kind == trainer::PolicyKind::kActor) {
+  if (kind == trainer::PolicyKind::kActor && params.group_size > 0) {
+    // In groups: the actors of a group_size-pursuer, one-target world (slot order, then the
+    // target), each on its group observation (world/groups.hpp).
+    const int g = params.group_size;
+    if (static_cast<int>(actors.size()) != g + 1)
+      throw std::runtime_error(a.models + ": " + std::to_string(actors.size()) + " actor files, a mission in groups of " +
+                               std::to_string(g) + " needs those of " + std::to_string(g) + " pursuers and a target");
+    for (int i = 0; i <= g; ++i) {
+      const int dim = world::group_obs_dim(params, i < g ? 0 : params.num_uavs);
+      if (actors[i].meta.obs_dim != dim)
+        throw std::runtime_error(policy::model_path(a.models, i) + ": obs_dim " + std::to_string(actors[i].meta.obs_dim) +
+                                 " but its group observation has " + std::to_string(dim));
+    }
+  } else if (kind == trainer::PolicyKind::kActor) {
     // Navigate flies one actor per UAV trained for the same N: models for another N are
     // refused, naming both counts (issue 11 part 3).
     if (params.mission == world::Mission::kNavigate) {

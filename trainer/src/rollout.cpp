@@ -39,6 +39,18 @@ world::Vec2 actor_action(const world::MissionParams& p, int agent, const world::
   return {static_cast<double>(a[0]), static_cast<double>(a[1])};
 }
 
+world::Vec2 group_action(const world::MissionParams& p, const world::Groups& g, int agent, const world::AgentsView& view,
+                         policy::ActorRunner& runner, float* obs_scratch) {
+  float a[world::kActDim];
+  if (agent < p.num_uavs) {
+    world::observe_group(p, g, agent, view, obs_scratch);
+  } else {
+    world::observe_target_group(p, g, agent, view, obs_scratch);
+  }
+  runner.run(obs_scratch, a);
+  return {static_cast<double>(a[0]), static_cast<double>(a[1])};
+}
+
 JointPolicy::JointPolicy(PolicyKind kind) : kind_(kind) {
   if (kind == PolicyKind::kActor) throw std::invalid_argument("JointPolicy: actor policy needs actors");
 }
@@ -69,7 +81,8 @@ void JointPolicy::set_target_models(const std::vector<policy::Actor>& targets) {
   obs_.resize(widest);
 }
 
-void JointPolicy::override_targets(const world::MissionParams& p, const world::State& s, world::Vec2* u) {
+void JointPolicy::override_targets(const world::MissionParams& p, const world::State& s, world::Vec2* u,
+                                   const world::Groups* groups) {
   const int n = world::num_agents(p);
   const int first = p.mission == world::Mission::kRoundup ? p.num_uavs : n;
   if (target_ == Target::kFlee) {
@@ -78,22 +91,42 @@ void JointPolicy::override_targets(const world::MissionParams& p, const world::S
     for (int i = first; i < n; ++i) u[i] = scripted_[i];
     return;
   }
+  const world::AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};
+  if (groups != nullptr) {
+    for (int i = first; i < n; ++i) u[i] = group_action(p, *groups, i, view, target_runners_.at(0), obs_.data());
+    return;
+  }
   if (static_cast<int>(target_runners_.size()) != n - first)
     throw std::invalid_argument("JointPolicy: " + std::to_string(target_runners_.size()) +
                                 " target actors for " + std::to_string(n - first) + " targets");
-  const world::AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};
   for (int i = first; i < n; ++i) u[i] = actor_action(p, i, view, target_runners_[i - first], obs_.data());
 }
 
-void JointPolicy::act(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u) {
-  act_own(p, s, rng, u);
-  if (target_ != Target::kOwn) override_targets(p, s, u);
+void JointPolicy::act(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u,
+                      const world::Groups* groups) {
+  if (p.group_size > 0 && groups == nullptr) throw std::invalid_argument("JointPolicy: a mission in groups needs its groups");
+  if (p.group_size == 0) groups = nullptr;
+  act_own(p, s, rng, u, groups);
+  if (target_ != Target::kOwn) override_targets(p, s, u, groups);
 }
 
-void JointPolicy::act_own(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u) {
+void JointPolicy::act_own(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u,
+                          const world::Groups* groups) {
   const int n = world::num_agents(p);
   switch (kind_) {
     case PolicyKind::kActor: {
+      if (groups != nullptr) {
+        const int g = p.group_size;
+        if (static_cast<int>(runners_.size()) != g + 1)
+          throw std::invalid_argument("JointPolicy: " + std::to_string(runners_.size()) + " actors, a mission in groups of " +
+                                      std::to_string(g) + " flies those of " + std::to_string(g) + " pursuers and a target");
+        const world::AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};
+        for (int i = 0; i < n; ++i) {
+          const int actor = i < p.num_uavs ? groups->slot_of[static_cast<std::size_t>(i)] : g;
+          u[i] = group_action(p, *groups, i, view, runners_[static_cast<std::size_t>(actor)], obs_.data());
+        }
+        break;
+      }
       if (static_cast<int>(runners_.size()) != n)
         throw std::invalid_argument("JointPolicy: " + std::to_string(runners_.size()) + " actors for " +
                                     std::to_string(n) + " agents");
@@ -181,14 +214,19 @@ EpisodeStats rollout_episode(const world::MissionParams& p, JointPolicy& policy,
   SpawnContacts spawn_contacts(p, s);
   out.floor = world::spawn_floor(p, s);
   if (shield != nullptr) shield->reset();
+  world::Groups groups;
+  if (p.group_size > 0) groups = world::assign_groups(p, s);
+  const world::Groups* gp = p.group_size > 0 ? &groups : nullptr;
   for (int t = 1; t <= p.episode_length; ++t) {
-    policy.act(p, s, rng, u.data());
+    policy.act(p, s, rng, u.data(), gp);
     if (shield != nullptr) out.shield_interventions += shield->apply(s, u.data());
     world::step(p, s, u.data());
     if (sink) sink(t, s, u.data());
     world::rewards(p, s, r.data());
     out.add(t, world::metrics(p, s), r.data());
     spawn_contacts.count(p, s, out.spawn_contact_steps, out.spawn_obstacle_contact_steps);
+    if (world::all_targets_struck(p, s)) break;  // strike: the episode ends with its last target
+    if (gp != nullptr && world::reassign_struck(p, s, groups)) ++out.reassignments;  // a step boundary
   }
   return out;
 }
@@ -235,6 +273,7 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
   std::vector<double> floor_steps, floor_obs_steps, beyond_floor, beyond_floor_obs;
   int successes = 0;
   int safe_successes = 0;
+  std::vector<double> struck, last_strike, reassign;
   for (int e = 0; e < n; ++e) {
     StepSink sink;
     if (dump_csv != nullptr) {
@@ -268,7 +307,15 @@ EvalSummary evaluate(const world::MissionParams& p, JointPolicy& policy, std::ui
     floor_obs_steps.push_back(st.floor.obstacle_steps);
     beyond_floor.push_back(st.collisions - st.floor.uav_steps);
     beyond_floor_obs.push_back(st.obstacle_contacts - st.floor.obstacle_steps);
+    struck.push_back(st.targets_struck);
+    reassign.push_back(st.reassignments);
+    if (world::all_struck(p, st)) last_strike.push_back(st.last_strike_step);
   }
+  sum.targets_struck = stat_of(struck);
+  sum.last_strike_step = stat_of(last_strike);
+  sum.reassignments = stat_of(reassign);
+  sum.episodes_all_struck = static_cast<int>(last_strike.size());
+  sum.all_struck_rate = n > 0 ? static_cast<double>(last_strike.size()) / n : 0.0;
   sum.spawn_floor_steps = stat_of(floor_steps);
   sum.spawn_obstacle_floor_steps = stat_of(floor_obs_steps);
   sum.collisions_beyond_floor = stat_of(beyond_floor);
@@ -334,6 +381,13 @@ std::string summary_json(const EvalSummary& s) {
   j["captures"] = stat(s.captures);
   j["first_capture_step"] = stat(s.first_capture_step);
   j["first_capture_step"]["episodes_with_capture"] = s.episodes_with_capture;
+  // Roundup with strike: targets struck per episode, all_struck the rate of episodes with
+  // every target struck, last_strike_step the step of the last strike in those episodes.
+  j["targets_struck"] = stat(s.targets_struck);
+  j["all_struck"] = s.all_struck_rate;
+  j["last_strike_step"] = stat(s.last_strike_step);
+  j["last_strike_step"]["episodes_all_struck"] = s.episodes_all_struck;
+  j["reassignments"] = stat(s.reassignments);
   return j.dump(2) + "\n";
 }
 
@@ -386,6 +440,12 @@ std::string summary_table(const EvalSummary& s) {
   std::snprintf(line, sizeof line, "  %-28s %12.4f +- %.4f  (%d episodes with a capture)\n", "first capture step",
                 s.first_capture_step.mean, s.first_capture_step.ci95, s.episodes_with_capture);
   os << line;
+  row("targets struck / ep", s.targets_struck);
+  std::snprintf(line, sizeof line, "  %-28s %12.4f  (%d of %d episodes)\n", "all targets struck", s.all_struck_rate,
+                s.episodes_all_struck, s.episodes);
+  os << line;
+  row("  step of the last strike", s.last_strike_step);
+  row("group reassignments / ep", s.reassignments);
   return os.str();
 }
 

@@ -20,6 +20,7 @@
 #include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
 #include "swarm/world/episode.hpp"
+#include "swarm/world/groups.hpp"
 #include "swarm/world/rng.hpp"
 #include "swarm/world/world.hpp"
 
@@ -33,26 +34,38 @@ PolicyKind policy_kind_from_string(const std::string& s);  // throws std::invali
 world::Vec2 actor_action(const world::MissionParams& p, int agent, const world::AgentsView& view,
                          policy::ActorRunner& runner, float* obs_scratch);
 
+// The same on the agent's group observation (world::observe_group; a target:
+// world::observe_target_group), for a mission in groups.
+world::Vec2 group_action(const world::MissionParams& p, const world::Groups& g, int agent, const world::AgentsView& view,
+                         policy::ActorRunner& runner, float* obs_scratch);
+
 // Chooses every agent's u for a state.
 class JointPolicy {
  public:
   explicit JointPolicy(PolicyKind kind);
-  // kActor: one actor per agent, in agent order.
+  // kActor: one actor per agent, in agent order. A mission in groups (group_size g > 0)
+  // takes the g + 1 actors of a g-pursuer, one-target world instead: a pursuer flies the
+  // actor of its slot in its group, a target the last one, each on its group observation.
   explicit JointPolicy(const std::vector<policy::Actor>& actors);
   PolicyKind kind() const { return kind_; }
-  void act(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u);
+  // `groups`: the mission's groups (required when p.group_size > 0 and actors fly).
+  void act(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u,
+           const world::Groups* groups = nullptr);
 
   // Roundup: who flies the targets, whatever flies the pursuers. kOwn: the policy above
   // (the target trained alongside the pursuers); kFlee: the scripted fleeing target of the
   // oracle; kModels: other actors (cross-play), one per target in agent order.
   enum class Target { kOwn, kFlee, kModels };
   void set_target_flee();
+  // In groups: one actor (a g-pursuer world's target) flies every target.
   void set_target_models(const std::vector<policy::Actor>& targets);
   Target target() const { return target_; }
 
  private:
-  void act_own(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u);
-  void override_targets(const world::MissionParams& p, const world::State& s, world::Vec2* u);
+  void act_own(const world::MissionParams& p, const world::State& s, world::Rng& rng, world::Vec2* u,
+               const world::Groups* groups);
+  void override_targets(const world::MissionParams& p, const world::State& s, world::Vec2* u,
+                        const world::Groups* groups);
 
   PolicyKind kind_;
   std::vector<policy::ActorRunner> runners_;
@@ -77,7 +90,12 @@ struct EpisodeStats : world::EpisodeMetrics {
   int spawn_obstacle_contact_steps = 0;
   // The floor of those steps: the fewest any controller can fly (world::spawn_floor).
   world::SpawnFloor floor;
+  int reassignments = 0;  // groups: step boundaries at which a struck target's group moved
 };
+
+// The groups a mission's episode flies in, as the ground station keeps them: assigned at
+// the reset state (world::assign_groups), then after every step with a strike the struck
+// targets' groups are reassigned (world::reassign_struck) before the next step's actions.
 
 // Called with step 0 and the reset state (u = nullptr), then after each step t = 1..T with
 // the state after the step and the u that was applied.
@@ -120,6 +138,11 @@ struct EvalSummary {
   double success_rate = 0.0;       // the goal met (collisions not considered)
   double safe_success_rate = 0.0;  // the goal met within the success rule's collision limits
   int episodes_with_capture = 0;
+  // Roundup with strike (several targets): targets struck per episode, the rate of
+  // episodes with every target struck, and the step of the last strike in those episodes.
+  Stat targets_struck, last_strike_step, reassignments;
+  double all_struck_rate = 0.0;
+  int episodes_all_struck = 0;
   shield::Params shield;
   world::SuccessRule success;
 };

@@ -155,6 +155,11 @@ inline bool struck(const MissionParams& p, const State& s, int target) {
   return p.strike && s.struck_at[static_cast<std::size_t>(target - p.num_uavs)] > 0;
 }
 int targets_struck(const MissionParams& p, const State& s);
+// Roundup with strike: every target is struck, so the episode ends here (before
+// episode_length; eval and the ground station stop alike).
+inline bool all_targets_struck(const MissionParams& p, const State& s) {
+  return p.strike && targets_struck(p, s) == p.num_targets;
+}
 
 // Maps an MPE continuous action [noop, left, right, down, up] to the project's u (spec 3).
 Vec2 mpe_action_to_u(const double* a5);
