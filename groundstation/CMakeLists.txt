@@ -14,7 +14,8 @@ target_include_directories(swarm_gs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 # The episode contract (seed rule, metrics, success, trajectory rows) comes from swarm::world.
 target_link_libraries(swarm_gs_core
   PUBLIC swarm::link swarm::world swarm::shield swarm::plan
-  PRIVATE swarm::plot nlohmann_json::nlohmann_json swarm::warnings)
+  # trainer: the scripted fleeing targets of eval --target flee (trainer::oracle_actions).
+  PRIVATE swarm::trainer swarm::plot nlohmann_json::nlohmann_json swarm::warnings)
 
 # The live map over HTTP (cpp-httplib from Debian, found with pkg-config for its flags); the
 # page (groundstation/web) is embedded in the binary. No DDS in it.

@@ -108,6 +108,8 @@ void to_msg(const link::MissionInfo& in, msg::Mission& out) {
     m.uav_id(static_cast<std::uint16_t>(a.uav_id));
     m.role(role_to_msg(a.role));
     m.model_checksum(a.model_checksum);
+    m.group(static_cast<std::int16_t>(a.group));
+    m.target(static_cast<std::int16_t>(a.target));
     out.uavs().push_back(m);
   }
   out.dt(in.dt);
@@ -116,6 +118,7 @@ void to_msg(const link::MissionInfo& in, msg::Mission& out) {
   out.shield_enabled(in.shield_enabled);
   out.shield_margin(in.shield_margin);
   out.shield_horizon(static_cast<std::uint16_t>(in.shield_horizon));
+  out.group_size(static_cast<std::uint16_t>(in.group_size));
 }
 
 void from_msg(const msg::Mission& in, link::MissionInfo& out) {
@@ -134,6 +137,8 @@ void from_msg(const msg::Mission& in, link::MissionInfo& out) {
     a.uav_id = m.uav_id();
     a.role = raw_enum<world::Role>(m.role());
     a.model_checksum = m.model_checksum().to_string();
+    a.group = m.group();
+    a.target = m.target();
     out.uavs.push_back(a);
   }
   out.dt = in.dt();
@@ -143,6 +148,7 @@ void from_msg(const msg::Mission& in, link::MissionInfo& out) {
   out.shield_enabled = in.shield_enabled();
   out.shield_margin = in.shield_margin();
   out.shield_horizon = in.shield_horizon();
+  out.group_size = in.group_size();  // checked by link::check
 }
 
 void to_msg(const link::AgentStatusMsg& in, msg::AgentStatus& out) {

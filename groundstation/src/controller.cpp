@@ -132,6 +132,7 @@ class Loop {
       result.step_us.push_back(all_in ? step_us : -1.0);
       run_.note_step_us(all_in ? step_us : -1.0);
       run_.advance();
+      if (run_.take_reassignment()) publish_groups();
       publish_status(link::Outcome::kRunning);
       if (hooks.progress) hooks.progress(run_);
     }
@@ -167,6 +168,7 @@ class Loop {
     mission_.command = link::Command::kReplace;
     mission_.revision = run_.revision();
     mission_.fixed = run_.state().fixed;  // same count: no allocation
+    set_groups(mission_);
     link_.publish_mission(mission_);
     if (replan) {
       std::fprintf(stderr, "swarm-groundstation: re-planned for the UAVs still flying: places "
@@ -178,6 +180,29 @@ class Loop {
                   run_.revision());
     run_.answer_command(true, reply);
     std::fprintf(stderr, "swarm-groundstation: %s\n", reply);
+  }
+
+  // Groups (world/groups.hpp): the targets of the current groups into `m`'s assignments.
+  void set_groups(link::MissionInfo& m) const {
+    const world::Groups& g = run_.groups();
+    if (g.size == 0) return;
+    for (int i = 0; i < run_.params().num_uavs; ++i) m.uavs[static_cast<std::size_t>(i)].target = world::target_of_pursuer(g, i);
+  }
+
+  // A strike moved a group to another target: the next step's states carry the new
+  // revision, and every UAV observes its group's new target from that step on.
+  void publish_groups() {
+    mission_.command = link::Command::kReplace;
+    mission_.revision = run_.revision();
+    set_groups(mission_);
+    link_.publish_mission(mission_);
+    const ReassignRecord& r = run_.reassignments().back();
+    std::string targets;
+    for (std::size_t g = 0; g < r.target_of.size(); ++g) {
+      targets += (g ? ", " : "") + std::to_string(g) + "->" + std::to_string(r.target_of[g]);
+    }
+    std::fprintf(stderr, "swarm-groundstation: target struck at step %d; groups reassigned (group->target %s), revision %u\n",
+                 r.step, targets.c_str(), r.revision);
   }
 
   void publish_status(link::Outcome outcome) {
@@ -212,16 +237,16 @@ class Loop {
                          " cannot fly: " + u.last_status.detail;
           return false;
         }
-        ready += ready_state(u, run_.mission_id()) ? 1 : 0;
+        ready += !u.scripted && ready_state(u, run_.mission_id()) ? 1 : 0;
       }
-      if (ready == run_.num_agents() && link_.matched_uavs() >= run_.num_agents()) return true;
+      if (ready == run_.flown_count() && link_.matched_uavs() >= run_.flown_count()) return true;
       const Clock::time_point now = Clock::now();
       if (now >= until) break;
       if (now >= next_note && hooks.waiting) {
         next_note = now + kWaitingNoteEvery;
         std::vector<int> missing;
         for (const UavRecord& u : run_.uavs()) {
-          if (!ready_state(u, run_.mission_id())) missing.push_back(u.flags.uav_id);
+          if (!u.scripted && !ready_state(u, run_.mission_id())) missing.push_back(u.flags.uav_id);
         }
         hooks.waiting(missing, std::chrono::duration<double>(now - start).count());
       }
@@ -232,7 +257,7 @@ class Loop {
     if (aborted_) return false;
     std::string missing;
     for (const UavRecord& u : run_.uavs()) {
-      if (ready_state(u, run_.mission_id())) continue;
+      if (u.scripted || ready_state(u, run_.mission_id())) continue;
       missing += (missing.empty() ? "" : ", ") + std::to_string(u.flags.uav_id) + " (" +
                  (u.seen ? link::to_string(u.last_status.state) : "never seen") + ")";
     }

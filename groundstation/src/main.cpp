@@ -48,6 +48,7 @@ struct Options {
   std::string mission_file, models_dir, out_dir, mode, shield_mode, http, require_models;
   std::string discovery = "simple";
   int uavs_per_process = 1;
+  std::string target = "own";  // roundup: own (UAV processes fly the targets) | flee
   std::int64_t seed = -1;
   double rate = 0.0, timeout = 0.0, linger = -1.0;
   bool launch = false, http_any = false;
@@ -92,6 +93,10 @@ int parse_options(int argc, char** argv, Options& o) {
   app.add_option("--shield", o.shield_mode,
                  "on | off: the collision shield (overrides shield.enabled)")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--target", o.target,
+                 "roundup: own (UAV processes fly the targets) | flee (the ground station flies "
+                 "them with the scripted fleeing rule of swarm-trainer eval --target flee)")
+      ->check(CLI::IsMember({"own", "flee"}));
   app.add_flag("--launch-onboard", o.launch, "start one swarm-onboard per UAV as a child");
   app.add_option("--models", o.models_dir, "model directory (agent<i>.actor) for --launch-onboard");
   app.add_option("--uavs-per-process", o.uavs_per_process,
@@ -219,8 +224,11 @@ Map start_live_map(const Options& o, const sg::RunConfig& config, const sg::Miss
 }
 
 // --launch-onboard: one swarm-onboard child per UAV with its model; nothing without it.
+// In groups (world/groups.hpp) a pursuer flies agent<slot>.actor of a 3-pursuer model folder
+// and a target agent<3>.actor, as swarm-trainer eval takes them; scripted targets get none.
 std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::RunConfig& config,
-                                                    int n) {
+                                                    const sg::MissionRun& run) {
+  const int n = run.num_agents();
   if (!o.launch) return nullptr;
   if (!config.models.empty() && static_cast<int>(config.models.size()) != n) {
     throw std::runtime_error(o.mission_file + ": run.models lists " +
@@ -241,12 +249,13 @@ std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::
     std::vector<int> ids;
     std::vector<std::string> models;
     for (int i = first; i < std::min(n, first + o.uavs_per_process); ++i) {
+      if (run.uavs()[static_cast<std::size_t>(i)].scripted) continue;  // --target flee
       ids.push_back(i);
       models.push_back(config.models.empty()
-                           ? swarm::policy::model_path(o.models_dir, i)
+                           ? swarm::policy::model_path(o.models_dir, run.model_index(i))
                            : (fs::path(o.models_dir) / config.models[i]).string());
     }
-    launcher->launch(ids, models);
+    if (!ids.empty()) launcher->launch(ids, models);
   }
   if (o.uavs_per_process > 1) {
     std::fprintf(stderr, "swarm-groundstation: launched %d UAVs in %d swarm-onboard processes\n",
@@ -439,12 +448,13 @@ int main(int argc, char** argv) {
                      mission.recon->options.min_separation);
       }
     }
+    if (o.target == "flee") run.set_scripted_targets();
     for (std::size_t i = 0; i < mission.config.model_checksums.size(); ++i) {
       run.require_checksum(static_cast<int>(i), mission.config.model_checksums[i]);
     }
     Map map = start_live_map(o, mission.config, run, node);
     const std::unique_ptr<sg::OnboardLauncher> launcher =
-        launch_onboard(o, mission.config, run.num_agents());
+        launch_onboard(o, mission.config, run);
 
     std::fprintf(stderr,
                  "swarm-groundstation: mission %s (id %u), %d UAVs, %d steps, %s, seed %llu, "

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "swarm/trainer/oracle.hpp"
 #include "swarm/world/rng.hpp"
 
 namespace swarm::groundstation {
@@ -41,6 +42,10 @@ MissionRun::MissionRun(const world::MissionParams& params, std::uint64_t seed,
   rows_.reserve(static_cast<std::size_t>(steps_ + 1) * n_);
   capture_steps_.reserve(static_cast<std::size_t>(steps_));
   initial_fixed_ = state_.fixed;
+  if (params_.group_size > 0) {
+    groups_ = world::assign_groups(params_, state_);  // the same groups as eval's episode
+    reassigns_.reserve(static_cast<std::size_t>(params_.num_targets));
+  }
   last_command_reply_.reserve(200);  // MissionStatus.idl bound: fill_status copies it in place
   record_rows();
 }
@@ -73,6 +78,13 @@ link::MissionInfo MissionRun::mission_info(link::Command command, double state_t
   m.shield_enabled = shield_.enabled;
   m.shield_margin = shield_.margin;
   m.shield_horizon = shield_.horizon;
+  m.group_size = params_.group_size;
+  if (params_.group_size > 0) {
+    for (int i = 0; i < params_.num_uavs; ++i) {
+      m.uavs[static_cast<std::size_t>(i)].group = groups_.group_of[static_cast<std::size_t>(i)];
+      m.uavs[static_cast<std::size_t>(i)].target = world::target_of_pursuer(groups_, i);
+    }
+  }
   return m;
 }
 
@@ -116,7 +128,7 @@ Verdict MissionRun::submit(const link::ActionMsg& a) {
 
 bool MissionRun::all_answered() const {
   for (int i = 0; i < n_; ++i) {
-    if ((uavs_[i].flags.alive || awaited_[i]) && !answered_[i]) return false;
+    if ((uavs_[i].flags.alive || awaited_[i]) && !uavs_[i].scripted && !answered_[i]) return false;
   }
   return true;
 }
@@ -134,8 +146,37 @@ bool MissionRun::answer_rejoins(int uav) {
 
 int MissionRun::alive_count() const {
   int n = 0;
-  for (const UavRecord& u : uavs_) n += u.flags.alive ? 1 : 0;
+  for (const UavRecord& u : uavs_) n += u.flags.alive && !u.scripted ? 1 : 0;
   return n;
+}
+
+int MissionRun::flown_count() const {
+  int n = 0;
+  for (const UavRecord& u : uavs_) n += u.scripted ? 0 : 1;
+  return n;
+}
+
+void MissionRun::set_scripted_targets() {
+  if (params_.mission != world::Mission::kRoundup) throw std::invalid_argument("--target flee: the mission has no target");
+  scripted_targets_ = true;
+  scripted_u_.assign(static_cast<std::size_t>(n_), {});
+  for (int i = params_.num_uavs; i < n_; ++i) uavs_[i].scripted = true;
+}
+
+int MissionRun::model_index(int agent) const {
+  if (params_.group_size == 0) return agent;
+  return agent < params_.num_uavs ? groups_.slot_of[static_cast<std::size_t>(agent)] : params_.group_size;
+}
+
+bool MissionRun::take_reassignment() {
+  if (!groups_changed_) return false;
+  groups_changed_ = false;
+  if (revision_step_ != state_.t) {
+    ++revision_;
+    revision_step_ = state_.t;
+  }
+  reassigns_.push_back({state_.t, revision_, groups_.target_of});
+  return true;
 }
 
 bool MissionRun::on_status(const link::AgentStatusMsg& s) {
@@ -191,7 +232,10 @@ void MissionRun::replace_fixed(const std::vector<world::Vec2>& fixed) {
   const std::string why = check_places(fixed);
   if (!why.empty()) throw std::invalid_argument("replace: " + why);
   state_.fixed = fixed;
-  ++revision_;
+  if (revision_step_ != state_.t) {  // one revision per step boundary (shared with a reassignment)
+    ++revision_;
+    revision_step_ = state_.t;
+  }
   replaces_.push_back({state_.t, revision_, fixed});
 }
 
@@ -212,6 +256,14 @@ void MissionRun::answer_command(bool ok, const std::string& reply) {
 }
 
 void MissionRun::advance() {
+  if (scripted_targets_) {
+    // eval --target flee: the oracle's fleeing rule on this step's state, before the step.
+    trainer::oracle_actions(params_, state_, scripted_u_.data());
+    for (int i = params_.num_uavs; i < n_; ++i) {
+      u_[i] = scripted_u_[i];
+      valid_[i] = true;
+    }
+  }
   for (int i = 0; i < n_; ++i) {
     if (!valid_[i]) {
       u_[i] = {0.0, 0.0};  // the failsafe action: zero acceleration
@@ -225,6 +277,8 @@ void MissionRun::advance() {
   const world::StepMetrics sm = world::metrics(params_, state_);
   metrics_.add(state_.t, sm, rewards_.data());
   if (sm.captures > 0) capture_steps_.push_back(state_.t);
+  // The step boundary: a struck target's group moves on (eval's rollout does the same).
+  if (params_.group_size > 0 && world::reassign_struck(params_, state_, groups_)) groups_changed_ = true;
   for (int i = 0; i < n_; ++i) {
     answered_[i] = false;
     valid_[i] = false;

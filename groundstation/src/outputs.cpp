@@ -145,6 +145,26 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     replaces.push_back({{"step", r.step}, {"revision", r.revision}, {"places", places}});
   }
   j["replaces"] = replaces;
+  if (run.params().mission == world::Mission::kRoundup) {
+    // Several targets (docs/world.md "Strikes and groups"), named as in eval --json.
+    j["targets_struck"] = m.targets_struck;
+    j["all_struck"] = world::all_struck(run.params(), m);
+    j["last_strike_step"] = m.last_strike_step;
+    j["targets"] = run.scripted_targets() ? "flee" : "own";
+    json groups = json::array();
+    const world::Groups& g = run.groups();
+    for (std::size_t grp = 0; grp < g.target_of.size(); ++grp) {
+      json members = json::array();
+      for (int k = 0; k < g.size; ++k) members.push_back(g.members[grp * static_cast<std::size_t>(g.size) + k]);
+      groups.push_back({{"pursuers", members}, {"target", g.target_of[grp]}});
+    }
+    j["groups"] = groups;
+    json reassigned = json::array();
+    for (const ReassignRecord& r : run.reassignments()) {
+      reassigned.push_back({{"step", r.step}, {"revision", r.revision}, {"target_of_group", r.target_of}});
+    }
+    j["reassignments"] = reassigned;
+  }
   j["missed_deadlines"] = run.total_missed();
   j["rejected_unknown"] = run.rejected_unknown();
   // Who may say what (docs/security.md): samples refused because another writer is bound to
@@ -172,7 +192,7 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     x["missed_deadlines"] = u.flags.missed_deadlines;
     x["rejected_actions"] = u.flags.rejected_actions;
     // A lost UAV's last report (often "active") is not its state.
-    x["state"] = !u.flags.alive ? "lost" : u.seen ? link::to_string(u.last_status.state) : "never seen";
+    x["state"] = u.scripted ? "scripted" : !u.flags.alive ? "lost" : u.seen ? link::to_string(u.last_status.state) : "never seen";
     x["model_checksum"] = u.last_status.model_checksum;
     x["onboard_failsafe_count"] = u.last_status.failsafe_count;
     x["shield_interventions"] = u.shield_interventions;  // from the actions' flags

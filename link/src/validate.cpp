@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "swarm/world/limits.hpp"
+
 namespace swarm::link {
 
 void Refusal::set(const char* format, ...) {
@@ -124,6 +126,37 @@ void check_assignments(const MissionInfo& m, int agents, Refusal& r) {
       r.set("uavs: uav %d model_checksum is not a hex checksum", a.uav_id);
       return;
     }
+    const bool in_group = m.group_size > 0 && a.role == world::Role::kPursuer;
+    if (!in_group && (a.group != -1 || a.target != -1)) {
+      r.set("uavs: uav %d has group %d and target %d, it flies in no group (-1, -1)", a.uav_id, a.group,
+            a.target);
+      return;
+    }
+    if (in_group && (a.group < 0 || a.group >= m.num_targets || a.target < m.num_uavs || a.target >= agents)) {
+      r.set("uavs: uav %d has group %d and target %d: must be in [0, %d) and [%d, %d)", a.uav_id, a.group,
+            a.target, m.num_targets, m.num_uavs, agents);
+      return;
+    }
+  }
+  if (m.group_size == 0) return;
+  // Every group has group_size pursuers, all naming the same target.
+  int members[world::kMaxGroupTargets] = {};
+  int target[world::kMaxGroupTargets];
+  for (int& t : target) t = -1;
+  for (const Assignment& a : m.uavs) {
+    if (a.group < 0) continue;
+    ++members[a.group];
+    if (target[a.group] >= 0 && target[a.group] != a.target) {
+      r.set("uavs: group %d names targets %d and %d", a.group, target[a.group], a.target);
+      return;
+    }
+    target[a.group] = a.target;
+  }
+  for (int g = 0; g < m.num_targets; ++g) {
+    if (members[g] != m.group_size) {
+      r.set("uavs: group %d has %d pursuers, group_size is %d", g, members[g], m.group_size);
+      return;
+    }
   }
 }
 
@@ -172,6 +205,13 @@ Refusal check(const MissionInfo& m) {
   } else if (!navigate && (m.num_targets < 1 || m.num_uavs + m.num_targets > kMaxUavs)) {
     r.set("num_targets %d: must be at least 1, with num_uavs at most %d agents", m.num_targets,
           kMaxUavs);
+  }
+  if (m.group_size != 0 &&
+      (navigate || m.group_size < 1 || m.group_size > world::kMaxGroupSize ||
+       m.num_targets > world::kMaxGroupTargets || m.num_uavs != m.group_size * m.num_targets)) {
+    r.set("group_size %d: must be 0, or in roundup in [1, %d] with num_uavs = group_size x num_targets and "
+          "at most %d targets",
+          m.group_size, world::kMaxGroupSize, world::kMaxGroupTargets);
   }
   if (!r.ok()) return r;
   // Navigate needs a landmark; roundup may fly without obstacles.

@@ -79,10 +79,18 @@ std::string Agent::fit(const link::MissionInfo& m) const {
     return "model trained for " + std::to_string(actor_.meta.num_agents) + " UAVs, mission has " +
            std::to_string(world::num_agents(params)) + " UAVs";
   }
-  const int dim = world::obs_dim(params, uav_id_);
+  // In groups a UAV observes only its own group: the 3-pursuer layout (world/groups.hpp).
+  const int dim = params.group_size > 0 ? world::group_obs_dim(params, uav_id_) : world::obs_dim(params, uav_id_);
   if (runner_->obs_dim() != dim) {
     return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", mission needs " +
-           std::to_string(dim);
+           std::to_string(dim) + (params.group_size > 0 ? " (its group's observation)" : "");
+  }
+  if (params.group_size > 0) {
+    try {
+      (void)link::groups_of(m);
+    } catch (const std::exception& e) {
+      return std::string("mission groups invalid: ") + e.what();
+    }
   }
   return "";
 }
@@ -91,7 +99,7 @@ std::string Agent::accept(const link::MissionInfo& m) {
   if (std::string why = fit(m); !why.empty()) return why;
   if (std::string why = checksum_refusal(m); !why.empty()) return why;
   const world::MissionParams params = link::params_of(m);
-  const int dim = world::obs_dim(params, uav_id_);
+  const int dim = params.group_size > 0 ? world::group_obs_dim(params, uav_id_) : world::obs_dim(params, uav_id_);
   shield::Params shield_params;
   shield_params.enabled = m.shield_enabled;
   shield_params.margin = m.shield_margin;
@@ -118,6 +126,7 @@ std::string Agent::accept(const link::MissionInfo& m) {
   Places& slot = places_[m.revision % kRevisions];
   slot.revision = m.revision;
   slot.fixed = m.fixed;
+  slot.groups = params.group_size > 0 ? link::groups_of(m) : world::Groups{};
   slot.known = true;
   obs_.assign(dim, 0.0f);
   params_ = params;
@@ -172,8 +181,14 @@ link::ActionMsg Agent::act(int step) {
     for (const world::Vec2& f : places->fixed) usable = usable && world::finite(f);
   }
   if (usable) {
-    world::observe(params_, uav_id_, world::AgentsView{p_.data(), v_.data(), places->fixed.data()},
-                   obs_.data());
+    const world::AgentsView view{p_.data(), v_.data(), places->fixed.data()};
+    if (params_.group_size == 0) {
+      world::observe(params_, uav_id_, view, obs_.data());
+    } else if (uav_id_ < params_.num_uavs) {
+      world::observe_group(params_, places->groups, uav_id_, view, obs_.data());  // this revision's groups
+    } else {
+      world::observe_target_group(params_, places->groups, uav_id_, view, obs_.data());
+    }
     float out[world::kActDim];
     const auto t0 = std::chrono::steady_clock::now();
     runner_->run(obs_.data(), out);

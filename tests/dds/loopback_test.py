@@ -23,12 +23,16 @@ BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[
 QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
            "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
-           "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10}  # browser_map_test.py: 11
+           "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10,  # browser_map_test.py: 11
+           "two_targets": 12}
 DOMAIN_BASE = int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0"))
-DOMAIN = (DOMAIN_BASE + (os.getpid() % 19) * 12 + OFFSETS[NAME]) % 233  # distinct per PID
+DOMAIN = (DOMAIN_BASE + (os.getpid() % 17) * 13 + OFFSETS[NAME]) % 233  # distinct per PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
 CHILDREN = []
+# roundup_2targets, --target flee: a seed whose episode strikes a target at step 4 and the
+# other, after the reassignment, at step 37 (swarm-trainer eval --episodes 1 --seed 4).
+TWO_TARGETS_SEED = 4
 
 
 def fail(msg):
@@ -83,14 +87,14 @@ def summary():
     return json.loads((TMP / "out" / "summary.json").read_text())
 
 
-def offline_matches(mission_file, models, seed, shield=None):
+def offline_matches(mission_file, models, seed, shield=None, eval_extra=()):
     """The lockstep trajectory equals `swarm-trainer eval --dump` byte for byte (with the
     same shield setting: the mission file's, or --shield on|off)."""
     dump = TMP / "eval"
     extra = ["--shield", shield] if shield else []
     subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
                     str(mission_file), "--episodes", "1", "--seed", str(seed), "--dump", str(dump),
-                    "--json", str(TMP / "eval.json")] + extra,
+                    "--json", str(TMP / "eval.json")] + extra + list(eval_extra),
                    check=True, stdout=subprocess.DEVNULL, timeout=60)
     offline = (dump / "trajectories.csv").read_bytes()
     online = (TMP / "out" / "trajectory.csv").read_bytes()
@@ -386,6 +390,40 @@ def test_no_onboard():
         fail("an error printed metrics:\n" + log)
 
 
+def test_two_targets():
+    """roundup_2targets (6 pursuers in groups of three, 2 targets, strikes) with the shipped
+    3-pursuer actors and the ground station flying the scripted fleeing targets: equal bit
+    for bit to `swarm-trainer eval --target flee`, both targets struck, and the first struck
+    target's group reassigned to the other target at a step boundary."""
+    models = SRC / "models" / "roundup"
+    mf = SRC / "config" / "missions" / "roundup_2targets.yaml"
+    seed = TWO_TARGETS_SEED
+    gs = groundstation(mf, ["--seed", str(seed), "--launch-onboard", "--models", str(models),
+                            "--target", "flee", "--timeout", "30"])
+    finish(gs, 120)
+    s = summary()
+    # The mission ends with its last target struck (docs/world.md), before its 100 steps.
+    check_completed(s, s["last_strike_step"])
+    if len(s["uavs"]) != 8 or [u["state"] for u in s["uavs"]][6:] != ["scripted"] * 2:
+        fail(f"expected 6 pursuers and 2 scripted targets: {s['uavs']}")
+    if any(u["failsafe_steps"] or u["missed_deadlines"] for u in s["uavs"][:6]):
+        fail(f"a pursuer was flown with failsafe: {s['uavs']}")
+    if s["targets_struck"] != 2 or not s["all_struck"]:
+        fail(f"targets struck {s['targets_struck']}, all_struck {s['all_struck']}")
+    if len(s["reassignments"]) != 1:
+        fail(f"expected one reassignment (after the first strike): {s['reassignments']}")
+    r = s["reassignments"][0]
+    first, second = s["groups"][0]["target"], s["groups"][1]["target"]
+    if r["target_of_group"] != [first, second] or first != second or r["step"] >= s["last_strike_step"]:
+        fail(f"the struck target's group was not moved to the other target: {r}, groups {s['groups']}")
+    if "groups reassigned" not in (TMP / "gs.log").read_text():
+        fail("the ground station did not report the reassignment")
+    offline_matches(mf, models, seed, eval_extra=["--target", "flee"])
+    ev = json.loads((TMP / "eval.json").read_text())
+    if ev["all_struck"] != 1.0 or ev["targets_struck"]["mean"] != 2.0:
+        fail(f"eval disagrees: all_struck {ev['all_struck']}, targets_struck {ev['targets_struck']}")
+
+
 def main():
     cases = {"navigate3": lambda: test_full("navigate", 6),  # a seed where the shield acts
          "roundup4": lambda: test_full("roundup", 8),
@@ -397,7 +435,8 @@ def main():
          "interrupt": test_interrupt,
          "bad_mission": test_bad_mission,
          "ctl_answers": test_ctl_answers,
-         "no_onboard": test_no_onboard}
+         "no_onboard": test_no_onboard,
+         "two_targets": test_two_targets}
     run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
 
 

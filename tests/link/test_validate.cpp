@@ -336,3 +336,41 @@ TEST(LogLimit, FirstFewThenOnePerPeriodWithTheCountOfTheRest) {
 }
 
 }  // namespace
+
+// Roundup in groups (world/groups.hpp): 6 pursuers in 2 groups of three, 2 targets.
+TEST(Validate, MissionGroupsAreConsistent) {
+  link::MissionInfo m = roundup();
+  m.num_uavs = 6;
+  m.num_targets = 2;
+  m.group_size = 3;
+  m.uavs.clear();
+  const int group[6] = {1, 0, 1, 0, 1, 0};
+  for (int i = 0; i < 6; ++i) m.uavs.push_back({i, world::Role::kPursuer, "", group[i], 6 + group[i]});
+  m.uavs.push_back({6, world::Role::kTarget, ""});
+  m.uavs.push_back({7, world::Role::kTarget, ""});
+  ASSERT_TRUE(link::check(m).ok()) << link::check(m).what();
+  const world::Groups g = link::groups_of(m);
+  EXPECT_EQ(g.members, (std::vector<int>{1, 3, 5, 0, 2, 4}));
+  EXPECT_EQ(g.target_of, (std::vector<int>{6, 7}));
+  link::MissionInfo moved = m;  // after a strike both groups chase target 7: still valid
+  for (auto& a : moved.uavs) {
+    if (a.group >= 0) a.target = 7;
+  }
+  EXPECT_TRUE(link::check(moved).ok()) << link::check(moved).what();
+  link::MissionInfo split = m;  // one group naming two targets
+  split.uavs[1].target = 7;
+  EXPECT_FALSE(link::check(split).ok());
+  link::MissionInfo four = m;  // a group of four
+  four.uavs[0].group = 0;
+  four.uavs[0].target = 6;
+  EXPECT_FALSE(link::check(four).ok());
+  link::MissionInfo none = m;  // a group in a mission without groups
+  none.group_size = 0;
+  EXPECT_FALSE(link::check(none).ok());
+  link::MissionInfo wrong_size = m;
+  wrong_size.group_size = 2;
+  EXPECT_FALSE(link::check(wrong_size).ok());
+  link::MissionInfo target_grouped = m;  // a target in a group
+  target_grouped.uavs[6].group = 0;
+  EXPECT_FALSE(link::check(target_grouped).ok());
+}

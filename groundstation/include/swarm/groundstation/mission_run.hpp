@@ -14,6 +14,7 @@
 #include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
 #include "swarm/world/episode.hpp"
+#include "swarm/world/groups.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::groundstation {
@@ -43,6 +44,15 @@ struct UavRecord {
   std::uint32_t shield_interventions = 0;  // accepted actions flagged `shielded`
   int last_shielded_step = -1;     // the last step whose accepted action was shielded
   std::string required_checksum;   // model the UAV must fly ("" = any; docs/deploy.md)
+  bool scripted = false;           // a target the ground station flies itself (--target flee)
+};
+
+// Groups (world/groups.hpp): after the world step `step` struck a target, its group was
+// reassigned; the UAVs fly revision `revision`'s groups from step `step` on.
+struct ReassignRecord {
+  int step = 0;
+  std::uint32_t revision = 0;
+  std::vector<int> target_of;  // per group: its target's agent index
 };
 
 // One row of trajectory.csv: the state after `step` and the u applied in it (0 at step 0).
@@ -121,6 +131,24 @@ class MissionRun {
   void replace_fixed(const std::vector<world::Vec2>& fixed);
   std::uint32_t revision() const { return revision_; }
   const std::vector<ReplaceRecord>& replaces() const { return replaces_; }
+
+  // Roundup in groups (params.group_size > 0): the groups assigned at the reset state
+  // (world::assign_groups, as swarm-trainer eval), sent in every mission sample.
+  const world::Groups& groups() const { return groups_; }
+  // After advance(): true once when the step struck a target and its group was reassigned
+  // (world::reassign_struck); the revision then moves on (one revision per step boundary,
+  // shared with a replace at the same boundary) and the caller publishes the mission.
+  bool take_reassignment();
+  const std::vector<ReassignRecord>& reassignments() const { return reassigns_; }
+  // The ground station flies the targets itself with the scripted fleeing rule of
+  // `swarm-trainer eval --target flee` (trainer::oracle_actions); they are not awaited.
+  void set_scripted_targets();
+  bool scripted_targets() const { return scripted_targets_; }
+  // Agents flown by UAV processes (all but scripted targets).
+  int flown_count() const;
+  // The model file index (agent<i>.actor) agent `agent` flies: its own index, or in groups
+  // its slot in its group (a target: group_size), as eval takes a 3-pursuer model folder.
+  int model_index(int agent) const;
   // Places at the start (revision 0).
   const std::vector<world::Vec2>& initial_fixed() const { return initial_fixed_; }
   // Replaces the places the reset drew, before the mission starts (revision 0; e.g. the
@@ -149,7 +177,8 @@ class MissionRun {
   // gets the failsafe action (zero), which is counted (missed deadline when it is alive
   // and did not answer at all). Never allocates.
   void advance();
-  bool finished() const { return state_.t >= steps_; }
+  // The step limit, or (strike) every target struck: the episode ends as eval's does.
+  bool finished() const { return state_.t >= steps_ || world::all_targets_struck(params_, state_); }
 
   // Fills `out` in place: once its `uavs` has room for every UAV (reserve in configure),
   // this never allocates, so the loop can publish a status every step.
@@ -209,6 +238,12 @@ class MissionRun {
   std::string last_command_reply_;
   int aborted_at_ = -1;
   std::vector<int> capture_steps_;
+  world::Groups groups_;
+  bool groups_changed_ = false;
+  int revision_step_ = -1;  // the step boundary of the last revision
+  std::vector<ReassignRecord> reassigns_;
+  bool scripted_targets_ = false;
+  std::vector<world::Vec2> scripted_u_;
   double last_step_us_ = -1.0;
   std::uint32_t refused_commands_ = 0;
   std::function<bool()> goal_;  // empty: the episode contract's goal

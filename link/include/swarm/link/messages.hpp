@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "swarm/world/vec2.hpp"
+#include "swarm/world/groups.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::link {
@@ -29,6 +30,8 @@ struct Assignment {
   int uav_id = 0;  // = agent index
   world::Role role = world::Role::kUav;
   std::string model_checksum;  // "" = any model of the right role and dims
+  int group = -1;   // roundup in groups: this pursuer's group (-1 = none)
+  int target = -1;  // roundup in groups: the agent index of its group's target (-1 = none)
 };
 
 struct MissionInfo {
@@ -47,6 +50,7 @@ struct MissionInfo {
   bool shield_enabled = false;  // the collision shield (Mission.idl, docs/shield.md)
   double shield_margin = 0.1;   // m
   int shield_horizon = 6;       // steps
+  int group_size = 0;           // roundup: pursuers per group (0 = no groups; Mission.idl)
 };
 
 // One UAV's state (UavState.idl).
@@ -120,5 +124,8 @@ struct MissionStatusMsg {
 // World parameters an onboard process needs for observe(): the standard ones of the
 // mission kind with the counts from the mission message.
 world::MissionParams params_of(const MissionInfo& m);
+// The groups a mission in groups assigns (world/groups.hpp), from its assignments (a mission
+// that passed link::check). Throws std::invalid_argument when they are inconsistent.
+world::Groups groups_of(const MissionInfo& m);
 
 }  // namespace swarm::link

@@ -14,6 +14,7 @@
 #include "swarm/link/messages.hpp"
 #include "swarm/policy/actor.hpp"
 #include "swarm/shield/shield.hpp"
+#include "swarm/world/groups.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::onboard {
@@ -97,6 +98,7 @@ class Agent {
     std::uint32_t revision = 0;
     bool known = false;
     std::vector<world::Vec2> fixed;  // m
+    world::Groups groups;            // roundup in groups: who chases which target
   };
   static constexpr std::size_t kRevisions = 4;
   const Places* places_of(std::uint32_t revision) const;
