@@ -44,8 +44,10 @@ add_compile_options(-ffp-contract=off)
 # Checking builds (scripts/check.sh). SWARM_SANITIZE=address: AddressSanitizer + UBSan,
 # stopping at the first report; SWARM_SANITIZE=thread: ThreadSanitizer. SWARM_FUZZ=ON (clang,
 # with address): libFuzzer coverage on every file, and the targets of tests/fuzz become
-# libFuzzer programs, so one build serves the unit tests and the fuzzers. -O1 -g keeps the
-# stacks readable and the tests quick; a target's own -O3 (world, trainer) still applies.
+# libFuzzer programs, so one build serves the unit tests and the fuzzers. -O1 with line tables
+# (-gline-tables-only: file:line in every report's stack, without the cost of full debug
+# information in CI's build time; it is the last -g option, so it wins over Debug's -g) keeps
+# the stacks readable and the tests quick; a target's own -O3 (world, trainer) still applies.
 set(SWARM_SANITIZE "" CACHE STRING "Sanitizer build: address (ASan+UBSan) or thread (TSan)")
 option(SWARM_FUZZ "libFuzzer targets (needs clang and SWARM_SANITIZE=address)" OFF)
 option(SWARM_TOOLS "Build swarm-bench and swarm-report (no test needs them)" ON)
@@ -65,7 +67,7 @@ if(SWARM_FUZZ)
   list(APPEND swarm_san_flags -fsanitize=fuzzer-no-link)
 endif()
 if(swarm_san_flags)
-  add_compile_options(${swarm_san_flags} -O1 -g -fno-omit-frame-pointer)
+  add_compile_options(${swarm_san_flags} -O1 -gline-tables-only -fno-omit-frame-pointer)
   add_link_options(${swarm_san_flags})
   message(STATUS "swarm: checking build: ${swarm_san_flags}")
 endif()
