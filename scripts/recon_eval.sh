@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Measures reconnaissance (docs/missions.md) and writes docs/results/recon/: the planned and
 # covered fractions of config/missions/reconnaissance.yaml (3 UAVs) with the shipped
-# navigate actors (shield on as shipped, and off), and of reconnaissance6.yaml (6 UAVs)
+# navigate actors (shield on as shipped, and off, and with UAV 1 lost at step 10 or 20 and
+# the others re-planned), and of reconnaissance6.yaml (6 UAVs)
 # with models/navigate6 when it is there, each beside the oracle and random policies, on
 # held-out episodes (seed 200000; the shield margin was chosen on seed 100000), then
 # tables.md. Needs a build (scripts/test.sh or scripts/demo.sh builds one).
@@ -35,6 +36,9 @@ run() {  # name mission_file extra-args...
 
 run recon3_actor reconnaissance.yaml --models "$SWARM_ROOT/models/navigate"
 run recon3_actor_shield_off reconnaissance.yaml --models "$SWARM_ROOT/models/navigate" --shield off
+# A UAV lost at step 10 and at step 20: the others fly a re-plan (docs/missions.md).
+run recon3_actor_lose1at10 reconnaissance.yaml --models "$SWARM_ROOT/models/navigate" --lose 1@10
+run recon3_actor_lose1at20 reconnaissance.yaml --models "$SWARM_ROOT/models/navigate" --lose 1@20
 run recon3_oracle reconnaissance.yaml --policy oracle
 run recon3_random reconnaissance.yaml --policy random
 if [ -f "$SWARM_ROOT/models/navigate6/agent0.actor" ]; then
@@ -53,8 +57,11 @@ rows = []
 for f in sorted(out.glob("recon*.json")):
     j = json.loads(f.read_text())
     c, r = j["covered_fraction"], j["covered_over_planned"]
-    rows.append(f"| {f.stem} | {j['uavs']} | {j['policy']} | {'on' if j['shield']['enabled'] else 'off'} "
-                f"| {j['planned_fraction']:.4f} | {c['mean']:.4f} ± {c['ci95']:.4f} (min {c['min']:.4f}) "
+    lost = f", UAV {j['lost_uav']} lost at step {j['lost_at_step']}" if "lost_uav" in j else ""
+    planned = (f"{j['replanned_fraction']['mean']:.4f} (re-planned; {j['planned_fraction']:.4f} for all)"
+               if lost else f"{j['planned_fraction']:.4f}")
+    rows.append(f"| {f.stem} | {j['uavs']}{lost} | {j['policy']} | {'on' if j['shield']['enabled'] else 'off'} "
+                f"| {planned} | {c['mean']:.4f} ± {c['ci95']:.4f} (min {c['min']:.4f}) "
                 f"| {r['mean']:.4f} (min {r['min']:.4f}) | {j['goal_rate']:.3f} "
                 f"| {j['collisions_beyond_floor']['mean']:.3f} | {j['collision_free_rate']:.3f} |")
 text = (f"# Reconnaissance results ({episodes} episodes, seed {seed}; scripts/recon_eval.sh)\n\n"

@@ -16,6 +16,7 @@ reconnaissance:
   lloyd_iterations: 100  # Lloyd relaxation rounds (it stops earlier once the points settle)
   search_iterations: 400 # rounds of the local search on the covered fraction
   seed: 1                # k-means++ initialisation of the points
+  restarts: 8            # starts (k-means++ draws) planned; the one covering most is flown
   separation: 0.45       # m kept between two points: 2 x uav.size + the shield margin
 world:
   uavs: 3                # one point per UAV (landmarks = uavs)

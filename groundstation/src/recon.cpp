@@ -33,13 +33,18 @@ void ReconTracker::record(const MissionRun& run) {
 bool ReconTracker::replan(const MissionRun& run, std::vector<world::Vec2>& places) {
   const int n = run.params().num_uavs;
   std::vector<int> live;
+  std::vector<world::Vec2> parked;  // lost UAVs: the new points keep clear of them
   for (int i = 0; i < n; ++i) {
-    if (run.alive(i)) live.push_back(i);
+    if (run.alive(i)) {
+      live.push_back(i);
+    } else {
+      parked.push_back(run.state().p[static_cast<std::size_t>(i)]);
+    }
   }
   if (live == plans_.back().uavs || live.empty()) return false;
   plan::Plan p;
   try {
-    p = plan::plan_for(spec_, static_cast<int>(live.size()));
+    p = plan::plan_for(spec_, static_cast<int>(live.size()), parked);
   } catch (const std::invalid_argument&) {
     return false;  // the spec was checked when the mission was read; a guard only
   }
@@ -48,14 +53,7 @@ bool ReconTracker::replan(const MissionRun& run, std::vector<world::Vec2>& place
   r.revision = run.revision() + 1;
   r.uavs = live;
   r.points = p.points;
-  r.places = p.points;
-  for (int i = 0; i < n; ++i) {
-    if (run.alive(i)) continue;
-    // Where the lost UAV is (within the arena a replace accepts).
-    const world::Vec2 q = run.state().p[static_cast<std::size_t>(i)];
-    r.places.push_back({std::clamp(q.x, -kPlaceLimit, kPlaceLimit),
-                        std::clamp(q.y, -kPlaceLimit, kPlaceLimit)});
-  }
+  r.places = plan::replan_places(p.points, parked);
   r.planned_fraction = p.planned_fraction;
   places = r.places;
   plans_.push_back(std::move(r));

@@ -237,19 +237,54 @@ int lloyd(const AreaGrid& g, std::vector<Vec2>& c, int max_iter, double tol) {
   return it;
 }
 
-double min_distance(const std::vector<Vec2>& c) {
-  double d = std::numeric_limits<double>::infinity();
+// Whether every pair of points, and every point and every `avoid` position, is at least
+// `sep` apart.
+bool separated(const std::vector<Vec2>& c, const std::vector<Vec2>& avoid, double sep) {
+  const double s2 = sep * sep;
   for (std::size_t a = 0; a < c.size(); ++a) {
-    for (std::size_t b = a + 1; b < c.size(); ++b) d = std::min(d, std::sqrt(dist2(c[a], c[b])));
+    for (std::size_t b = a + 1; b < c.size(); ++b) {
+      if (dist2(c[a], c[b]) < s2) return false;
+    }
+    for (const Vec2& o : avoid) {
+      if (dist2(c[a], o) < s2) return false;
+    }
   }
-  return d;
+  return true;
+}
+
+// Point k closer than `sep` to another point or an `avoid` position moves to the nearest
+// sample that is not (in index order, so the result is deterministic); stays when no
+// sample is.
+void repair(const AreaGrid& g, std::vector<Vec2>& c, const std::vector<Vec2>& avoid, double sep) {
+  const double s2 = sep * sep;
+  auto clear = [&](std::size_t k, Vec2 q) {
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      if (j != k && dist2(q, c[j]) < s2) return false;
+    }
+    for (const Vec2& o : avoid) {
+      if (dist2(q, o) < s2) return false;
+    }
+    return true;
+  };
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (clear(k, c[k])) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2& q : g.samples()) {
+      const double d = dist2(q, c[k]);
+      if (d < best && clear(k, q)) {
+        best = d;
+        c[k] = q;
+      }
+    }
+  }
 }
 
 // Pattern search on the number of samples covered: every round, each point in turn tries
 // the 8 compass moves of length h and takes the best one that covers more samples; h
-// halves after a round without a move. Moves stay inside and keep the separation (or
-// do not shrink a distance that is already below it).
-void local_search(const AreaGrid& g, std::vector<Vec2>& c, double radius, double sep, int rounds) {
+// halves after a round without a move. Moves stay inside and keep the separation from
+// the other points and the `avoid` positions (or do not shrink a distance already below it).
+void local_search(const AreaGrid& g, std::vector<Vec2>& c, const std::vector<Vec2>& avoid,
+                  double radius, double sep, int rounds) {
   const std::vector<Vec2>& s = g.samples();
   const double r2 = radius * radius;
   std::vector<int> count(s.size(), 0);  // points covering each sample
@@ -277,6 +312,10 @@ void local_search(const AreaGrid& g, std::vector<Vec2>& c, double radius, double
         for (std::size_t j = 0; j < c.size() && ok; ++j) {
           if (j == k) continue;
           const double now = dist2(c[k], c[j]), then = dist2(q, c[j]);
+          ok = then >= sep * sep || then >= now;
+        }
+        for (std::size_t j = 0; j < avoid.size() && ok; ++j) {
+          const double now = dist2(c[k], avoid[j]), then = dist2(q, avoid[j]);
           ok = then >= sep * sep || then >= now;
         }
         if (!ok) continue;
@@ -312,16 +351,38 @@ Plan plan_coverage(const std::vector<Vec2>& poly, int n, double radius, const Pl
   }
   const AreaGrid grid(poly, o.grid);
   const AreaGrid fine(poly, o.eval_grid);
-  world::Rng rng(o.seed);
-  Plan plan;
-  plan.points = kmeanspp(grid.samples(), n, rng);
   const double cell = std::sqrt(polygon_area(poly) / static_cast<double>(grid.samples().size()));
-  plan.lloyd_iterations = lloyd(grid, plan.points, o.lloyd_iterations, 1e-6 * cell);
-  plan.lloyd_fraction = fine.covered(plan.points.data(), n, radius);
-  local_search(grid, plan.points, radius, o.min_separation, o.search_iterations);
-  plan.planned_fraction = fine.covered(plan.points.data(), n, radius);
-  plan.separated = n < 2 || min_distance(plan.points) >= o.min_separation;
-  return plan;
+  // One RNG stream for every start: the same options give the same starts.
+  world::Rng rng(o.seed);
+  Plan best;
+  double best_score = -1.0;
+  double lloyd_fraction = 0.0;  // the first start's CVT alone, for comparison
+  int lloyd_iterations = 0;
+  for (int start = 0; start < std::max(1, o.restarts); ++start) {
+    Plan plan;
+    plan.points = kmeanspp(grid.samples(), n, rng);
+    // Lloyd's relaxation converges to about the same CVT from most starts; the later
+    // starts search from the k-means++ points themselves, for other local optima (when
+    // positions to avoid make the CVT a poor start).
+    if (start == 0) {
+      lloyd_iterations = lloyd(grid, plan.points, o.lloyd_iterations, 1e-6 * cell);
+      lloyd_fraction = fine.covered(plan.points.data(), n, radius);
+    }
+    repair(grid, plan.points, o.avoid, o.min_separation);
+    local_search(grid, plan.points, o.avoid, radius, o.min_separation, o.search_iterations);
+    plan.separated = separated(plan.points, o.avoid, o.min_separation);
+    // A plan that keeps the separations beats any that does not; then the planning grid's
+    // covered fraction decides (the first start wins a tie).
+    const double score = grid.covered(plan.points.data(), n, radius) + (plan.separated ? 2.0 : 0.0);
+    if (score > best_score) {
+      best_score = score;
+      best = plan;
+    }
+  }
+  best.planned_fraction = fine.covered(best.points.data(), n, radius);
+  best.lloyd_fraction = lloyd_fraction;
+  best.lloyd_iterations = lloyd_iterations;
+  return best;
 }
 
 }  // namespace swarm::plan

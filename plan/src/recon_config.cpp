@@ -1,5 +1,6 @@
 #include "swarm/plan/recon_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -81,6 +82,7 @@ ReconSpec parse_recon(world::MapReader& r, const world::MissionParams& p) {
   o.lloyd_iterations = r.get_int("lloyd_iterations", o.lloyd_iterations, 0, 100000);
   o.search_iterations = r.get_int("search_iterations", o.search_iterations, 0, 100000);
   o.seed = static_cast<std::uint64_t>(r.get_int("seed", 1, 0, 2147483647));
+  o.restarts = r.get_int("restarts", o.restarts, 1, 1000);
   o.min_separation = r.get_double("separation", 2.0 * p.uav.size + 0.1, 0.0, 100.0);
   r.finish();
   if (p.num_landmarks != p.num_uavs) {
@@ -97,8 +99,25 @@ std::optional<ReconSpec> recon_of(const world::MissionFile& f) {
   return parse_recon(r, f.params);
 }
 
-Plan plan_for(const ReconSpec& spec, int n) {
-  return plan_coverage(spec.area, n, spec.radius, spec.options);
+Plan plan_for(const ReconSpec& spec, int n, const std::vector<Vec2>& avoid) {
+  PlanOptions o = spec.options;
+  o.avoid = avoid;
+  return plan_coverage(spec.area, n, spec.radius, o);
+}
+
+std::vector<Vec2> replan_places(const std::vector<Vec2>& points, const std::vector<Vec2>& parked) {
+  std::vector<Vec2> places = points;
+  for (const Vec2& q : parked) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < points.size(); ++k) {
+      if (std::hypot(points[k].x - q.x, points[k].y - q.y) <
+          std::hypot(points[best].x - q.x, points[best].y - q.y)) {
+        best = k;
+      }
+    }
+    places.push_back(points[best]);
+  }
+  return places;
 }
 
 }  // namespace swarm::plan

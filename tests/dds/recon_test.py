@@ -4,10 +4,11 @@ processes). `fly`: the shipped config/missions/reconnaissance.yaml with the ship
 navigate actors, lockstep, equal to `swarm-trainer eval` on the same seed (points,
 covered_fraction, collisions), with the fractions, their course and the footprints in the
 outputs. `lost`: a UAV's onboard process is killed mid-mission; the ground station plans
-points for the two still flying (a new revision) and they are the planner's 2-UAV points.
+points for the two still flying (a new revision), clear of the lost UAV.
 Each test has its own DDS domain (SWARM_TEST_DOMAIN_BASE plus a slot) and topic prefix.
 Usage: recon_test.py BIN_DIR SOURCE_DIR TEST_NAME
 """
+import csv
 import json
 import os
 import pathlib
@@ -134,9 +135,10 @@ def test_fly():
 
 
 def test_lost():
-    # Lockstep, action timeout 1 s: the killed UAV's step waits at most that long, and its
-    # loss (liveliness lease 500 ms) is noticed within a step or two.
-    mf = mission_copy(3, "  seed: 4\n  mode: lockstep\n  action_timeout: 1\n  ready_timeout: 20\n")
+    # Realtime at 20 Hz (2.5 s of flight): the kill lands mid-mission (a lockstep flight can
+    # end before the kill), and the loss (liveliness lease 500 ms) is noticed about 10
+    # steps later, in time for the others to fly to their new points.
+    mf = mission_copy(3, "  seed: 4\n  mode: realtime\n  rate_hz: 20\n  ready_timeout: 20\n")
     gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mf), "--out",
                 str(TMP / "out")] + dds_args(), "gs.log")
     victim = None
@@ -160,6 +162,8 @@ def test_lost():
     p0, p1 = plans
     if p1["uavs"] != [0, 2] or len(p1["points"]) != 2 or len(p1["places"]) != 3:
         fail(f"second plan not for UAVs 0 and 2: {p1}")
+    if lost["lost_at_step"] > 40:
+        fail(f"loss noticed late, at step {lost['lost_at_step']}")
     if p1["revision"] != 1 or p1["step"] < lost["lost_at_step"] or p1["step"] > lost["lost_at_step"] + 1:
         fail(f"re-plan at step {p1['step']} revision {p1['revision']}, loss at {lost['lost_at_step']}")
     rep = s["replaces"]
@@ -168,10 +172,26 @@ def test_lost():
         fail(f"the re-plan is not the mission's revision 1: {rep}")
     if same_points(p0["points"][:2], p1["points"]):
         fail("the new points are the old ones")
-    # The new points are the planner's for 2 UAVs over the same area.
+    # The new points keep clear of the lost UAV (where its trajectory is at the re-plan's
+    # step) and of each other, and cover about what a free 2-UAV plan of the same area does.
+    sep = 0.45  # reconnaissance.separation of the shipped file
+    rows = [r for r in csv.DictReader(open(TMP / "out" / "trajectory.csv"))
+            if int(r["step"]) == p1["step"] and r["uav"] == "1"]
+    parked = [float(rows[0]["x"]), float(rows[0]["y"])]
+    if not same_points([p1["places"][2]], [min(p1["points"], key=lambda q: (q[0] - parked[0]) ** 2 + (q[1] - parked[1]) ** 2)]):
+        fail(f"the lost UAV's landmark {p1['places'][2]} is not the new point nearest to it")
+    a, b = p1["points"]
+    for q in (a, b):
+        if ((q[0] - parked[0]) ** 2 + (q[1] - parked[1]) ** 2) ** 0.5 < sep - 1e-12:
+            fail(f"new point {q} within {sep} m of the lost UAV at {parked}")
+        if not (-1 <= q[0] <= 1 and -1 <= q[1] <= 1):
+            fail(f"new point {q} outside the area")
+    if ((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5 < sep:
+        fail(f"new points {a}, {b} closer than {sep} m")
     e2 = offline(mission_copy(2, "  seed: 4\n"), 4, policy="noop")
-    if not same_points(e2["points"], p1["points"]) or e2["planned_fraction"] != p1["planned_fraction"]:
-        fail(f"re-planned points {p1['points']} are not the 2-UAV plan {e2['points']}")
+    if not p1["planned_fraction"] >= 0.9 * e2["planned_fraction"]:
+        fail(f"re-planned fraction {p1['planned_fraction']} far below the free 2-UAV plan's "
+             f"{e2['planned_fraction']}")
     if not p1["planned_fraction"] < p0["planned_fraction"] or s["planned_fraction"] != p1["planned_fraction"]:
         fail(f"planned_fraction: 3 UAVs {p0['planned_fraction']}, 2 UAVs {p1['planned_fraction']}, "
              f"summary {s['planned_fraction']}")

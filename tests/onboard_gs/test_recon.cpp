@@ -1,6 +1,7 @@
 // swarm::groundstation::ReconTracker without DDS: the planned points become the mission's
 // landmarks, the covered fraction counts live UAVs only, a lost UAV gives one new plan for
-// the others (its landmark at its position), and the record does not allocate.
+// the others (kept clear of it; its landmark on the nearest new point), and the record does not
+// allocate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,12 +51,20 @@ TEST(recon_tracker, plans_fly_as_landmarks_and_replan_after_a_loss) {
   EXPECT_EQ(p.step, 1);
   EXPECT_EQ(p.revision, 1u);
   EXPECT_EQ(p.points.size(), 2u);
-  // The lost UAV's landmark is where it is; the others are the 2-UAV plan.
-  EXPECT_EQ(places[2].x, run.state().p[1].x);
-  EXPECT_EQ(places[2].y, run.state().p[1].y);
-  const sp::Plan two = sp::plan_for(square_spec(), 2);
+  // The first two are the 2-UAV plan kept clear of the lost UAV; the lost UAV's landmark
+  // doubles the new point nearest to it.
+  const sp::Plan two = sp::plan_for(square_spec(), 2, {run.state().p[1]});
+  EXPECT_TRUE(two.separated);
   EXPECT_EQ(places[0].x, two.points[0].x);
   EXPECT_EQ(places[1].y, two.points[1].y);
+  const world::Vec2 lost = run.state().p[1];
+  const std::size_t near =
+      std::hypot(two.points[0].x - lost.x, two.points[0].y - lost.y) <=
+              std::hypot(two.points[1].x - lost.x, two.points[1].y - lost.y)
+          ? 0
+          : 1;
+  EXPECT_EQ(places[2].x, two.points[near].x);
+  EXPECT_EQ(places[2].y, two.points[near].y);
   EXPECT_DOUBLE_EQ(t.planned_fraction(), two.planned_fraction);
   run.replace_fixed(places);
   EXPECT_EQ(run.revision(), p.revision);

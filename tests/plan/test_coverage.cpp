@@ -129,3 +129,24 @@ TEST(plan_coverage, points_in_a_non_convex_area_stay_inside) {
   // The discs (3 x pi 0.25 m^2) fit in the L's 3 m^2: nearly all of their area counts.
   EXPECT_GE(p.planned_fraction, 0.95 * 3 * kPi * 0.25 / 3.0);
 }
+
+TEST(plan_coverage, points_keep_clear_of_positions_to_avoid) {
+  sp::PlanOptions o;
+  o.min_separation = 0.45;
+  const sp::Plan free = sp::plan_coverage(kSquare, 2, 0.6, o);
+  // A lost UAV parked on one of the free plan's points: the new plan keeps clear of it.
+  o.avoid = {free.points[1]};
+  const sp::Plan p = sp::plan_coverage(kSquare, 2, 0.6, o);
+  EXPECT_TRUE(p.separated);
+  for (const Vec2& q : p.points) {
+    EXPECT_GE(std::hypot(q.x - o.avoid[0].x, q.y - o.avoid[0].y), 0.45 - 1e-12);
+    EXPECT_TRUE(sp::inside(kSquare, q));
+  }
+  EXPECT_GE(std::hypot(p.points[0].x - p.points[1].x, p.points[0].y - p.points[1].y), 0.45);
+  // Keeping clear costs little coverage here.
+  EXPECT_GE(p.planned_fraction, 0.9 * free.planned_fraction);
+  // No room at all: reported, not hidden.
+  o.avoid = {{0, 0}};
+  o.min_separation = 3.0;
+  EXPECT_FALSE(sp::plan_coverage(kSquare, 1, 0.6, o).separated);
+}

@@ -79,6 +79,7 @@ struct EvalArgs {
   std::string target = "own";  // roundup: own | flee
   std::string target_models;   // roundup: the targets' actors from another run
   std::string shield;  // "", on, off
+  std::string lose;    // reconnaissance: UAV@STEP
 };
 
 // Roundup: --target flee or --target-models DIR replace the targets' policy.
@@ -178,8 +179,19 @@ int cmd_eval(const EvalArgs& a) {
   if (const std::optional<plan::ReconSpec> recon = plan::recon_of(mission)) {
     // Reconnaissance: the planned points are the landmarks; coverage figures (docs/missions.md).
     if (!a.dump.empty()) throw std::runtime_error("eval: --dump is not supported for reconnaissance");
+    int lose_uav = -1, lose_step = 0;
+    if (!a.lose.empty()) {
+      char tail = 0;
+      if (std::sscanf(a.lose.c_str(), "%d@%d%c", &lose_uav, &lose_step, &tail) != 2 || lose_uav < 0 ||
+          lose_uav >= params.num_uavs || params.num_uavs < 2 || lose_step < 0 ||
+          lose_step >= params.episode_length)
+        throw std::runtime_error("eval: --lose " + a.lose + ": give UAV@STEP, a UAV of the " +
+                                 std::to_string(params.num_uavs) + " and a step below " +
+                                 std::to_string(params.episode_length));
+    }
     const trainer::ReconEvalSummary s = trainer::evaluate_recon(
-        params, *recon, pol, static_cast<std::uint64_t>(a.seed), a.episodes, shield_params, mission.success);
+        params, *recon, pol, static_cast<std::uint64_t>(a.seed), a.episodes, shield_params, mission.success,
+        lose_uav, lose_step);
     std::fputs(trainer::recon_table(s).c_str(), stdout);
     if (!a.json.empty()) {
       std::ofstream out(a.json);
@@ -196,6 +208,7 @@ int cmd_eval(const EvalArgs& a) {
     if (dump == nullptr) throw std::runtime_error(path + ": cannot open for writing");
     trainer::write_dump_header(dump);
   }
+  if (!a.lose.empty()) throw std::runtime_error("eval: --lose is for reconnaissance missions");
   trainer::EvalSummary s =
       trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump, shield_params,
                         mission.success);
@@ -243,6 +256,8 @@ int main(int argc, char** argv) {
   eval->add_option("--dump", ea.dump, "write DIR/trajectories.csv (episode,step,uav,x,y,vx,vy,ax,ay)");
   eval->add_option("--shield", ea.shield, "on | off: the collision shield (overrides the mission's shield.enabled)")
       ->check(CLI::IsMember({"on", "off"}));
+  eval->add_option("--lose", ea.lose,
+                   "reconnaissance: UAV@STEP flies the failsafe from STEP on, the others a re-plan");
 
   swarm::trainer::BenchOptions bo;
   CLI::App* bench = app.add_subcommand("bench", "speed: env steps/s, learning-round time, projected run time");

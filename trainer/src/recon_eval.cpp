@@ -7,11 +7,51 @@
 #include <memory>
 
 namespace swarm::trainer {
+namespace {
+
+// One episode with UAV `lost` flying the failsafe from step `at` on and the others a
+// re-plan made then (kept clear of it), the ground station's rule (groundstation/recon.hpp).
+// Calls `sink` like rollout_episode; returns the metrics and the re-plan's fraction.
+EpisodeStats episode_with_loss(const world::MissionParams& p, const plan::ReconSpec& spec,
+                               const plan::Plan& first, JointPolicy& policy, std::uint64_t seed,
+                               std::uint64_t episode, shield::TeamShield* shield, int lost, int at,
+                               const StepSink& sink, double& replanned) {
+  const int n = world::num_agents(p);
+  world::Rng rng(world::episode_seed(seed, episode));
+  world::State s = world::reset(p, rng);
+  s.fixed = first.points;
+  std::vector<world::Vec2> u(static_cast<std::size_t>(n));
+  std::vector<double> r(static_cast<std::size_t>(n));
+  EpisodeStats out;
+  out.start(n);
+  out.floor = world::spawn_floor(p, s);
+  if (shield != nullptr) shield->reset();
+  sink(0, s, nullptr);
+  replanned = first.planned_fraction;
+  for (int t = 1; t <= p.episode_length; ++t) {
+    if (t - 1 == at) {  // the step boundary after the loss
+      const std::vector<world::Vec2> parked{s.p[static_cast<std::size_t>(lost)]};
+      const plan::Plan re = plan::plan_for(spec, p.num_uavs - 1, parked);
+      s.fixed = plan::replan_places(re.points, parked);
+      replanned = re.planned_fraction;
+    }
+    policy.act(p, s, rng, u.data());
+    if (shield != nullptr) out.shield_interventions += shield->apply(s, u.data());
+    if (t - 1 >= at) u[static_cast<std::size_t>(lost)] = {0.0, 0.0};
+    world::step(p, s, u.data());
+    sink(t, s, u.data());
+    world::rewards(p, s, r.data());
+    out.add(t, world::metrics(p, s), r.data());
+  }
+  return out;
+}
+
+}  // namespace
 
 ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::ReconSpec& spec,
                                 JointPolicy& policy, std::uint64_t seed, int n,
                                 const shield::Params& shield_params,
-                                const world::SuccessRule& success) {
+                                const world::SuccessRule& success, int lose_uav, int lose_step) {
   ReconEvalSummary sum;
   sum.policy = to_string(policy.kind());
   sum.seed = seed;
@@ -24,19 +64,29 @@ ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::Recon
   const plan::AreaGrid grid(spec.area, spec.options.eval_grid);
   std::unique_ptr<shield::TeamShield> shield;
   if (shield_params.enabled) shield = std::make_unique<shield::TeamShield>(p, shield_params);
-  std::vector<double> covered, ratio, col, beyond, interventions;
+  std::vector<double> covered, ratio, col, beyond, interventions, replans;
+  sum.lose_uav = lose_uav;
+  sum.lose_step = lose_step;
+  std::vector<unsigned char> live(static_cast<std::size_t>(p.num_uavs), 1);
   sum.course.assign(static_cast<std::size_t>(p.episode_length) + 1, 0.0);
   int goals = 0, safe = 0, free = 0;
   for (int e = 0; e < n; ++e) {
     double last = 0.0;
     const StepSink sink = [&](int step, const world::State& s, const world::Vec2*) {
-      last = grid.covered(s.p.data(), p.num_uavs, spec.radius);
+      if (lose_uav >= 0) live[static_cast<std::size_t>(lose_uav)] = step > lose_step ? 0 : 1;
+      last = grid.covered(s.p.data(), p.num_uavs, spec.radius, live.data());
       sum.course[static_cast<std::size_t>(step)] += last / n;
     };
-    const EpisodeStats st = rollout_episode(p, policy, seed, static_cast<std::uint64_t>(e), sink,
-                                            shield.get(), &sum.plan.points);
+    double planned = sum.plan.planned_fraction;
+    const EpisodeStats st =
+        lose_uav >= 0
+            ? episode_with_loss(p, spec, sum.plan, policy, seed, static_cast<std::uint64_t>(e),
+                                shield.get(), lose_uav, lose_step, sink, planned)
+            : rollout_episode(p, policy, seed, static_cast<std::uint64_t>(e), sink, shield.get(),
+                              &sum.plan.points);
+    replans.push_back(planned);
     covered.push_back(last);
-    const double r = sum.plan.planned_fraction > 0.0 ? last / sum.plan.planned_fraction : 0.0;
+    const double r = planned > 0.0 ? last / planned : 0.0;
     ratio.push_back(r);
     col.push_back(st.collisions);
     const int counted = world::counted_collisions(st, st.floor, world::SuccessRule{0, 0, true});
@@ -48,6 +98,7 @@ ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::Recon
     free += counted == 0 ? 1 : 0;
   }
   sum.covered = stat_of(covered);
+  sum.replanned = stat_of(replans);
   sum.ratio = stat_of(ratio);
   sum.covered_min = covered.empty() ? 0.0 : *std::min_element(covered.begin(), covered.end());
   sum.ratio_min = ratio.empty() ? 0.0 : *std::min_element(ratio.begin(), ratio.end());
@@ -67,6 +118,13 @@ std::string recon_table(const ReconEvalSummary& s) {
     char b[48];
     std::snprintf(b, sizeof b, " (%.3f, %.3f)", q.x, q.y);
     points += b;
+  }
+  if (s.lose_uav >= 0) {
+    std::snprintf(buf, sizeof buf,
+                  "  uav %d lost at step %d: the others re-planned, planned_fraction %.4f +- %.4f\n",
+                  s.lose_uav, s.lose_step, s.replanned.mean, s.replanned.ci95);
+    points += "\n" + std::string(buf);
+    points.pop_back();
   }
   std::snprintf(
       buf, sizeof buf,
@@ -115,6 +173,11 @@ std::string recon_json(const ReconEvalSummary& s) {
   j["collisions_beyond_floor"] = stat(s.collisions_beyond_floor);
   j["collision_free_rate"] = s.collision_free_rate;
   j["shield_interventions"] = stat(s.shield_interventions);
+  if (s.lose_uav >= 0) {
+    j["lost_uav"] = s.lose_uav;
+    j["lost_at_step"] = s.lose_step;
+    j["replanned_fraction"] = stat(s.replanned);
+  }
   j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon}};
   return j.dump(2) + "\n";
 }

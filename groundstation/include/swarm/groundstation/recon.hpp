@@ -23,7 +23,7 @@ class ReconTracker {
     std::uint32_t revision = 0;      // the mission revision that carries it
     std::vector<int> uavs;           // the UAVs it was planned for
     std::vector<world::Vec2> points; // m, one per UAV in `uavs`
-    std::vector<world::Vec2> places; // the landmarks flown: points, then the lost UAVs' positions
+    std::vector<world::Vec2> places; // the landmarks flown (plan::replan_places)
     double planned_fraction = 0.0;
   };
 
@@ -37,9 +37,9 @@ class ReconTracker {
   // footprints cover. Recording the same step again overwrites it. No allocation.
   void record(const MissionRun& run);
   // At a step boundary: when the live UAVs are not those of the last plan, plans points for
-  // them and returns true with `places` (one landmark per UAV: the new points, then each
-  // lost UAV's current position, which its failsafe keeps it at). A planning error or no
-  // live UAV keeps the plan (false). Allocates: rare, like an operator command.
+  // them (kept reconnaissance.separation from each lost UAV's position) and returns true
+  // with `places` (one landmark per UAV, plan::replan_places). A planning error or no live
+  // UAV keeps the plan (false). Allocates: rare, like an operator command.
   bool replan(const MissionRun& run, std::vector<world::Vec2>& places);
 
   const plan::ReconSpec& spec() const { return spec_; }

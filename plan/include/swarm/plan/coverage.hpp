@@ -50,22 +50,30 @@ struct PlanOptions {
   int lloyd_iterations = 100;
   int search_iterations = 400;  // rounds of the local search on the covered fraction
   std::uint64_t seed = 1;    // k-means++ initialisation
+  int restarts = 8;          // starts from k-means++ draws; the plan covering most wins
   double min_separation = 0.0;  // m between any two points (UAVs must not collide there)
+  // Positions the points keep min_separation from (e.g. lost UAVs parked in the area).
+  std::vector<Vec2> avoid;
 };
 
 struct Plan {
   std::vector<Vec2> points;      // m, inside the polygon
   double planned_fraction = 0.0; // of the polygon covered by the points' footprints (eval grid)
-  double lloyd_fraction = 0.0;   // the same after the Lloyd relaxation alone (eval grid)
-  int lloyd_iterations = 0;      // run until the points stopped moving (or the limit)
-  bool separated = true;         // every pair at least min_separation apart
+  double lloyd_fraction = 0.0;   // the first start's points after Lloyd alone (eval grid)
+  int lloyd_iterations = 0;      // of that relaxation: until the points stopped (or the limit)
+  bool separated = true;  // every pair, and every point and avoid position, min_separation apart
 };
 
-// N points covering `poly` with footprints of `radius` m: k-means++ initialisation from
-// `seed` on the planning grid's samples, Lloyd's relaxation to a centroidal Voronoi
-// tessellation of the samples, then a deterministic pattern search that moves one point
-// at a time to raise the covered fraction on the planning grid (never lowering it),
-// keeping every point inside and the points min_separation apart. Deterministic: the same inputs give the same plan.
+// N points covering `poly` with footprints of `radius` m: the best of `restarts` starts,
+// each drawn by k-means++ on the planning grid's samples (one RNG seeded with `seed`).
+// The first start is relaxed by Lloyd's algorithm to a centroidal Voronoi tessellation of
+// the samples; the others keep their k-means++ points (Lloyd takes most starts to about
+// the same CVT, and other local optima matter when positions must be avoided). Then, in
+// each start, a point too close to another or to an `avoid` position moves to the nearest
+// sample that is not, and a pattern search moves one point at a time to raise the covered
+// fraction on the planning grid (never lowering it), keeping every point inside and the
+// separations. A plan that keeps the separations wins over one that does not, then the one
+// covering most (the first on a tie). Deterministic: the same inputs give the same plan.
 // Throws std::invalid_argument for a bad polygon, n < 1, or a radius that is not > 0.
 Plan plan_coverage(const std::vector<Vec2>& poly, int n, double radius, const PlanOptions& o);
 

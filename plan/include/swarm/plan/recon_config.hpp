@@ -28,7 +28,15 @@ ReconSpec parse_recon(world::MapReader& r, const world::MissionParams& p);
 // The section of a loaded mission file; nullopt when it is not `mission: reconnaissance`.
 std::optional<ReconSpec> recon_of(const world::MissionFile& f);
 
-// The plan for the UAVs of a reconnaissance mission: n points by spec (options as given).
-Plan plan_for(const ReconSpec& spec, int n);
+// The plan for the UAVs of a reconnaissance mission: n points by spec (options as given),
+// kept min_separation from the positions in `avoid` (lost UAVs).
+Plan plan_for(const ReconSpec& spec, int n, const std::vector<Vec2>& avoid = {});
+
+// The landmarks flown after a re-plan (one per UAV; the navigate actors observe a fixed
+// number): the new points for the live UAVs, then one per lost UAV (at `parked`) on the new
+// point nearest to it. Chosen by `swarm-trainer eval --lose`: with the lost UAV's own
+// position as its landmark the actors reached 0.86-0.90 of the re-plan, with this 0.93-0.997
+// (docs/missions.md).
+std::vector<Vec2> replan_places(const std::vector<Vec2>& points, const std::vector<Vec2>& parked);
 
 }  // namespace swarm::plan

@@ -35,12 +35,19 @@ struct ReconEvalSummary {
   Stat collisions, collisions_beyond_floor, shield_interventions;
   double collision_free_rate = 0.0;  // episodes with no collision beyond the spawn floor
   shield::Params shield;
+  // A loss flown offline (--lose UAV@STEP): from step lose_step on UAV lose_uav flies the
+  // failsafe (zero) action and the others fly a re-plan, as the ground station does.
+  int lose_uav = -1;
+  int lose_step = 0;
+  Stat replanned;  // planned_fraction of the re-plans (they depend on where the UAV stopped)
 };
 
+// With lose_uav >= 0, covered and planned are those of the live UAVs and the re-plan.
 ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::ReconSpec& spec,
                                 JointPolicy& policy, std::uint64_t seed, int n,
                                 const shield::Params& shield = {},
-                                const world::SuccessRule& success = {});
+                                const world::SuccessRule& success = {}, int lose_uav = -1,
+                                int lose_step = 0);
 std::string recon_table(const ReconEvalSummary& s);
 std::string recon_json(const ReconEvalSummary& s);
 
