@@ -131,7 +131,11 @@ for stage in "${stages[@]}"; do
       cmake --build "$ASAN_BUILD" -j"$JOBS"
       finish "asan+ubsan build"
       begin "asan tests"
-      run_ctest "$ASAN_BUILD"
+      # All but the one test of learning (TrainerTrainingRun: a short real training run,
+      # about 14 s in the Release build of scripts/test.sh and over its 120 s timeout in
+      # this Debug -O1 build); the trainer's code is still run here by the other trainer
+      # tests (learner, replay, CLI train-then-eval).
+      run_ctest "$ASAN_BUILD" -E '^unit_TrainerTrainingRun[.]'
       finish "asan+ubsan tests"
       ;;
     fuzz)

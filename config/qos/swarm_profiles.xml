@@ -18,6 +18,13 @@
   backported to 2.6, 2.10, 2.11, not to 2.9). Nothing can catch an exception thrown on the
   library's own threads, so the transport is not used. UDP on 127.0.0.1 carries a step's
   states (at most about 5 KiB) and a model (about 80 KB, in fragments) well.
+  Data sharing is OFF in every writer and reader profile below, for the same reason: by
+  default (AUTO) Fast DDS 2.9 passes the samples of plain types between processes on one
+  host through its own segments in /dev/shm, whatever the transport, with the same lock
+  flaw: an onboard process SIGKILLed while it held a segment's lock made the ground station
+  die of boost::interprocess_exception (trust_rejoin_lockstep, 2026-12-16, with data
+  sharing off only for the actions). With it off everywhere, no fast_datasharing_* segment
+  is created (tests/dds/check_no_shm.sh).
   A multi-host profile is below; it is never the default and must be chosen on purpose
   (SWARM_DDS_PARTICIPANT_PROFILE=swarm_participant_multihost).
 -->
@@ -146,6 +153,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -167,6 +175,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -176,12 +185,6 @@
          reliable, keep-last 1, volatile for the same reasons as the step states; 128
          instances for 128 UAVs (the default of 10 keyed instances is too small for a swarm).
          The ground station validates every sample before use. -->
-    <!-- Data sharing OFF (here and at action_reader): ActionCommand is a plain type, so
-         Fast DDS 2.9 would by default (AUTO) pass it through shared-memory segments in
-         /dev/shm between processes on one host, with the same flaw as its shared-memory
-         transport (see the top of this file): an onboard process SIGKILLed while it held a
-         segment's lock made the ground station die of boost::interprocess_exception
-         (trust_rejoin_lockstep, seen on 2026-12-16). -->
     <data_writer profile_name="action_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -231,6 +234,7 @@
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
@@ -251,6 +255,7 @@
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <!-- The reader must ask for transient-local to receive the kept sample. -->
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -280,6 +285,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
@@ -298,6 +304,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <!-- Requested lease: must be at least the offered 500 ms for the match. -->
@@ -315,6 +322,7 @@
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -324,6 +332,7 @@
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -337,6 +346,7 @@
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -346,6 +356,7 @@
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -372,6 +383,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
@@ -392,6 +404,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>

@@ -29,6 +29,12 @@ foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_ac
     FAIL_REGULAR_EXPRESSION "FAIL ")
 endforeach()
 
+# Nothing of Fast DDS in /dev/shm while a mission flies (no shared-memory transport, no data
+# sharing): a private mount namespace with an empty tmpfs there (root, as CI).
+add_test(NAME loopback_no_shm
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/no_shm_test.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} 231)
+set_tests_properties(loopback_no_shm PROPERTIES TIMEOUT 90 LABELS dds FAIL_REGULAR_EXPRESSION "FAIL ")
+
 # Scale of the runtime (tests/dds/scale_test.py): limits, several UAVs per process, one
 # UAV's failure, the Discovery Server; small missions.
 foreach(name too_large packed uav_failure discovery_server)
