@@ -367,6 +367,11 @@ def rejoin(mode):
     uavs[1].send_signal(signal.SIGKILL)
     uavs[1].wait(timeout=10)
     need_line("gs.log", "uav 1 lost (liveliness)", 10, "the kill was not seen")
+    if mode == "lockstep":
+        # Precondition, not a wait for a result: the restart must come after the lost
+        # step's 0.2 s wait for it, else the UAV rejoins inside that step and misses none
+        # (correct, but not the case tested here). 1 s is 5 times that wait.
+        time.sleep(1.0)
     t_start = time.monotonic()
     uavs[1] = onboard(1, models, "onboard1b.log")
     t_fly = need_line("gs.log", "uav 1 flying again", 20, "the restarted UAV did not fly again")
