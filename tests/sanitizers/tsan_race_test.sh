@@ -10,7 +10,9 @@ set -u
 bin="$1" supp="$2" mode="$3"
 domain=$(( (${SWARM_TEST_DOMAIN_BASE:-0} + ($$ % 19) * 12 + 10) % 233 ))
 out="$(mktemp)"
-# Reports to stderr here (not to check.sh's log_path), so this script can read them.
+# Reports to stderr here (not to check.sh's log_path), so this script can read them. The
+# log_path of UBSAN_OPTIONS applies to the TSan runtime too (check.sh sets one): cleared.
+UBSAN_OPTIONS="print_stacktrace=1" ASAN_OPTIONS="" \
 TSAN_OPTIONS="suppressions=$supp:halt_on_error=0:exitcode=66:report_signal_unsafe=0" \
   "$bin" --mode "$mode" --domain "$domain" --topic-prefix "tsan_race_$$" --timeout 60 \
   >"$out" 2>&1
