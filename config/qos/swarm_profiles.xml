@@ -226,9 +226,11 @@
          every sample is complete, so the last one is all that a UAV starting late needs,
          and the writer keeps it for such late joiners.
          Liveliness MANUAL_BY_TOPIC, 500 ms lease: the ground station asserts it every
-         100 ms from its loop, so each onboard process sees a killed or hung ground station
-         within about 0.5 s and goes to its failsafe (docs/runtime.md); not AUTOMATIC, for
-         the reason given at status_writer (eProsima/Fast-DDS#4373). -->
+         50 ms from its loop (ten chances per lease: at 30% packet loss, 100 ms lapsed the
+         lease one to nine times per mission in tests/netns, 50 ms never in five), so each
+         onboard process sees a killed or hung ground station within about 0.5 s and goes
+         to its failsafe (docs/runtime.md); not AUTOMATIC, for the reason given at
+         status_writer (eProsima/Fast-DDS#4373). -->
     <data_writer profile_name="mission_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -269,9 +271,9 @@
     <!-- Agent status (UAV -> ground station), one instance per UAV. TRANSIENT_LOCAL: a
          ground station started after the UAVs still sees that they are ready.
          Liveliness MANUAL_BY_TOPIC with a 500 ms lease: the onboard loop asserts it every
-         100 ms, so a killed or hung onboard process is noticed within about 0.5 s, long
-         before the participant lease; the ground station flags it and flies it with the
-         failsafe action. Not AUTOMATIC: in Fast DDS 2.9 any other live participant's
+         50 ms (see mission_writer), so a killed or hung onboard process is noticed within
+         about 0.5 s, long before the participant lease; the ground station flags it and
+         flies it with the failsafe action. Not AUTOMATIC: in Fast DDS 2.9 any other live participant's
          automatic writers keep every automatic writer of the same reader "alive"
          (eProsima/Fast-DDS#4373, fixed in later releases), so with several UAVs a killed
          one was never reported; per-writer manual liveliness does not have that flaw. -->

@@ -17,7 +17,7 @@ using TopicId = dds::Participant::TopicId;
 constexpr std::size_t kMaxWriters = 2 * static_cast<std::size_t>(link::kMaxUavs);
 // The mission writer's liveliness (MANUAL_BY_TOPIC, 500 ms lease, config/qos) is asserted
 // this often from poll(), so the onboard processes see a dead or hung ground station.
-constexpr std::chrono::milliseconds kAssertPeriod{100};
+constexpr std::chrono::milliseconds kAssertPeriod{50};
 
 WriterId writer_id(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
   WriterId w;

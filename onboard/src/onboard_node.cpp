@@ -22,9 +22,9 @@ namespace {
 constexpr std::chrono::milliseconds kIdleWait{20};
 // A status sample at least this often while flying, so operators see progress.
 constexpr std::chrono::milliseconds kStatusPeriod{200};
-// Liveliness assertion period of the status writer: well inside its 500 ms lease
+// Liveliness assertion period of the status writer: ten per 500 ms lease
 // (MANUAL_BY_TOPIC, config/qos/swarm_profiles.xml), so only a dead or hung loop loses it.
-constexpr std::chrono::milliseconds kAssertPeriod{100};
+constexpr std::chrono::milliseconds kAssertPeriod{50};
 
 // Mission writers' liveliness changes kept between two looks of the main loop.
 constexpr std::size_t kMaxGsEvents = 16;
