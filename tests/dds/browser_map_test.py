@@ -15,12 +15,10 @@ import pathlib
 import re
 import shutil
 import signal
-import subprocess
 import sys
-import tempfile
 import time
 
-from case_runner import run_case  # noqa: E402  (tests/dds/case_runner.py)
+from case_runner import Case, domain_base, random_models  # noqa: E402  (tests/dds/case_runner.py)
 import urllib.error
 import urllib.request
 
@@ -37,28 +35,12 @@ from selenium.webdriver.chrome.service import Service  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
-QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 # The loopback tests' domains: SWARM_TEST_DOMAIN_BASE (default 0) + a per-PID slot.
-DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + (os.getpid() % 19) * 12 + 11) % 233
+DOMAIN = (domain_base() + (os.getpid() % 19) * 12 + 11) % 233
 PREFIX = f"browser_map_{os.getpid()}"
-TMP = pathlib.Path(tempfile.mkdtemp(prefix="swarm_browser_"))
-CHILDREN = []
-
-
-def fail(msg):
-    print(f"FAIL browser_live_map: {msg}")
-    sys.exit(1)
-
-
-def dds_args():
-    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
-
-
-def spawn(args, log):
-    f = open(TMP / log, "w")
-    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT)
-    CHILDREN.append(p)
-    return p
+CASE = Case("browser_live_map", SRC, DOMAIN, PREFIX, "swarm_browser_")
+TMP = CASE.tmp
+fail, dds_args, spawn = CASE.fail, CASE.dds_args, CASE.spawn
 
 
 def wait_for(predicate, timeout, what):
@@ -72,14 +54,7 @@ def wait_for(predicate, timeout, what):
 
 
 def make_models():
-    d = TMP / "models"
-    d.mkdir()
-    for i in range(3):
-        subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(d / f"agent{i}.actor"),
-                        "--mission", "navigate", "--role", "uav", "--agent", str(i), "--agents",
-                        "3", "--obs", "18", "--seed", str(200 + i)],
-                       check=True, stdout=subprocess.DEVNULL, timeout=30)
-    return d
+    return random_models(BIN / "swarm-model", TMP / "models", "navigate", [("uav", 18)] * 3, 200)
 
 
 def browser():
@@ -211,7 +186,7 @@ def run():
 
 
 def main():
-    run_case(f"browser_live_map (domain {DOMAIN})", run, CHILDREN, TMP)
+    CASE.run(f"browser_live_map (domain {DOMAIN})", run)
 
 
 if __name__ == "__main__":

@@ -14,34 +14,24 @@ import pathlib
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 
-from case_runner import random_models, run_case, spawn_logged  # noqa: E402  (tests/dds/case_runner.py)
+from case_runner import Case, domain_base, random_models  # noqa: E402  (tests/dds/case_runner.py)
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
-QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
            "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
            "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10,  # browser_map_test.py: 11
            "two_targets": 12}
-DOMAIN_BASE = int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0"))
-DOMAIN = (DOMAIN_BASE + (os.getpid() % 17) * 13 + OFFSETS[NAME]) % 233  # distinct per PID
+DOMAIN = (domain_base() + (os.getpid() % 17) * 13 + OFFSETS[NAME]) % 233  # distinct per PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
-TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
-CHILDREN = []
+CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
+TMP = CASE.tmp
+fail, dds_args, spawn, wait_for_line = CASE.fail, CASE.dds_args, CASE.spawn, CASE.wait_for_line
+finish, summary = CASE.finish, CASE.summary
 # roundup_2targets, --target flee: a seed whose episode strikes a target at step 4 and the
 # other, after the reassignment, at step 37 (swarm-trainer eval --episodes 1 --seed 4).
 TWO_TARGETS_SEED = 4
-
-
-def fail(msg):
-    print(f"FAIL {NAME}: {msg}")
-    sys.exit(1)
-
-
-def dds_args():
-    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
 
 
 def make_models(mission):
@@ -52,20 +42,6 @@ def make_models(mission):
     return random_models(BIN / "swarm-model", TMP / "models", mission, spec, 100)
 
 
-def spawn(args, log):
-    return spawn_logged(args, TMP / log, CHILDREN)
-
-
-def wait_for_line(log, text, timeout):
-    """Polls a child's log for `text` (10 ms granularity); False after `timeout` s."""
-    until = time.monotonic() + timeout
-    while time.monotonic() < until:
-        if text in (TMP / log).read_text():
-            return True
-        time.sleep(0.01)
-    return False
-
-
 def groundstation(mission_file, extra, log="gs.log"):
     return spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission_file),
                   "--out", str(TMP / "out")] + extra + dds_args(), log)
@@ -74,17 +50,6 @@ def groundstation(mission_file, extra, log="gs.log"):
 def onboard(uav, models, log=None):
     return spawn([str(BIN / "swarm-onboard"), "--uav", str(uav), "--model",
                   str(models / f"agent{uav}.actor")] + dds_args(), log or f"onboard{uav}.log")
-
-
-def finish(p, timeout, log="gs.log"):
-    try:
-        return p.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        fail(f"timed out after {timeout} s; log:\n" + (TMP / log).read_text())
-
-
-def summary():
-    return json.loads((TMP / "out" / "summary.json").read_text())
 
 
 def offline_matches(mission_file, models, seed, shield=None, eval_extra=()):
@@ -437,7 +402,7 @@ def main():
          "ctl_answers": test_ctl_answers,
          "no_onboard": test_no_onboard,
          "two_targets": test_two_targets}
-    run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
+    CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 
 if __name__ == "__main__":

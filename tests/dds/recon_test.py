@@ -15,54 +15,19 @@ import pathlib
 import signal
 import subprocess
 import sys
-import tempfile
-import time
 
-from case_runner import run_case, spawn_logged  # noqa: E402  (tests/dds/case_runner.py)
+from case_runner import Case, domain_base  # noqa: E402  (tests/dds/case_runner.py)
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
-QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 MODELS = SRC / "models" / "navigate"
 MISSION = SRC / "config" / "missions" / "reconnaissance.yaml"
 OFFSETS = {"fly": 0, "lost": 1}
-DOMAIN_BASE = int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0"))
-DOMAIN = (DOMAIN_BASE + (os.getpid() % 10) * 2 + OFFSETS[NAME]) % 233
+DOMAIN = (domain_base() + (os.getpid() % 10) * 2 + OFFSETS[NAME]) % 233
 PREFIX = f"recon_{NAME}_{os.getpid()}"
-TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_recon_{NAME}_"))
-CHILDREN = []
-
-
-def fail(msg):
-    print(f"FAIL recon_{NAME}: {msg}")
-    sys.exit(1)
-
-
-def dds_args():
-    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
-
-
-def spawn(args, log):
-    return spawn_logged(args, TMP / log, CHILDREN)
-
-
-def wait_for_line(log, text, timeout):
-    until = time.monotonic() + timeout
-    while time.monotonic() < until:
-        if text in (TMP / log).read_text():
-            return True
-        time.sleep(0.01)
-    return False
-
-
-def finish(p, timeout):
-    try:
-        return p.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        fail(f"timed out after {timeout} s; log:\n" + (TMP / "gs.log").read_text())
-
-
-def summary():
-    return json.loads((TMP / "out" / "summary.json").read_text())
+CASE = Case(f"recon_{NAME}", SRC, DOMAIN, PREFIX, f"swarm_recon_{NAME}_")
+TMP = CASE.tmp
+fail, dds_args, spawn, wait_for_line = CASE.fail, CASE.dds_args, CASE.spawn, CASE.wait_for_line
+finish, summary = CASE.finish, CASE.summary
 
 
 def offline(mission_file, seed, policy="actor"):
@@ -204,4 +169,4 @@ def test_lost():
 
 
 if __name__ == "__main__":
-    run_case(f"recon_{NAME}", {"fly": test_fly, "lost": test_lost}[NAME], CHILDREN, TMP)
+    CASE.run(f"recon_{NAME}", {"fly": test_fly, "lost": test_lost}[NAME])

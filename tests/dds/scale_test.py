@@ -7,31 +7,20 @@ are its clients) flies a mission.
 Domains: SWARM_TEST_DOMAIN_BASE + 228 + offset (mod 233): past the slots of
 loopback_test.py (base + 0..227), one per case. Usage: scale_test.py BIN_DIR SOURCE_DIR NAME
 """
-import json
 import os
 import pathlib
 import subprocess
 import sys
-import tempfile
 
-from case_runner import random_models, run_case, spawn_logged  # noqa: E402
+from case_runner import Case, domain_base, random_models  # noqa: E402
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
-QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"too_large": 0, "packed": 1, "uav_failure": 2, "discovery_server": 3}
-DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + 228 + OFFSETS[NAME]) % 233
+DOMAIN = (domain_base() + 228 + OFFSETS[NAME]) % 233
 PREFIX = f"scale_{NAME}_{os.getpid()}"
-TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_scale_{NAME}_"))
-CHILDREN = []
-
-
-def fail(msg):
-    print(f"FAIL {NAME}: {msg}")
-    sys.exit(1)
-
-
-def dds_args():
-    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_scale_{NAME}_")
+TMP = CASE.tmp
+fail, dds_args, summary = CASE.fail, CASE.dds_args, CASE.summary
 
 
 def navigate(n, steps, run_yaml):
@@ -46,17 +35,10 @@ def navigate(n, steps, run_yaml):
 
 
 def groundstation(mission, extra, timeout):
-    p = spawn_logged([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--out",
-                      str(TMP / "out")] + extra + dds_args(), TMP / "gs.log", CHILDREN)
-    try:
-        rc = p.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        fail(f"timed out after {timeout} s; log:\n" + (TMP / "gs.log").read_text())
-    return rc, (TMP / "gs.log").read_text()
-
-
-def summary():
-    return json.loads((TMP / "out" / "summary.json").read_text())
+    p = CASE.spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--out",
+                    str(TMP / "out")] + extra + dds_args(), "gs.log")
+    rc = CASE.finish(p, timeout)
+    return rc, CASE.text("gs.log")
 
 
 def all_flown(s, n, steps):
@@ -112,8 +94,8 @@ def test_uav_failure():
     """Three UAVs in one process, UAV 1 fails at step 10 (--inject-failure): the ground
     station loses UAV 1 alone (its writers went with it), the others fly every step."""
     mission, models = navigate(3, 60, "  mode: realtime\n  rate_hz: 20\n")
-    spawn_logged([str(BIN / "swarm-onboard"), "--uav", "0-2", "--model", str(models),
-                  "--inject-failure", "1@10"] + dds_args(), TMP / "onboard.log", CHILDREN)
+    CASE.spawn([str(BIN / "swarm-onboard"), "--uav", "0-2", "--model", str(models),
+                "--inject-failure", "1@10"] + dds_args(), "onboard.log")
     rc, log = groundstation(mission, ["--seed", "5", "--timeout", "30"], 90)
     onboard_log = (TMP / "onboard.log").read_text()
     if "swarm-onboard[1]: failed: injected failure at step 10" not in onboard_log:
@@ -148,7 +130,7 @@ def test_discovery_server():
 def main():
     cases = {"too_large": test_too_large, "packed": test_packed, "uav_failure": test_uav_failure,
              "discovery_server": test_discovery_server}
-    run_case(f"scale_{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
+    CASE.run(f"scale_{NAME} (domain {DOMAIN})", cases[NAME])
 
 
 if __name__ == "__main__":

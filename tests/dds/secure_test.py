@@ -12,53 +12,24 @@ import pathlib
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 
-from case_runner import random_models, run_case, spawn_logged  # noqa: E402  (tests/dds/case_runner.py)
+from case_runner import Case, domain_base, random_models  # noqa: E402  (tests/dds/case_runner.py)
 
 BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
                         pathlib.Path(sys.argv[3]), sys.argv[4])
-QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"lockstep": 0, "deploy_fly": 1, "deploy_refused": 2, "idle_stop": 3}
 # SWARM_TEST_DOMAIN_BASE (default 0) plus a per-PID slot, as in loopback_test.py.
-DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + (os.getpid() % 19) * 12
-          + OFFSETS[NAME]) % 233
+DOMAIN = (domain_base() + (os.getpid() % 19) * 12 + OFFSETS[NAME]) % 233
 PREFIX = f"secure_{NAME}_{os.getpid()}"
-TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_secure_{NAME}_"))
-CHILDREN = []
-
-
-def fail(msg):
-    print(f"FAIL {NAME}: {msg}")
-    sys.exit(1)
-
-
-def dds_args(secure=True):
-    a = ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
-    return a + (["--security", str(KEYS)] if secure else [])
+CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_secure_{NAME}_", keys=KEYS)
+TMP = CASE.tmp
+fail, dds_args, spawn, wait_for_line = CASE.fail, CASE.dds_args, CASE.spawn, CASE.wait_for_line
+log_text = CASE.text
 
 
 def make_models(name, seed):
     return random_models(BIN / "swarm-model", TMP / name, "navigate", [("uav", 18)] * 3, seed)
-
-
-def spawn(args, log):
-    return spawn_logged(args, TMP / log, CHILDREN)
-
-
-def log_text(log):
-    return (TMP / log).read_text()
-
-
-def wait_for_line(log, text, timeout):
-    """Polls a child's log for `text` (10 ms granularity); False after `timeout` s."""
-    until = time.monotonic() + timeout
-    while time.monotonic() < until:
-        if text in log_text(log):
-            return True
-        time.sleep(0.01)
-    return False
 
 
 def groundstation(out, extra, secure=True, log="gs.log"):
@@ -237,7 +208,7 @@ def test_idle_stop():
 def main():
     cases = {"lockstep": test_lockstep, "deploy_fly": test_deploy_fly,
          "deploy_refused": test_deploy_refused, "idle_stop": test_idle_stop}
-    run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
+    CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 
 if __name__ == "__main__":

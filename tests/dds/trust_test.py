@@ -9,58 +9,29 @@ and rejoin times) are printed as `figure ...` lines; docs/runtime.md quotes them
 Usage: trust_test.py BIN_DIR SOURCE_DIR TEST_NAME
 """
 import csv
-import json
 import os
 import pathlib
 import re
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 
-from case_runner import random_models, run_case, spawn_logged  # noqa: E402  (tests/dds/case_runner.py)
+from case_runner import Case, domain_base, random_models  # noqa: E402  (tests/dds/case_runner.py)
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
-QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 OFFSETS = {"forged_uav": 0, "forged_gs": 1, "gs_lost": 2, "rejoin_realtime": 3,
            "rejoin_lockstep": 4, "gs_paused_ready": 5, "gs_paused_flying": 6}
-DOMAIN_BASE = int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0"))
-DOMAIN = (DOMAIN_BASE + 13 + (os.getpid() % 17) * 7 + OFFSETS[NAME]) % 233
+DOMAIN = (domain_base() + 13 + (os.getpid() % 17) * 7 + OFFSETS[NAME]) % 233
 PREFIX = f"trust_{NAME}_{os.getpid()}"
-TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_{NAME}_"))
-CHILDREN = []
-
-
-def fail(msg):
-    print(f"FAIL {NAME}: {msg}")
-    sys.exit(1)
-
-
-def dds_args():
-    return ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
+CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
+TMP = CASE.tmp
+fail, dds_args, spawn, wait_for_line = CASE.fail, CASE.dds_args, CASE.spawn, CASE.wait_for_line
+text, summary = CASE.text, CASE.summary
 
 
 def make_models():
     return random_models(BIN / "swarm-model", TMP / "models", "navigate", [("uav", 18)] * 3, 100)
-
-
-def spawn(args, log):
-    return spawn_logged(args, TMP / log, CHILDREN)
-
-
-def text(log):
-    return (TMP / log).read_text()
-
-
-def wait_for_line(log, line, timeout):
-    """Polls a child's log for `line` (10 ms granularity); the time it was seen, or None."""
-    until = time.monotonic() + timeout
-    while time.monotonic() < until:
-        if line in text(log):
-            return time.monotonic()
-        time.sleep(0.01)
-    return None
 
 
 def need_line(log, line, timeout, why):
@@ -86,10 +57,6 @@ def finish(p, timeout, log="gs.log"):
         return p.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
         fail(f"{log}: timed out after {timeout} s:\n" + text(log)[-3000:])
-
-
-def summary(out="out"):
-    return json.loads((TMP / out / "summary.json").read_text())
 
 
 def mission_copy(name, steps, run_yaml=""):
@@ -412,7 +379,7 @@ def main():
              "rejoin_realtime": lambda: rejoin("realtime"),
              "rejoin_lockstep": lambda: rejoin("lockstep"),
              "gs_paused_ready": test_gs_paused_ready, "gs_paused_flying": test_gs_paused_flying}
-    run_case(f"{NAME} (domain {DOMAIN})", cases[NAME], CHILDREN, TMP)
+    CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 
 if __name__ == "__main__":

@@ -23,31 +23,27 @@ import re
 import shutil
 import subprocess
 import sys
-import tempfile
 import threading
 import time
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "dds"))
+from case_runner import Case, domain_base, stop  # noqa: E402  (tests/dds/case_runner.py)
+
 BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
                         pathlib.Path(sys.argv[3]), sys.argv[4])
-QOS = SRC / "config" / "qos" / "swarm_profiles.xml"
 MODELS = SRC / "models" / "navigate"
 OFFSETS = {"lockstep": 0, "realtime": 1, "cut_lockstep": 2, "cut_realtime": 3, "lockstep30": 4,
            "realtime30": 5}
-DOMAIN = (int(os.environ.get("SWARM_TEST_DOMAIN_BASE", "0")) + (os.getpid() % 19) * 12
-          + OFFSETS[NAME]) % 233
+DOMAIN = (domain_base() + (os.getpid() % 19) * 12 + OFFSETS[NAME]) % 233
 TAG = str(os.getpid() % 100000)
 NS_GS, NS_UAV = f"swgs{TAG}", f"swuav{TAG}"
 VETH_GS, VETH_UAV = f"vg{TAG}", f"vu{TAG}"
 SUBNET = f"10.213.{os.getpid() % 250}"  # only inside the two namespaces
 PREFIX = f"netns_{NAME}_{TAG}"
-TMP = pathlib.Path(tempfile.mkdtemp(prefix=f"swarm_netns_{NAME}_"))
-CHILDREN = []
+CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_netns_{NAME}_", keys=KEYS)
+TMP = CASE.tmp
+fail, dds_args = CASE.fail, CASE.dds_args
 ENV = dict(os.environ, SWARM_DDS_PARTICIPANT_PROFILE="swarm_participant_multihost")
-
-
-def fail(msg):
-    print(f"FAIL {NAME}: {msg}")
-    sys.exit(1)
 
 
 def sh(args, ns=None, check=True, stdin=None):
@@ -133,26 +129,7 @@ def in_host(ns, args):
 
 
 def spawn(args, log, env=ENV):
-    f = open(TMP / log, "w")
-    p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT, env=env)
-    CHILDREN.append(p)
-    return p
-
-
-def stop(procs):
-    """SIGTERM, then SIGKILL after 5 s; returns how many needed the SIGKILL."""
-    for p in procs:
-        if p.poll() is None:
-            p.terminate()
-    killed = 0
-    for p in procs:
-        try:
-            p.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            p.kill()
-            p.wait()
-            killed += 1
-    return killed
+    return CASE.spawn(args, log, env)
 
 
 def mission_file(steps, action_timeout=None):
@@ -163,11 +140,6 @@ def mission_file(steps, action_timeout=None):
     path = TMP / f"navigate_{steps}_{action_timeout}.yaml"
     path.write_text(text)
     return path
-
-
-def dds_args(secure=True):
-    a = ["--domain", str(DOMAIN), "--qos", str(QOS), "--topic-prefix", PREFIX]
-    return a + (["--security", str(KEYS)] if secure else [])
 
 
 def fly(label, mode, steps=25, during=None, action_timeout=None):
@@ -299,25 +271,18 @@ def test_cut(mode):
 
 def main():
     skip_unless_possible()
-    passed = False
-    try:
+    cases = {"lockstep": lambda: test_lockstep((0, 10)),
+             "realtime": lambda: test_realtime((10,)),
+             "lockstep30": lambda: test_lockstep((30,)),
+             "realtime30": lambda: test_realtime((30,)),
+             "cut_lockstep": lambda: test_cut("lockstep"),
+             "cut_realtime": lambda: test_cut("realtime")}
+
+    def body():
         make_hosts()
-        cases = {"lockstep": lambda: test_lockstep((0, 10)),
-                 "realtime": lambda: test_realtime((10,)),
-                 "lockstep30": lambda: test_lockstep((30,)),
-                 "realtime30": lambda: test_realtime((30,)),
-                 "cut_lockstep": lambda: test_cut("lockstep"),
-                 "cut_realtime": lambda: test_cut("realtime")}
         cases[NAME]()
-        print(f"PASS {NAME} (domain {DOMAIN}, namespaces {NS_GS} {NS_UAV})")
-        passed = True
-    finally:
-        stop(CHILDREN)
-        remove_hosts()
-        if passed and not os.environ.get("SWARM_NETNS_KEEP"):
-            shutil.rmtree(TMP, ignore_errors=True)
-        else:
-            print(f"files kept in {TMP}")
+    CASE.run(f"{NAME} (domain {DOMAIN}, namespaces {NS_GS} {NS_UAV})", body, after=remove_hosts,
+             keep=bool(os.environ.get("SWARM_NETNS_KEEP")))
 
 
 if __name__ == "__main__":
