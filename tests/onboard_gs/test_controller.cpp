@@ -64,19 +64,21 @@ class FakeLink : public gs::GsLink {
       s.detail.assign("flying with a long enough detail string to need the heap");
     }
     if (pending_) {
-      for (int i = 0; i < n_; ++i) {
-        link::ActionMsg* slot = inbox.add_action();
-        ASSERT_NE(slot, nullptr);
-        link::ActionMsg& a = *slot;
-        a.uav_id = i;
-        a.mission_id = mission_id_;
-        a.step = step_;
-        a.revision = revision_;
-        a.ax = 0.5f;
-        a.ay = -0.5f;
-      }
+      for (int i = 0; i < n_; ++i) answer(inbox, i);
       pending_ = false;
     }
+  }
+  // UAV `i`'s answer to the step awaited: the action (0.5, -0.5).
+  void answer(gs::Inbox& inbox, int i) {
+    link::ActionMsg* slot = inbox.add_action();
+    ASSERT_NE(slot, nullptr);
+    link::ActionMsg& a = *slot;
+    a.uav_id = i;
+    a.mission_id = mission_id_;
+    a.step = step_;
+    a.revision = revision_;
+    a.ax = 0.5f;
+    a.ay = -0.5f;
   }
   void wake() override {}
 
@@ -98,23 +100,25 @@ class FakeLink : public gs::GsLink {
   link::Outcome last_outcome_ = link::Outcome::kWaiting;
 };
 
-// Sends `command` once, while step `at`'s actions are awaited.
+// Sends `command` once, while step `at`'s actions are awaited, for the mission flown (an
+// operator names the mission, as swarm-ctl does) or, `id_offset` on, another mission id.
 class Commanding : public FakeLink {
  public:
-  Commanding(int n, int at, link::MissionInfo command)
-      : FakeLink(n), at_(at), command_(std::move(command)) {
+  Commanding(int n, int at, link::MissionInfo command, std::uint32_t id_offset = 0)
+      : FakeLink(n), at_(at), command_(std::move(command)), id_offset_(id_offset) {
     replies_.reserve(8);
   }
   void poll(Clock::time_point until, gs::Inbox& inbox) override {
     if (step_ == at_ && pending_ && !sent_) {
-      command_.mission_id = mission_id_;  // an operator names the mission (swarm-ctl does)
-      inbox.commands.push_back(command_);
+      command_.mission_id = mission_id_ + id_offset_;
+      *inbox.add_command() = command_;
       sent_ = true;
     }
     FakeLink::poll(until, inbox);
   }
   int at_;
   link::MissionInfo command_;
+  std::uint32_t id_offset_;
   bool sent_ = false;
 };
 
@@ -172,22 +176,9 @@ TEST(Controller, AbortEndsTheMissionAndIsRecorded) {
 // refused with the reason and counted; the mission goes on.
 TEST(Controller, ACommandForAnotherMissionIsRefusedAndCounted) {
   gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 18, 8);
-  class Blind : public FakeLink {
-   public:
-    using FakeLink::FakeLink;
-    void poll(Clock::time_point until, gs::Inbox& inbox) override {
-      if (step_ == 3 && pending_ && !sent_) {
-        link::MissionInfo c;
-        c.command = link::Command::kAbort;
-        c.mission_id = mission_id_ + 1;
-        *inbox.add_command() = c;
-        sent_ = true;
-      }
-      FakeLink::poll(until, inbox);
-    }
-    bool sent_ = false;
-  } fake(run.num_agents());
-  fake.replies_.reserve(8);
+  link::MissionInfo c;
+  c.command = link::Command::kAbort;
+  Commanding fake(run.num_agents(), 3, c, 1);  // blind: for the next mission id
   gs::RunConfig config;
   std::atomic<bool> stop{false};
   const gs::RunResult r = gs::run_mission(run, fake, config, stop);
@@ -228,12 +219,7 @@ TEST(Controller, ARestartedUavRejoinsAndIsAwaitedAgainInLockstep) {
       if (!pending_) return;
       for (int i = 0; i < n_; ++i) {
         if (i == 1 && (down || (step_ == 5 && !answered_once_))) continue;
-        link::ActionMsg* a = inbox.add_action();
-        a->uav_id = i;
-        a->mission_id = mission_id_;
-        a->step = step_;
-        a->ax = 0.5f;
-        a->ay = -0.5f;
+        answer(inbox, i);
       }
       // At step 5 uav 1 answers only in the next poll (after its status came back), as a
       // real restarted process does once the re-sent states reach it.
@@ -281,14 +267,7 @@ TEST(Controller, ALivelinessLapseInLockstepChangesNoStep) {
       if (step_ == 3 && pending_ && polls_ < 3) {
         if (polls_ == 0) inbox.add_lost(1);
         ++polls_;
-        for (int i = 0; i < n_; i += 2) {  // uavs 0 and 2 answer at once, uav 1 later
-          link::ActionMsg* a = inbox.add_action();
-          a->uav_id = i;
-          a->mission_id = mission_id_;
-          a->step = step_;
-          a->ax = 0.5f;
-          a->ay = -0.5f;
-        }
+        for (int i = 0; i < n_; i += 2) answer(inbox, i);  // uavs 0 and 2 at once, 1 later
         return;
       }
       FakeLink::poll(until, inbox);
@@ -363,22 +342,10 @@ TEST(Controller, ReplaceTakesEffectAtTheNextStepBoundary) {
   constexpr int kSteps = 6;
   gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 13, kSteps);
   // An operator replace arrives while step 2's actions are awaited.
-  class Replacing : public FakeLink {
-   public:
-    using FakeLink::FakeLink;
-    void poll(Clock::time_point until, gs::Inbox& inbox) override {
-      if (step_ == 2 && pending_ && !sent_) {
-        link::MissionInfo c;
-        c.command = link::Command::kReplace;
-        c.mission_id = mission_id_;
-        c.fixed = {{0.4, 0.4}, {-0.4, 0.4}, {0.0, -0.4}};
-        *inbox.add_command() = c;
-        sent_ = true;
-      }
-      FakeLink::poll(until, inbox);
-    }
-    bool sent_ = false;
-  } fake(run.num_agents());
+  link::MissionInfo c;
+  c.command = link::Command::kReplace;
+  c.fixed = {{0.4, 0.4}, {-0.4, 0.4}, {0.0, -0.4}};
+  Commanding fake(run.num_agents(), 2, c);
   gs::RunConfig config;
   std::atomic<bool> stop{false};
   gs::run_mission(run, fake, config, stop);
