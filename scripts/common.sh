@@ -19,6 +19,20 @@ SWARM_PACKAGES=(
 
 swarm_log() { printf '[swarm] %s\n' "$*" >&2; }
 
+# The options of the evaluation scripts (recon_eval.sh, shield_eval.sh): --episodes N and
+# --out DIR set `episodes` and `out` (the caller sets their defaults first); -h|--help
+# prints the script's header comment; any other option exits 2.
+swarm_eval_options() {
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --episodes) episodes=$2; shift 2 ;;
+      --out) out=$2; shift 2 ;;
+      -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
+      *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
+    esac
+  done
+}
+
 swarm_install_deps() {
   local missing=()
   local pkg

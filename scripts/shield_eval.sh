@@ -12,14 +12,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 episodes=1000
 seed=100000
 out="$SWARM_ROOT/docs/results/shield"
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --episodes) episodes=$2; shift 2 ;;
-    --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
-    *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
-  esac
-done
+swarm_eval_options "$@"
 bin="$SWARM_BUILD/bin"
 [ -x "$bin/swarm-trainer" ] && [ -x "$bin/swarm-shield" ] || { swarm_log "error: build first (no $bin/swarm-trainer, swarm-shield)"; exit 1; }
 mkdir -p "$out/sweep"
