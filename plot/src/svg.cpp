@@ -244,24 +244,20 @@ std::string trajectory_svg(const world::MissionParams& params,
     ly += 20;
   }
   ly += 6;
-  os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
-     << "\" r=\"5\" fill=\"white\" stroke=\"#444\" stroke-width=\"2\"/>\n";
-  text(os, lx + 30, ly + 4, "start");
-  ly += 20;
-  os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
-     << "\" r=\"6\" fill=\"#444\" fill-opacity=\"0.35\" stroke=\"#444\"/>\n";
-  text(os, lx + 30, ly + 4, "end (true size)");
-  ly += 20;
+  // A legend row: a circle of radius `r` px with the attributes `style`, then its label.
+  auto legend_circle = [&](const char* r, const char* style, const std::string& label) {
+    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly) << "\" r=\"" << r << "\" "
+       << style << "/>\n";
+    text(os, lx + 30, ly + 4, label);
+    ly += 20;
+  };
+  legend_circle("5", "fill=\"white\" stroke=\"#444\" stroke-width=\"2\"", "start");
+  legend_circle("6", "fill=\"#444\" fill-opacity=\"0.35\" stroke=\"#444\"", "end (true size)");
   if (navigate) {
-    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
-       << "\" r=\"3\" fill=\"#333\"/>\n";
-    text(os, lx + 30, ly + 4, "landmark");
+    legend_circle("3", "fill=\"#333\"", "landmark");
   } else {
-    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
-       << "\" r=\"7\" fill=\"#999\" fill-opacity=\"0.6\" stroke=\"#555\"/>\n";
-    text(os, lx + 30, ly + 4, "obstacle");
+    legend_circle("7", "fill=\"#999\" fill-opacity=\"0.6\" stroke=\"#555\"", "obstacle");
   }
-  ly += 20;
   const char* mark_names[3] = {"capture", "operator abort", "replaced place"};
   for (int k = 0; k < 3; ++k) {
     if (!kinds[k]) continue;
@@ -274,14 +270,10 @@ std::string trajectory_svg(const world::MissionParams& params,
        << " fill=\"#009E73\" fill-opacity=\"0.08\" stroke=\"#009E73\" stroke-width=\"2\"/>\n";
     text(os, lx + 30, ly + 4, "area");
     ly += 20;
-    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
-       << "\" r=\"7\" fill=\"#444\" fill-opacity=\"0.12\" stroke=\"#444\"/>\n";
-    text(os, lx + 30, ly + 4, "footprint at the end");
-    ly += 20;
-    os << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly)
-       << "\" r=\"7\" fill=\"none\" stroke=\"#009E73\" stroke-dasharray=\"3 2\"/>\n";
-    text(os, lx + 30, ly + 4, "planned footprint");
-    ly += 20;
+    legend_circle("7", "fill=\"#444\" fill-opacity=\"0.12\" stroke=\"#444\"",
+                  "footprint at the end");
+    legend_circle("7", "fill=\"none\" stroke=\"#009E73\" stroke-dasharray=\"3 2\"",
+                  "planned footprint");
     if (!coverage->note.empty()) {
       text(os, lx, ly + 4, coverage->note, "start", " font-size=\"11\"");
       ly += 20;
