@@ -5,19 +5,13 @@
 #include <limits>
 
 #include "swarm/world/world.hpp"
+#include "world_test_state.hpp"
 
 namespace sw = swarm::world;
 
 namespace {
 
-sw::State make_state(std::vector<sw::Vec2> p, std::vector<sw::Vec2> fixed) {
-  sw::State s;
-  s.v.assign(p.size(), sw::Vec2{});
-  s.force.assign(p.size(), sw::Vec2{});
-  s.p = std::move(p);
-  s.fixed = std::move(fixed);
-  return s;
-}
+using swarm::test::make_state;
 
 sw::MissionParams navigate(int n) {
   sw::MissionParams p = sw::default_params(sw::Mission::kNavigate);
