@@ -205,6 +205,11 @@ int main(int argc, char** argv) {
                  "DDS Security keystore (scripts/swarm-keys; docs/security.md)");
   app.add_option("--identity", options.identity, "operator identity in the keystore (default: operator)");
   app.add_flag("--insecure", options.insecure, "allow the multihost profile without security");
+  std::string discovery = "simple";
+  app.add_option("--discovery", discovery,
+                 "simple | client: simple discovery, or a client of the ground station's "
+                 "Discovery Server (a mission flown with swarm-groundstation --discovery server)")
+      ->check(CLI::IsMember({"simple", "client"}));
   CLI::App* abort = app.add_subcommand("abort", "UAVs go to failsafe, the mission ends");
   CLI::App* replace = app.add_subcommand("replace", "new landmarks/obstacles; UAVs continue");
   replace->add_option("FILE", file, "YAML with places: [[x, y], ...]")->required()->check(CLI::ExistingFile);
@@ -243,6 +248,7 @@ int main(int argc, char** argv) {
     }
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
     options.name = "swarm-ctl";
+    options.discovery = swarm::dds::discovery_from_string(discovery);
     if (options.identity.empty()) options.identity = "operator";
     swarm::dds::Participant p(options);
     if (*status) return print_status(p, timeout);

@@ -37,7 +37,7 @@ set_tests_properties(loopback_no_shm PROPERTIES TIMEOUT 90 LABELS dds FAIL_REGUL
 
 # Scale of the runtime (tests/dds/scale_test.py): limits, several UAVs per process, one
 # UAV's failure, the Discovery Server; small missions.
-foreach(name too_large packed uav_failure discovery_server)
+foreach(name too_large packed uav_failure discovery_server ctl_discovery_server)
   add_test(NAME scale_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scale_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

@@ -3,7 +3,7 @@
 large for the limits is refused before anything starts; 12 UAVs flown by 3 onboard
 processes (--uavs-per-process 4) equal the offline rollout; one UAV of a process failing
 leaves the others flying; the Fast DDS Discovery Server (the ground station serves, the UAVs
-are its clients) flies a mission.
+are its clients) flies a mission, and swarm-ctl as one more client shows and aborts it.
 Domains: SWARM_TEST_DOMAIN_BASE + 228 + offset (mod 233): past the slots of
 loopback_test.py (base + 0..227), one per case. Usage: scale_test.py BIN_DIR SOURCE_DIR NAME
 """
@@ -15,7 +15,8 @@ import sys
 from case_runner import Case, domain_base, random_models  # noqa: E402
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
-OFFSETS = {"too_large": 0, "packed": 1, "uav_failure": 2, "discovery_server": 3}
+OFFSETS = {"too_large": 0, "packed": 1, "uav_failure": 2, "discovery_server": 3,
+           "ctl_discovery_server": 4}
 DOMAIN = (domain_base() + 228 + OFFSETS[NAME]) % 233
 PREFIX = f"scale_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_scale_{NAME}_")
@@ -127,9 +128,49 @@ def test_discovery_server():
     print(ready[0])
 
 
+def ctl(args, timeout):
+    return subprocess.run([str(BIN / "swarm-ctl")] + dds_args() + ["--timeout", str(timeout)] +
+                          args, capture_output=True, text=True, timeout=timeout + 30)
+
+
+def test_ctl_discovery_server():
+    """swarm-ctl --discovery client reaches a mission flown with the Discovery Server: it
+    prints the live status and aborts the mission; with simple discovery it finds no
+    ground station there (the server answers its clients only)."""
+    mission, models = navigate(3, 600, "  mode: realtime\n  rate_hz: 20\n")
+    gs = CASE.spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--out",
+                     str(TMP / "out"), "--launch-onboard", "--models", str(models),
+                     "--uavs-per-process", "3", "--discovery", "server", "--timeout", "30"]
+                    + dds_args(), "gs.log")
+    # Until the mission flies (the first answer may come while the UAVs are awaited).
+    for _ in range(10):
+        status = ctl(["--discovery", "client", "status"], 30)
+        if status.returncode != 0 or "mission_id=" not in status.stdout:
+            fail(f"swarm-ctl --discovery client status: {status.returncode}\n{status.stdout}"
+                 f"{status.stderr}\n" + CASE.text("gs.log"))
+        if "outcome=running" in status.stdout:
+            break
+    else:
+        fail(f"the mission never showed as running:\n{status.stdout}")
+    simple = ctl(["abort"], 2)
+    if simple.returncode != 1 or "no ground station" not in simple.stderr:
+        fail(f"swarm-ctl with simple discovery reached the server's mission: "
+             f"{simple.returncode} {simple.stdout}{simple.stderr}")
+    abort = ctl(["--discovery", "client", "abort"], 30)
+    if abort.returncode != 0:
+        fail(f"swarm-ctl --discovery client abort: {abort.returncode}\n{abort.stdout}"
+             f"{abort.stderr}")
+    CASE.finish(gs, 30)
+    s = summary()
+    if s["outcome"] != "aborted" or s["steps"] >= 600:
+        fail(f"mission not aborted by swarm-ctl: {s['outcome']}, {s['steps']} steps")
+    print(f"swarm-ctl (client) saw the mission and aborted it at step {s['steps']}")
+
+
 def main():
     cases = {"too_large": test_too_large, "packed": test_packed, "uav_failure": test_uav_failure,
-             "discovery_server": test_discovery_server}
+             "discovery_server": test_discovery_server,
+             "ctl_discovery_server": test_ctl_discovery_server}
     CASE.run(f"scale_{NAME} (domain {DOMAIN})", cases[NAME])
 
 
