@@ -18,6 +18,7 @@ std::string label(const std::string& variant) {
   if (variant == "maddpg") return "MADDPG";
   if (variant == "improved") return "improved (paper)";
   if (variant == "alloc") return "improved (alloc)";
+  if (variant == "alloc30") return "improved (alloc, 0.3 m)";
   return variant;
 }
 

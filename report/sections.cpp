@@ -21,6 +21,8 @@ void Report::common_targets() {
       << "Captures per episode of each algorithm's pursuers against targets they did not train with: "
       << "the oracle's scripted fleeing target (`eval --target flee`) and the trained targets of every roundup "
       << "run in the grid (`eval --target-models`, cross-play; each run's figure is its mean over those targets). "
+      << "The own-target column is flown without the shield, the others with it (config/missions/roundup.yaml "
+         "flies with the shield, and these evaluations take the mission file's setting). "
       << "Mean ± 95% CI over the seeds.\n\n"
       << "| pursuers | captures, own target | captures, scripted flee | captures, trained targets (cross-play) | "
          "R, scripted flee |\n|---|---|---|---|---|\n";
@@ -147,16 +149,18 @@ void Report::claims() {
         << " (" << fmt(c) << " versus " << fmt(cm) << " per episode, ratio " << fmt(c / cm) << ").\n";
     record("navigate." + v + ".collision_ratio", c / cm, 2);
   }
-  {  // navigate with 6 UAVs: improved against MADDPG, the same episode budget
-    const double r6 = get("navigate6.improved.R"), rm6 = get("navigate6.maddpg.R");
-    const double c6 = get("navigate6.improved.collisions"), cm6 = get("navigate6.maddpg.collisions");
-    if (std::isfinite(r6) && std::isfinite(rm6) && std::isfinite(c6) && std::isfinite(cm6)) {
-      md_ << "- Navigate with 6 UAVs, improved (paper) reaches a higher R than MADDPG: " << verdict(r6 > rm6) << " ("
-          << fmt(r6, 1) << " versus " << fmt(rm6, 1) << ").\n"
-          << "- Navigate with 6 UAVs, improved (paper) has at most half of MADDPG's UAV-UAV collisions: "
+  {  // navigate with 6 UAVs: each improved variant against MADDPG, the same episode budget
+    const double rm6 = get("navigate6.maddpg.R"), cm6 = get("navigate6.maddpg.collisions");
+    for (const auto& v : variants_of("navigate6")) {
+      if (v == "maddpg") continue;
+      const double r6 = get("navigate6." + v + ".R"), c6 = get("navigate6." + v + ".collisions");
+      if (!std::isfinite(r6) || !std::isfinite(rm6) || !std::isfinite(c6) || !std::isfinite(cm6)) continue;
+      md_ << "- Navigate with 6 UAVs, " << label(v) << " reaches a higher R than MADDPG: " << verdict(r6 > rm6)
+          << " (" << fmt(r6, 1) << " versus " << fmt(rm6, 1) << ").\n"
+          << "- Navigate with 6 UAVs, " << label(v) << " has at most half of MADDPG's UAV-UAV collisions: "
           << verdict(c6 <= 0.5 * cm6) << " (" << fmt(c6) << " versus " << fmt(cm6) << " per episode, ratio "
           << fmt(c6 / cm6) << ").\n";
-      record("navigate6.improved.collision_ratio", c6 / cm6, 2);
+      record("navigate6." + v + ".collision_ratio", c6 / cm6, 2);
     }
   }
   const double ci = get("roundup.improved.captures"), cmad = get("roundup.maddpg.captures");

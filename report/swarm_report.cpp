@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
   CLI::App app{"swarm-report: docs/results.md and plots from the runs of scripts/reproduce.sh"};
   std::string runs, out, experiments, experiment_configs, notes, configs = "config/train";
   std::string variants =
-      "navigate_maddpg navigate_improved navigate_alloc roundup_maddpg roundup_improved "
-      "navigate6_maddpg:1 navigate6_improved:1";
+      "navigate_maddpg navigate_improved navigate_alloc navigate_alloc30 roundup_maddpg roundup_improved "
+      "navigate6_maddpg:1 navigate6_improved:1 navigate6_alloc:1";
   std::string seeds = "1 2 3";
   bool allow_missing = false;
   app.add_option("--runs", runs, "folder with <mission>_<variant>_s<seed>/ runs and baseline_*.json")

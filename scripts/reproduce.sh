@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reproduces docs/results.md: trains every variant (navigate: maddpg, improved with the
-# paper's reward, improved with the `alloc` reading; roundup:
+# paper's reward, improved with the `alloc` reading and a 0.2 m or 0.3 m margin; roundup:
 # maddpg, improved; navigate with 6 UAVs: maddpg, improved, seed 1) for several seeds, evaluates every run (with and without the collision shield; roundup also against
 # the scripted fleeing target and every run's trained target), the random, no-op and
 # oracle baselines on the same episodes, and writes the report with its plots. Long: run it
@@ -8,7 +8,7 @@
 #
 #   scripts/reproduce.sh [--episodes N] [--seeds "1 2 3"] [--eval-episodes N] [--jobs J] [--no-train] [--restore]
 #
-# Each run trains for its config's `episodes` (60,000; navigate6: 12,000) unless --episodes.
+# Each run trains for its config's `episodes` (60,000; navigate6: 30,000) unless --episodes.
 # --no-train: train nothing; evaluate and report the runs that are finished (the report
 # lists the missing ones).
 # --restore: first copy the committed runs (docs/results/runs/) that out/reproduce/ lacks
@@ -47,8 +47,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 # <mission>_<variant>, or <mission>_<variant>:SEEDS for a variant with its own seeds (comma-separated).
-variants="navigate_maddpg navigate_improved navigate_alloc roundup_maddpg roundup_improved \
-navigate6_maddpg:1 navigate6_improved:1"
+variants="navigate_maddpg navigate_improved navigate_alloc navigate_alloc30 roundup_maddpg roundup_improved \
+navigate6_maddpg:1 navigate6_improved:1 navigate6_alloc:1"
 
 swarm_install_deps
 swarm_build >/dev/null
@@ -193,7 +193,7 @@ if [ "$report_dir" = docs ]; then  # keep what the report is made of beside it
     mkdir -p "$dest"
     cp "$dir"/eval*.json "$dir"/train.log "$dest/"
     if [ -f "$dir/agent0.actor" ]; then cp "$dir"/agent*.actor "$dest/"; fi
-    gzip -9 -c "$dir/train.csv" >"$dest/train.csv.gz"
+    gzip -9 -n -c "$dir/train.csv" >"$dest/train.csv.gz"
   done
   cp "$runs"/baseline_*.json docs/results/runs/
 fi

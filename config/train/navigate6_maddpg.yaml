@@ -15,12 +15,12 @@ train:
   updates_per_round: 1
   warmup: 25600          # transitions before learning (openai: batch x episode length)
   noise_std: 0.3         # Gaussian noise on u, per component
-  noise_decay: 0.99988   # per episode: 0.3 -> 0.07 at the last of the 12,000 episodes
+  noise_decay: 0.99994   # per episode: 0.3 -> 0.05 after ~30,000 episodes (as for 3 UAVs)
   noise_min: 0.05
   grad_clip: 0.5         # global L2 norm (openai clips at 0.5)
   actor_reg: 0.001       # weight of mean(pre-tanh output^2) (openai's p_reg)
   reward: standard
-  episodes: 12000        # what this 2-core machine, shared with 5 other helpers, could train by the deadline (docs/results.md)
+  episodes: 30000        # half the N = 3 runs (an N = 6 learning round costs about twice an N = 3 one)
   episode_length: 25     # steps
   seed: 1
   checkpoint_every: 1000 # episodes
