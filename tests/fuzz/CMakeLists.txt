@@ -13,7 +13,7 @@ add_executable(fuzz_model fuzz_model.cpp ${swarm_fuzz_common})
 target_link_libraries(fuzz_model PRIVATE swarm::policy swarm::warnings)
 
 add_executable(fuzz_mission fuzz_mission.cpp ${swarm_fuzz_common})
-target_link_libraries(fuzz_mission PRIVATE swarm::world swarm::warnings)
+target_link_libraries(fuzz_mission PRIVATE swarm::plan swarm::warnings)
 
 # Only the reader of the trainer library, so the fuzz build does not compile the learner.
 add_executable(fuzz_train_config fuzz_train_config.cpp

@@ -1,8 +1,12 @@
-// Fuzz target: the mission YAML reader (swarm::world::load_mission_file). The input is the
-// file's text. The only accepted failure is ConfigError (which names file, key and line).
+// Fuzz target: the mission YAML reader (swarm::world::load_mission_file) and, for
+// `mission: reconnaissance`, the reader of its `reconnaissance:` section
+// (swarm::plan::recon_of; parsing only, no planning). The input is the file's text. The
+// only accepted failure is ConfigError (which names file, key and line).
+#include <cmath>
 #include <cstdint>
 
 #include "fuzz_support.hpp"
+#include "swarm/plan/recon_config.hpp"
 #include "swarm/world/config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -11,6 +15,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const swarm::world::MissionFile m = swarm::world::load_mission_file(path);
     swarm::world::validate(m.params);  // what the reader returns is a valid world
+    if (const auto spec = swarm::plan::recon_of(m)) {
+      // What the section reader returns is a plannable area and footprint.
+      if (spec->area.size() < 3 || !swarm::plan::polygon_problem(spec->area).empty()) {
+        swarm::fuzz::unexpected("mission", "reconnaissance: accepted a bad polygon");
+      }
+      if (!(spec->radius > 0.0) || !std::isfinite(spec->radius)) {
+        swarm::fuzz::unexpected("mission", "reconnaissance: accepted a footprint radius <= 0");
+      }
+    }
   } catch (const swarm::world::ConfigError&) {
   } catch (const std::exception& e) {
     swarm::fuzz::unexpected("mission", e.what());
