@@ -28,6 +28,9 @@ shield:
   enabled: true
   margin: 0.15           # m beyond the two radii; navigate.yaml has 0.1 (docs/missions.md)
   horizon: 6
+  # Predict the contact forces too: a pair overlapping at reset bounces apart at full
+  # speed, into a third UAV that took both as still (docs/shield.md, docs/missions.md).
+  contacts: true
 run:
   seed: 1
   mode: lockstep

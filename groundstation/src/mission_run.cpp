@@ -78,6 +78,7 @@ link::MissionInfo MissionRun::mission_info(link::Command command, double state_t
   m.shield_enabled = shield_.enabled;
   m.shield_margin = shield_.margin;
   m.shield_horizon = shield_.horizon;
+  m.shield_contacts = shield_.contacts;
   m.group_size = params_.group_size;
   if (params_.group_size > 0) {
     for (int i = 0; i < params_.num_uavs; ++i) {

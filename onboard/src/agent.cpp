@@ -104,6 +104,7 @@ std::string Agent::accept(const link::MissionInfo& m) {
   shield_params.enabled = m.shield_enabled;
   shield_params.margin = m.shield_margin;
   shield_params.horizon = m.shield_horizon;
+  shield_params.contacts = m.shield_contacts;
   try {
     shield::validate(shield_params);
   } catch (const std::exception& e) {

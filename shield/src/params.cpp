@@ -11,6 +11,7 @@ Params parse_params(const YAML::Node& node, const std::string& file) {
   p.enabled = r.get_bool("enabled", p.enabled);
   p.margin = r.get_double("margin", p.margin, 0.0, 10.0);
   p.horizon = r.get_int("horizon", p.horizon, 1, kMaxHorizon);
+  p.contacts = r.get_bool("contacts", p.contacts);
   r.finish();
   validate(p);
   return p;

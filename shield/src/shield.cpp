@@ -41,6 +41,19 @@ inline world::Vec2 as_flown(world::Vec2 u) {
           static_cast<double>(static_cast<float>(clamp1(u.y)))};
 }
 
+// The world's contact force on an entity at pa from one at pb (radii sum dmin), world.cpp's
+// formula (softplus penetration), mass 1: the velocity change over one step is it x dt.
+inline world::Vec2 contact_force(const world::MissionParams& w, world::Vec2 pa, world::Vec2 pb,
+                                 double dmin) {
+  const world::Vec2 d = pa - pb;
+  const double dist = std::sqrt(d.x * d.x + d.y * d.y);
+  const double k = w.contact_margin;
+  const double z = -(dist - dmin) / k;
+  if (!(z >= -746.0) || dist == 0.0 || !std::isfinite(dist)) return {};
+  const double pen = (z > 0.0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z))) * k;
+  return {w.contact_force * d.x / dist * pen, w.contact_force * d.y / dist * pen};
+}
+
 inline void cap_speed(world::Vec2& v, double max_speed) {
   if (max_speed <= 0.0) return;
   const double s = std::sqrt(v.x * v.x + v.y * v.y);
@@ -97,6 +110,22 @@ void Shield::reset() {
   last_clearance_ = kInf;
 }
 
+world::Vec2 Shield::contact_on(int j, const world::Vec2* p, const world::Vec2* fixed) const {
+  if (!params_.contacts) return {};
+  const int n = world::num_agents(world_);
+  const double size_j = world::kind_of(world_, j).size;
+  world::Vec2 f{};
+  for (int k = 0; k < n; ++k) {
+    if (k != j) f += contact_force(world_, p[j], p[k], size_j + world::kind_of(world_, k).size);
+  }
+  if (world_.mission == world::Mission::kRoundup && fixed != nullptr) {
+    for (int k = 0; k < world_.num_obstacles; ++k) {
+      f += contact_force(world_, p[j], fixed[k], size_j + world_.obstacle_size);
+    }
+  }
+  return f;
+}
+
 void Shield::remember(int step, const world::AgentsView& view) {
   for (std::size_t j = 0; j < prev_p_.size(); ++j) prev_p_[j] = view.p[j];
   prev_step_ = step;
@@ -107,7 +136,7 @@ double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst, double 
   const double keep = 1.0 - world_.damping;
   const world::Vec2 dv = c * (accel_ * dt);
   world::Vec2 p = p1_;
-  world::Vec2 v = v0_ * keep + dv;
+  world::Vec2 v = v0_ * keep + dv + own_contact_dv_;
   cap_speed(v, own_speed_cap_);
   double best = kInf;
   const int h_max = params_.horizon;
@@ -154,6 +183,8 @@ world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 
     return u;
   }
   p1_ = p0 + v0_ * dt;  // the action cannot change the next position (old velocity)
+  own_contact_dv_ = contact_on(agent_, view.p, view.fixed) * dt;
+  if (!world::finite(own_contact_dv_)) own_contact_dv_ = {};
   // The others coast (no force, damping only): their velocities are not in this UAV's
   // observation, so each is estimated from the displacement since the previous view (the
   // velocity of the last step: positions advance with the old velocity) and one step of
@@ -166,14 +197,22 @@ world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 
     const Obstacle& ob = obstacles_[o];
     world::Vec2 q = ob.fixed ? view.fixed[ob.index] : view.p[ob.index];
     world::Vec2 v{};
-    if (!ob.fixed && have_prev) {
-      v = (q - prev_p_[ob.index]) * (1.0 / dt) * keep;
-      cap_speed(v, world::kind_of(world_, ob.index).max_speed);
+    world::Vec2 push{};  // the contact force it gets now (m/s^2)
+    if (!ob.fixed) {
+      const double cap = world::kind_of(world_, ob.index).max_speed;
+      if (have_prev) {
+        v = (q - prev_p_[ob.index]) * (1.0 / dt) * keep +
+            contact_on(ob.index, prev_p_.data(), view.fixed) * dt;
+        cap_speed(v, cap);
+      }
+      push = contact_on(ob.index, view.p, view.fixed);
     }
-    if (!world::finite(q) || !world::finite(v)) q = {kInf, kInf}, v = {};
+    if (!world::finite(q) || !world::finite(v) || !world::finite(push)) q = {kInf, kInf}, v = {}, push = {};
     q += v * dt;  // step 1
+    const double cap = ob.fixed ? 0.0 : world::kind_of(world_, ob.index).max_speed;
     for (int h = 0; h < h_max; ++h) {
-      v = v * keep;
+      v = v * keep + (h == 0 ? push * dt : world::Vec2{});
+      if (h == 0) cap_speed(v, cap);
       q += v * dt;
       predicted_[o * h_max + h] = q;
     }

@@ -264,13 +264,15 @@ TEST(OnboardAgent, TakingAStepAndActingDoNotAllocate) {
 }
 
 TEST(OnboardAgent, ShieldFiltersTheActorsActionAsEvalDoesAndCounts) {
-  // Three UAVs closer than the sum of radii plus margin: the shield has work to do.
+  // Three UAVs closer than the sum of radii plus margin, 0 and 1 overlapping (the contact
+  // force pushes them apart): the shield has work to do, with the contacts predicted.
   world::State s = some_state(12);
-  s.p = {{0.0, 0.0}, {0.33, 0.05}, {-0.1, 0.36}};
+  s.p = {{0.0, 0.0}, {0.28, 0.05}, {-0.1, 0.36}};
   MissionInfo m = mission_of(s);
   m.shield_enabled = true;
   m.shield_margin = 0.1;
   m.shield_horizon = 6;
+  m.shield_contacts = true;
   policy::Actor actor;
   swarm::onboard::Agent agent(0, model_file(0, &actor));
   ASSERT_EQ(agent.accept(m), "");
@@ -280,6 +282,7 @@ TEST(OnboardAgent, ShieldFiltersTheActorsActionAsEvalDoesAndCounts) {
   sp.enabled = true;
   sp.margin = 0.1;
   sp.horizon = 6;
+  sp.contacts = true;
   swarm::shield::Shield reference(navigate3(), 0, sp);
   std::uint32_t changed = 0;
   for (int k = 0; k < 4; ++k) {

@@ -285,10 +285,12 @@ TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {
   swarm::shield::Params shield;
   shield.enabled = true;
   shield.margin = 0.2;
+  shield.contacts = true;
   run.set_rules(world::SuccessRule{}, shield);
   const swarm::link::MissionInfo info = run.mission_info(swarm::link::Command::kStart, 1.0);
   EXPECT_TRUE(info.shield_enabled);
   EXPECT_EQ(info.shield_margin, 0.2);
+  EXPECT_TRUE(info.shield_contacts);
   ActionMsg a = action(0, 0, 0.1f, 0.0f);
   a.shielded = true;
   run.submit(a);

@@ -192,6 +192,42 @@ TEST(Shield, DeterministicAndAllocationFree) {
   (void)again;
 }
 
+// A pair overlapping at reset bounces apart at full speed in the first step (the world's
+// contact force), UAV 1 straight at UAV 2 hovering 0.45 m beyond it. Every actor asks for
+// zero acceleration. Without `contacts` UAV 2's shield takes UAV 1 as still for a step
+// (its displacement is 0 then) and UAV 1 runs into it; with it they never overlap.
+TEST(Shield, ContactsPredictTheBounceOfASpawnOverlap) {
+  const sw::MissionParams p = navigate(3);
+  auto overlaps_1_2 = [&](bool contacts, double* min_gap) {
+    sw::State s;
+    s.p = {{0.0, 0.0}, {0.2, 0.0}, {0.65, 0.05}};
+    s.v.assign(3, {});
+    s.fixed = s.p;
+    s.force.assign(3, {});
+    sh::Params sp;
+    sp.enabled = true;
+    sp.margin = 0.15;
+    sp.contacts = contacts;
+    sh::TeamShield shield(p, sp);
+    std::vector<sw::Vec2> u(3);
+    int overlaps = 0;
+    *min_gap = 1e9;
+    for (int t = 0; t < 30; ++t) {
+      for (sw::Vec2& x : u) x = {0.0, 0.0};
+      shield.apply(s, u.data());
+      sw::step(p, s, u.data());
+      const double gap = sw::norm(s.p[1] - s.p[2]) - 2.0 * p.uav.size;
+      *min_gap = std::min(*min_gap, gap);
+      overlaps += gap < 0.0 ? 1 : 0;
+    }
+    return overlaps;
+  };
+  double gap_without = 0.0, gap_with = 0.0;
+  EXPECT_GT(overlaps_1_2(false, &gap_without), 0) << "the case no longer needs contacts";
+  EXPECT_EQ(overlaps_1_2(true, &gap_with), 0) << "min gap " << gap_with << " m";
+  EXPECT_GT(gap_with, 0.1);  // most of the 0.15 m margin is kept
+}
+
 namespace {
 std::string config_error(const std::string& text) {
   const std::string path = ::testing::TempDir() + "swarm_shield_" + std::to_string(::getpid()) + ".yaml";
@@ -208,6 +244,9 @@ std::string config_error(const std::string& text) {
 
 TEST(Shield, MissionFileSectionIsStrict) {
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  enabled: true\n  margin: 0.1\n  horizon: 8\n"), "");
+  EXPECT_EQ(config_error("mission: navigate\nshield:\n  contacts: true\n"), "");
+  EXPECT_EQ(config_error("mission: navigate\nshield:\n  contacts: 2\n"),
+            ":3: shield.contacts: expected true or false");
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  enabled: true\n  horizen: 8\n"),
             ":4: shield.horizen: unknown key");
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  margin: -1\n"),

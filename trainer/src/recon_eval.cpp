@@ -178,7 +178,8 @@ std::string recon_json(const ReconEvalSummary& s) {
     j["lost_at_step"] = s.lose_step;
     j["replanned_fraction"] = stat(s.replanned);
   }
-  j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon}};
+  j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon},
+                 {"contacts", s.shield.contacts}};
   return j.dump(2) + "\n";
 }
 

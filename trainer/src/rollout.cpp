@@ -370,7 +370,8 @@ std::string summary_json(const EvalSummary& s) {
   j["spawn_obstacle_floor_steps"] = stat(s.spawn_obstacle_floor_steps);
   j["collisions_beyond_floor"] = stat(s.collisions_beyond_floor);
   j["obstacle_contacts_beyond_floor"] = stat(s.obstacle_contacts_beyond_floor);
-  j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon}};
+  j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon},
+                 {"contacts", s.shield.contacts}};
   j["shield_interventions"] = stat(s.shield_interventions);
   j["landmarks_occupied"] = stat(s.landmarks_occupied);
   j["success_rate"] = s.success_rate;

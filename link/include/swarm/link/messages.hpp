@@ -50,6 +50,7 @@ struct MissionInfo {
   bool shield_enabled = false;  // the collision shield (Mission.idl, docs/shield.md)
   double shield_margin = 0.1;   // m
   int shield_horizon = 6;       // steps
+  bool shield_contacts = false; // the shield predicts contact forces (shield::Params::contacts)
   int group_size = 0;           // roundup: pursuers per group (0 = no groups; Mission.idl)
 };
 

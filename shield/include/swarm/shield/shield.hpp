@@ -4,7 +4,8 @@
 // the sum of the radii plus a margin away over a short horizon. The prediction uses the
 // world's own dynamics (dt, damping, accel, speed cap) for this UAV, its action held
 // constant, and the others coasting (no force) with velocities estimated from the previous
-// view, because a UAV's observation does not carry the other UAVs' velocities.
+// view, because a UAV's observation does not carry the other UAVs' velocities; with
+// `contacts`, the others also get the contact forces of the positions seen.
 // A roundup pursuer is not shielded against the target it must catch; the target itself
 // is not shielded (it is not one of ours). Deterministic; configure allocates, filter()
 // never allocates nor throws. See docs/shield.md.
@@ -24,6 +25,10 @@ struct Params {
   bool enabled = false;  // off by default: old mission files fly as before
   double margin = 0.1;   // m, kept beyond the sum of the two radii
   int horizon = 6;       // steps predicted; the action affects positions from step 2 on
+  // Predict the world's contact forces too: the push that overlapping agents get (a spawn
+  // overlap bounces both apart at full speed), on the others and on this UAV. Off by
+  // default: the missions tuned without it fly as before (docs/shield.md).
+  bool contacts = false;
 };
 constexpr int kMaxHorizon = 50;
 
@@ -71,6 +76,8 @@ class Shield {
   double clearance(world::Vec2 c, bool stop_if_unsafe, int* worst,
                    double floor = -std::numeric_limits<double>::infinity()) const;
   void remember(int step, const world::AgentsView& view);
+  // The world's contact force (m/s^2, mass 1) on agent j at positions p (every agent's).
+  world::Vec2 contact_on(int j, const world::Vec2* p, const world::Vec2* fixed) const;
 
   world::MissionParams world_;
   Params params_;
@@ -84,6 +91,7 @@ class Shield {
   std::vector<world::Vec2> prev_p_;     // every agent's position in the previous view
   int prev_step_ = -1;
   world::Vec2 p1_, v0_;                 // own position after step 1, own velocity now
+  world::Vec2 own_contact_dv_;          // own velocity change from contacts in the next step
   bool last_changed_ = false;
   std::uint32_t interventions_ = 0;
   double last_clearance_ = 0.0;
