@@ -47,10 +47,27 @@ LiveMap::LiveMap(const MissionRun& run, const std::string& mode, double rate_hz)
   publish(run, link::Outcome::kWaiting);
 }
 
+void LiveMap::set_recon(const ReconTracker* recon, const MissionRun& run) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    recon_ = recon;
+    snap_.recon_area = recon != nullptr ? recon->spec().area : std::vector<world::Vec2>{};
+    snap_.footprint_radius = recon != nullptr ? recon->spec().radius : 0.0;
+  }
+  publish(run, link::Outcome::kWaiting);
+}
+
 void LiveMap::publish(const MissionRun& run, link::Outcome outcome) {
   const world::State& s = run.state();
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (recon_ != nullptr) {
+      // A new plan (rare: a UAV lost or back) is the only copy that allocates.
+      const std::vector<world::Vec2>& points = recon_->plans().back().points;
+      if (snap_.recon_points != points) snap_.recon_points = points;
+      snap_.planned_fraction = recon_->planned_fraction();
+      snap_.covered_fraction = recon_->covered_fraction();
+    }
     ++snap_.seq;
     snap_.step = run.step();
     snap_.outcome = link::to_string(outcome);
@@ -244,6 +261,16 @@ std::string LiveMap::to_json(const MapSnapshot& s,
     uavs.push_back(x);
   }
   j["uavs"] = uavs;
+  if (!s.recon_area.empty()) {
+    json area = json::array(), points = json::array();
+    for (const world::Vec2& q : s.recon_area) area.push_back(xy(q));
+    for (const world::Vec2& q : s.recon_points) points.push_back(xy(q));
+    j["reconnaissance"] = {{"area", area},
+                           {"footprint_radius", s.footprint_radius},
+                           {"points", points},
+                           {"planned_fraction", s.planned_fraction},
+                           {"covered_fraction", s.covered_fraction}};
+  }
   j["sizes"] = {{"uav", s.uav_size},
                 {"target", s.target_size},
                 {"fixed", s.fixed_size},

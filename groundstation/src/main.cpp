@@ -153,10 +153,15 @@ Mission build_mission(const Options& o) {
       swarm::policy::require_agent_count(o.require_models, swarm::policy::model_files(o.require_models),
                                          swarm::world::num_agents(m.file.params), o.mission_file);
     }
+    // The checksums are those of the files each UAV flies (require_models, once the
+    // mission's groups are known); run.model_checksums is overridden.
     config.model_checksums.clear();
-    for (int i = 0; i < swarm::world::num_agents(m.file.params); ++i) {
-      config.model_checksums.push_back(swarm::policy::actor_checksum(
-          swarm::policy::read_model_file(swarm::policy::model_path(o.require_models, i))));
+    const int g = m.file.params.group_size;
+    const std::size_t files = swarm::policy::model_files(o.require_models).size();
+    if (g > 0 && files != static_cast<std::size_t>(g) + 1) {
+      throw std::runtime_error("--require-models " + o.require_models + ": " + std::to_string(files) +
+                               " actor files, a mission in groups of " + std::to_string(g) +
+                               " needs those of " + std::to_string(g) + " pursuers and a target");
     }
   }
   if (o.uavs_per_process > 1 && !o.launch) {
@@ -262,6 +267,17 @@ std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::
                  n, (n + o.uavs_per_process - 1) / o.uavs_per_process);
   }
   return launcher;
+}
+
+// --require-models DIR: each UAV must fly the file --launch-onboard gives it, DIR/agent<i>.actor,
+// in groups the actor of its slot (MissionRun::model_index: agent<slot>, targets the last);
+// scripted targets (--target flee) fly none.
+void require_models(const std::string& dir, sg::MissionRun& run) {
+  for (int i = 0; i < run.num_agents(); ++i) {
+    if (run.uavs()[static_cast<std::size_t>(i)].scripted) continue;
+    run.require_checksum(i, swarm::policy::actor_checksum(swarm::policy::read_model_file(
+                                swarm::policy::model_path(dir, run.model_index(i)))));
+  }
 }
 
 // What the mission loop reports while it runs: progress lines (about five per mission),
@@ -452,7 +468,9 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < mission.config.model_checksums.size(); ++i) {
       run.require_checksum(static_cast<int>(i), mission.config.model_checksums[i]);
     }
+    if (!o.require_models.empty()) require_models(o.require_models, run);
     Map map = start_live_map(o, mission.config, run, node);
+    if (map.map && recon) map.map->set_recon(recon.get(), run);  // the area and footprints
     const std::unique_ptr<sg::OnboardLauncher> launcher =
         launch_onboard(o, mission.config, run);
 

@@ -40,16 +40,25 @@ function drawArena(s) {
   }
   el("rect", {x: -1, y: -1, width: 2, height: 2, fill: "none", stroke: "#bbb",
               "stroke-width": 0.006, "stroke-dasharray": "0.03 0.03"}, bg);
+  // Reconnaissance: the area under everything, the footprints above it.
+  const area = el("g", {id: "recon-area"}, svg);
+  const footprints = el("g", {id: "footprints"}, svg);
   const old = el("g", {id: "old-places"}, svg);
   const fixed = el("g", {id: "fixed"}, svg);
   const tr = el("g", {id: "trails"}, svg);
   const uavs = el("g", {id: "uav-markers"}, svg);
-  return {old, fixed, tr, uavs};
+  return {area, footprints, old, fixed, tr, uavs};
 }
 
 let layers = null;
 
 function drawFixed(s) {
+  layers.area.textContent = "";
+  if (s.reconnaissance) {
+    el("polygon", {points: s.reconnaissance.area.filter((p) => p).map((p) => pt(p).join(",")).join(" "),
+                   fill: "#56B4E9", "fill-opacity": 0.08, stroke: "#0072B2", "stroke-width": 0.01,
+                   class: "recon-area"}, layers.area);
+  }
   layers.fixed.textContent = "";
   const navigate = s.mission === "navigate";
   s.fixed.forEach((f, k) => {
@@ -95,8 +104,24 @@ function fitView(points) {
   return half / 1.6;  // how much larger than the arena: markers and lines grow with it
 }
 
+// Reconnaissance: each live UAV's detection footprint (a disc of the footprint radius).
+function drawFootprints(uavs, positions) {
+  layers.footprints.textContent = "";
+  if (!last.reconnaissance) return;
+  const r = last.reconnaissance.footprint_radius;
+  uavs.forEach((u, i) => {
+    const p = positions ? positions[i] : u.p;
+    if (!p || u.state === "lost") return;
+    const [x, y] = pt(p);
+    el("circle", {cx: x, cy: y, r, fill: colour(u), "fill-opacity": 0.12, stroke: colour(u),
+                  "stroke-width": 0.006, "stroke-dasharray": "0.03 0.015", class: "footprint",
+                  "data-uav": u.id}, layers.footprints);
+  });
+}
+
 function drawUavs(uavs, positions) {
   const k = fitView(positions || uavs.map((u) => u.p));
+  drawFootprints(uavs, positions);
   layers.tr.textContent = "";
   layers.uavs.textContent = "";
   uavs.forEach((u, i) => {
@@ -137,7 +162,7 @@ function drawUavs(uavs, positions) {
 function setText(id, v) { $(id).textContent = v; }
 
 function showFigures(s) {
-  setText("mission", `${s.mission} · mission ${s.mission_id} · ${s.mode}`);
+  setText("mission", `${s.reconnaissance ? "reconnaissance" : s.mission} · mission ${s.mission_id} · ${s.mode}`);
   const o = $("outcome");
   o.textContent = s.outcome + (s.error ? `: ${s.error}` : "");
   o.className = `badge ${s.outcome}`;
@@ -151,6 +176,11 @@ function showFigures(s) {
   setText("covered", `${s.landmarks_occupied} / ${s.fixed.length}`);
   $("row-captures").hidden = s.mission !== "roundup";
   $("row-covered").hidden = s.mission !== "navigate";
+  $("row-area").hidden = !s.reconnaissance;
+  if (s.reconnaissance) {
+    setText("area-covered", `${s.reconnaissance.covered_fraction.toFixed(3)} / ` +
+                            `${s.reconnaissance.planned_fraction.toFixed(3)}`);
+  }
   setText("return", s.R === null ? "-" : s.R.toFixed(3));
   setText("revision", s.revision);
   const body = $("uavs").tBodies[0];

@@ -21,7 +21,7 @@ foreach(name forged_uav forged_gs gs_lost gs_paused_ready gs_paused_flying rejoi
 endforeach()
 
 foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_actions replace
-    interrupt bad_mission ctl_answers no_onboard two_targets)
+    interrupt bad_mission ctl_answers no_onboard two_targets two_targets_trained)
   add_test(NAME loopback_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/loopback_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
@@ -83,10 +83,16 @@ add_test(NAME browser_live_map
           ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(browser_live_map PROPERTIES TIMEOUT 200 LABELS "dds;browser"
   SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAIL ")
+add_test(NAME browser_live_map_recon
+  COMMAND ${SWARM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser_map_test.py
+          ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} recon)
+set_tests_properties(browser_live_map_recon PROPERTIES TIMEOUT 200 LABELS "dds;browser"
+  SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAIL ")
 
 # Reconnaissance missions (tests/dds/recon_test.py): flown with the shipped navigate actors
-# and equal to swarm-trainer eval; a UAV lost and the points planned again for the others.
-foreach(name fly lost)
+# and equal to swarm-trainer eval; a UAV lost and the points planned again for the others;
+# 6 UAVs: 3-UAV models refused, models/navigate6 flown as eval flies them.
+foreach(name fly lost six)
   add_test(NAME recon_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/recon_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

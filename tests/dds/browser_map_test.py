@@ -5,9 +5,13 @@ page shows: one marker per UAV, the step counter advancing, a UAV marked "shield
 while the collision shield changes its actions, a killed UAV turning "lost",
 a refused and an accepted replace from the page, and an abort from the page ending the
 mission; the finished mission's replay. Screenshots are saved in the build tree.
+With the fourth argument `recon`: a reconnaissance mission (config/missions/reconnaissance.yaml, the
+shipped navigate actors, lockstep) whose page must draw the area polygon, one detection
+footprint of the mission's radius around each UAV (also in the replay) and the covered /
+planned fractions of summary.json.
 
 Skipped (exit 77) only when Chromium or its driver is not installed; scripts/test.sh
-installs them. Usage: browser_map_test.py BIN_DIR SOURCE_DIR ARTEFACT_DIR
+installs them. Usage: browser_map_test.py BIN_DIR SOURCE_DIR ARTEFACT_DIR [recon]
 """
 import json
 import os
@@ -23,6 +27,7 @@ import urllib.error
 import urllib.request
 
 BIN, SRC, ART = (pathlib.Path(a) for a in sys.argv[1:4])
+WHICH = sys.argv[4] if len(sys.argv) > 4 else "navigate"
 CHROMIUM = shutil.which("chromium")
 DRIVER = shutil.which("chromedriver")
 if not CHROMIUM or not DRIVER:
@@ -185,8 +190,65 @@ def run():
     print(f"screenshots in {ART}")
 
 
+def run_recon():
+    mission = SRC / "config" / "missions" / "reconnaissance.yaml"
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--seed", "3",
+                "--timeout", "60", "--out", str(TMP / "out"), "--http", "127.0.0.1:0",
+                "--http-linger", "60", "--launch-onboard", "--models",
+                str(SRC / "models" / "navigate")] + dds_args(), "gs.log")
+    m = wait_for(lambda: re.search(r"live map at (http://\S+/)#token=([0-9a-f]+)",
+                                   (TMP / "gs.log").read_text()), 20, "the map's address")
+    s = wait_for(lambda: (TMP / "out" / "summary.json").exists() and
+                 json.loads((TMP / "out" / "summary.json").read_text()), 90, "summary.json")
+    area, radius = s["reconnaissance"]["area"], s["reconnaissance"]["footprint_radius"]
+    d = browser()
+    try:
+        d.get(m.group(1))
+        wait = WebDriverWait(d, 30)
+        # The finished mission: its replay draws the last step, with the footprints.
+        wait.until(lambda x: x.execute_script("return !document.getElementById('replay-box').hidden;"))
+        drawn = d.execute_script(
+            "const a = document.querySelector('#arena polygon.recon-area');"
+            "const f = [...document.querySelectorAll('#arena circle.footprint')];"
+            "return {area: a ? a.getAttribute('points') : null,"
+            "        footprints: f.map((c) => [c.dataset.uav, +c.getAttribute('r'),"
+            "                                  +c.getAttribute('cx'), -c.getAttribute('cy')])};")
+        if drawn["area"] is None:
+            fail("no area polygon on the page")
+        vertices = [[float(v) for v in p.split(",")] for p in drawn["area"].split()]
+        want = [[x, -y] for x, y in area]  # SVG y points down
+        if len(vertices) != len(want) or any(abs(a - b) > 1e-9 for p, q in zip(vertices, want)
+                                             for a, b in zip(p, q)):
+            fail(f"area polygon {vertices}, the mission's (SVG y down) {want}")
+        if sorted(f[0] for f in drawn["footprints"]) != ["0", "1", "2"]:
+            fail(f"footprints drawn for UAVs {[f[0] for f in drawn['footprints']]}, not 0, 1, 2")
+        if any(abs(f[1] - radius) > 1e-9 for f in drawn["footprints"]):
+            fail(f"footprint radii {[f[1] for f in drawn['footprints']]}, the mission's {radius}")
+        # Each footprint on its UAV's last position (trajectory.csv's last step).
+        rows = (TMP / "out" / "trajectory.csv").read_text().strip().split("\n")
+        head = rows[0].split(",")
+        last = {}
+        for r in rows[1:]:
+            f = r.split(",")
+            last[f[head.index("uav")]] = (float(f[head.index("x")]), float(f[head.index("y")]))
+        for uav, _, x, y in drawn["footprints"]:
+            if abs(x - last[uav][0]) > 1e-6 or abs(y - last[uav][1]) > 1e-6:
+                fail(f"uav {uav}'s footprint at ({x}, {y}), its last position {last[uav]}")
+        shown = text(d, "area-covered")
+        want_text = f"{s['covered_fraction']:.3f} / {s['planned_fraction']:.3f}"
+        if shown != want_text:
+            fail(f"page shows covered / planned {shown!r}, summary.json {want_text!r}")
+        print(f"page: area of {len(vertices)} vertices, footprints r {radius} m on UAVs 0-2, "
+              f"covered / planned {shown}")
+        d.save_screenshot(str(ART / "browser_live_map_recon.png"))
+    finally:
+        d.quit()
+    gs.send_signal(signal.SIGINT)  # ends the linger
+    gs.wait(timeout=20)
+
+
 def main():
-    CASE.run(f"browser_live_map (domain {DOMAIN})", run)
+    CASE.run(f"browser_live_map {WHICH} (domain {DOMAIN})", run_recon if WHICH == "recon" else run)
 
 
 if __name__ == "__main__":

@@ -22,7 +22,7 @@ BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
            "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
            "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10,  # browser_map_test.py: 11
-           "two_targets": 12}
+           "two_targets": 12, "two_targets_trained": 13}
 DOMAIN = (domain_base() + (os.getpid() % 17) * 13 + OFFSETS[NAME]) % 233  # distinct per PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
@@ -389,6 +389,41 @@ def test_two_targets():
         fail(f"eval disagrees: all_struck {ev['all_struck']}, targets_struck {ev['targets_struck']}")
 
 
+def test_two_targets_trained():
+    """roundup_2targets against the trained targets: every target flown by its own
+    swarm-onboard with the shipped target actor (models/roundup/agent3.actor, on its group's
+    observation), with --require-models models/roundup: each pursuer must fly its group
+    slot's file and each target the target file. Equal bit for bit to `swarm-trainer eval`
+    (the models' own target). A model set of another size is refused before the start."""
+    models = SRC / "models" / "roundup"
+    mf = SRC / "config" / "missions" / "roundup_2targets.yaml"
+    bad = groundstation(mf, ["--require-models", str(SRC / "models" / "navigate"), "--timeout", "5"],
+                        "gs_bad.log")
+    rc = finish(bad, 30, "gs_bad.log")
+    want = "3 actor files, a mission in groups of 3 needs those of 3 pursuers and a target"
+    if rc != 2 or want not in (TMP / "gs_bad.log").read_text():
+        fail(f"a 3-file model set: exit {rc}, expected 2 and {want!r}:\n" + (TMP / "gs_bad.log").read_text())
+    seed = TWO_TARGETS_SEED
+    gs = groundstation(mf, ["--seed", str(seed), "--launch-onboard", "--models", str(models),
+                            "--require-models", str(models), "--timeout", "30"])
+    finish(gs, 120)
+    s = summary()
+    check_completed(s, s["steps"])
+    if len(s["uavs"]) != 8 or any(u["state"] == "scripted" for u in s["uavs"]):
+        fail(f"expected 8 UAV processes (6 pursuers, 2 trained targets): {s['uavs']}")
+    if any(u["failsafe_steps"] or u["missed_deadlines"] or not u["alive"] for u in s["uavs"]):
+        fail(f"a UAV was lost or flown with failsafe: {s['uavs']}")
+    sums = [u["model_checksum"] for u in s["uavs"]]
+    if len(set(sums[:6])) != 3 or sums[6] != sums[7] or sums[6] in sums[:6]:
+        fail(f"checksums: expected 3 pursuer slots and one target model, got {sums}")
+    offline_matches(mf, models, seed)
+    ev = json.loads((TMP / "eval.json").read_text())
+    if ev["targets_struck"]["mean"] != s["targets_struck"] or ev["all_struck"] != float(s["all_struck"]):
+        fail(f"eval disagrees: targets_struck {ev['targets_struck']}, all_struck {ev['all_struck']}; "
+             f"mission {s['targets_struck']}, {s['all_struck']}")
+    print(f"trained targets: {s['targets_struck']} struck in {s['steps']} steps, as offline")
+
+
 def main():
     cases = {"navigate3": lambda: test_full("navigate", 6),  # a seed where the shield acts
          "roundup4": lambda: test_full("roundup", 8),
@@ -401,7 +436,8 @@ def main():
          "bad_mission": test_bad_mission,
          "ctl_answers": test_ctl_answers,
          "no_onboard": test_no_onboard,
-         "two_targets": test_two_targets}
+         "two_targets": test_two_targets,
+         "two_targets_trained": test_two_targets_trained}
     CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 

@@ -4,7 +4,9 @@ processes). `fly`: the shipped config/missions/reconnaissance.yaml with the ship
 navigate actors, lockstep, equal to `swarm-trainer eval` on the same seed (points,
 covered_fraction, collisions), with the fractions, their course and the footprints in the
 outputs. `lost`: a UAV's onboard process is killed mid-mission; the ground station plans
-points for the two still flying (a new revision), clear of the lost UAV.
+points for the two still flying (a new revision), clear of the lost UAV. `six`:
+config/missions/reconnaissance6.yaml refuses 3-UAV models with a clear error (ground
+station and eval) and flies with whatever models/navigate6 holds, equal to eval.
 Each test has its own DDS domain (SWARM_TEST_DOMAIN_BASE plus a slot) and topic prefix.
 Usage: recon_test.py BIN_DIR SOURCE_DIR TEST_NAME
 """
@@ -21,8 +23,8 @@ from case_runner import Case, domain_base  # noqa: E402  (tests/dds/case_runner.
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 MODELS = SRC / "models" / "navigate"
 MISSION = SRC / "config" / "missions" / "reconnaissance.yaml"
-OFFSETS = {"fly": 0, "lost": 1}
-DOMAIN = (domain_base() + (os.getpid() % 10) * 2 + OFFSETS[NAME]) % 233
+OFFSETS = {"fly": 0, "lost": 1, "six": 2}
+DOMAIN = (domain_base() + (os.getpid() % 10) * 3 + OFFSETS[NAME]) % 233
 PREFIX = f"recon_{NAME}_{os.getpid()}"
 CASE = Case(f"recon_{NAME}", SRC, DOMAIN, PREFIX, f"swarm_recon_{NAME}_")
 TMP = CASE.tmp
@@ -30,10 +32,10 @@ fail, dds_args, spawn, wait_for_line = CASE.fail, CASE.dds_args, CASE.spawn, CAS
 finish, summary = CASE.finish, CASE.summary
 
 
-def offline(mission_file, seed, policy="actor"):
+def offline(mission_file, seed, policy="actor", models=MODELS):
     """`swarm-trainer eval --json` of episode 0 with this seed."""
     out = TMP / f"eval_{policy}.json"
-    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(MODELS), "--mission",
+    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
                     str(mission_file), "--episodes", "1", "--seed", str(seed), "--policy", policy,
                     "--json", str(out)], check=True, stdout=subprocess.DEVNULL, timeout=60)
     return json.loads(out.read_text())
@@ -168,5 +170,41 @@ def test_lost():
           f"covered at the end {s['covered_fraction']:.4f}")
 
 
+def test_six():
+    mf = SRC / "config" / "missions" / "reconnaissance6.yaml"
+    want = "has 6 UAVs: use models trained for 6 UAVs"
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mf), "--out", str(TMP / "bad"),
+                "--launch-onboard", "--models", str(MODELS), "--timeout", "5"] + dds_args(), "gs.log")
+    rc = finish(gs, 30)
+    if rc != 2 or want not in (TMP / "gs.log").read_text():
+        fail(f"3-UAV models for 6 UAVs: exit {rc}, expected 2 and {want!r}:\n" + (TMP / "gs.log").read_text())
+    r = subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(MODELS), "--mission", str(mf),
+                        "--episodes", "1"], capture_output=True, text=True, timeout=60)
+    if r.returncode == 0 or want not in r.stderr:
+        fail(f"eval with 3-UAV models for 6 UAVs: exit {r.returncode}, stderr {r.stderr!r}")
+    models6 = SRC / "models" / "navigate6"
+    seed = 5
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mf), "--out", str(TMP / "out"),
+                "--seed", str(seed), "--launch-onboard", "--models", str(models6), "--timeout", "30"]
+               + dds_args(), "gs.log")
+    finish(gs, 120)
+    s = summary()
+    if s["mission"] != "reconnaissance" or s["steps"] != 50 or len(s["uavs"]) != 6:
+        fail(f"6-UAV mission not flown to its end: {s['mission']}, {s['steps']} steps, {len(s['uavs'])} UAVs")
+    if any(u["failsafe_steps"] or not u["alive"] for u in s["uavs"]):
+        fail(f"a UAV was lost or flown with failsafe: {s['uavs']}")
+    plan = s["reconnaissance"]["plans"]
+    if len(plan) != 1 or len(plan[0]["points"]) != 6:
+        fail(f"expected one plan of 6 points: {plan}")
+    e = offline(mf, seed, models=models6)
+    if not same_points(e["points"], plan[0]["points"]) or \
+            abs(e["covered_fraction"]["mean"] - s["covered_fraction"]) > 1e-12 or \
+            e["collisions"]["mean"] != s["collisions"]:
+        fail(f"6 UAVs over DDS differ from eval: covered {s['covered_fraction']} vs "
+             f"{e['covered_fraction']['mean']}, collisions {s['collisions']} vs {e['collisions']['mean']}")
+    print(f"6 UAVs (models/navigate6 as it is): planned {s['planned_fraction']:.4f}, "
+          f"covered {s['covered_fraction']:.4f}, collisions {s['collisions']}, as offline")
+
+
 if __name__ == "__main__":
-    CASE.run(f"recon_{NAME}", {"fly": test_fly, "lost": test_lost}[NAME])
+    CASE.run(f"recon_{NAME}", {"fly": test_fly, "lost": test_lost, "six": test_six}[NAME])

@@ -6,7 +6,10 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "alloc_counter.hpp"
+#include "swarm/groundstation/live_map.hpp"
 #include "swarm/groundstation/recon.hpp"
 
 namespace {
@@ -90,4 +93,38 @@ TEST(recon_tracker, goal_is_coverage_and_lost_uavs_cover_nothing) {
   EXPECT_FALSE(run.succeeded());
   std::vector<world::Vec2> places;
   EXPECT_FALSE(t.replan(run, places));  // nobody left to plan for
+}
+
+// The live map (the operator's page) carries the area, the footprint radius, the plan and
+// the fractions of a reconnaissance mission, and follows a re-plan; other missions have none.
+TEST(recon_tracker, live_map_carries_area_footprints_and_plan) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 4, 7, 10);
+  gs::ReconTracker t(square_spec(), 3, run.steps());
+  run.set_initial_fixed(t.initial_places());
+  t.record(run);
+  gs::LiveMap map(run, "lockstep", 0.0);
+  EXPECT_EQ(nlohmann::json::parse(gs::LiveMap::to_json(map.snapshot())).count("reconnaissance"), 0u);
+  map.set_recon(&t, run);
+  nlohmann::json j = nlohmann::json::parse(gs::LiveMap::to_json(map.snapshot()));
+  ASSERT_EQ(j.count("reconnaissance"), 1u);
+  const nlohmann::json& r = j["reconnaissance"];
+  ASSERT_EQ(r["area"].size(), 4u);
+  EXPECT_EQ(r["area"][2][0].get<double>(), 1.0);
+  EXPECT_EQ(r["area"][2][1].get<double>(), 1.0);
+  EXPECT_EQ(r["footprint_radius"].get<double>(), 0.6);
+  ASSERT_EQ(r["points"].size(), 3u);
+  EXPECT_EQ(r["points"][1][0].get<double>(), t.plans().back().points[1].x);
+  EXPECT_EQ(r["planned_fraction"].get<double>(), t.planned_fraction());
+  EXPECT_EQ(r["covered_fraction"].get<double>(), t.covered_fraction());
+  EXPECT_GT(t.covered_fraction(), 0.0);
+
+  run.advance();
+  run.mark_lost(1);
+  t.record(run);
+  std::vector<world::Vec2> places;
+  ASSERT_TRUE(t.replan(run, places));
+  map.publish(run, swarm::link::Outcome::kRunning);
+  j = nlohmann::json::parse(gs::LiveMap::to_json(map.snapshot()));
+  EXPECT_EQ(j["reconnaissance"]["points"].size(), 2u);  // the 2-UAV re-plan
+  EXPECT_EQ(j["reconnaissance"]["planned_fraction"].get<double>(), t.planned_fraction());
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "swarm/groundstation/mission_run.hpp"
+#include "swarm/groundstation/recon.hpp"
 #include "swarm/link/messages.hpp"
 
 namespace swarm::groundstation {
@@ -37,7 +38,7 @@ constexpr int kShieldRecentSteps = 10;
 
 struct MapSnapshot {
   std::uint64_t seq = 0;  // +1 per publish
-  std::string mission;    // navigate | roundup
+  std::string mission;    // navigate | roundup (reconnaissance flies as navigate)
   std::uint32_t mission_id = 0;
   std::string mode;       // lockstep | realtime
   double rate_hz = 0.0;   // realtime only
@@ -61,6 +62,13 @@ struct MapSnapshot {
   bool last_command_ok = true;
   std::string last_command_reply;
   std::vector<MapUav> uavs;
+  // Reconnaissance (set_recon; empty area otherwise): the area, each live UAV's detection
+  // footprint (a disc of footprint_radius around it), the latest plan's points and the
+  // fractions (docs/missions.md).
+  std::vector<world::Vec2> recon_area;  // m, polygon
+  double footprint_radius = 0.0;        // m
+  std::vector<world::Vec2> recon_points;
+  double planned_fraction = 0.0, covered_fraction = 0.0;
   // Sizes for drawing, m.
   double uav_size = 0.0, target_size = 0.0, fixed_size = 0.0, occupy_radius = 0.0;
 };
@@ -69,6 +77,9 @@ class LiveMap {
  public:
   // Sizes every buffer for `run` (call at configure, on the mission thread).
   LiveMap(const MissionRun& run, const std::string& mode, double rate_hz);
+  // Reconnaissance: the tracker whose area, footprints, plan and fractions every publish
+  // copies (configure, on the mission thread; it must outlive the mission).
+  void set_recon(const ReconTracker* recon, const MissionRun& run);
 
   // Mission thread: copies the mission's state in. Never waits on a reader beyond its copy.
   void publish(const MissionRun& run, link::Outcome outcome);
@@ -105,7 +116,8 @@ class LiveMap {
   mutable std::condition_variable cv_;
   MapSnapshot snap_;
   std::vector<std::vector<world::Vec2>> trails_;
-  std::vector<std::uint32_t> failsafe_seen_;  // failsafe_steps at the previous publish
+  std::vector<std::uint32_t> failsafe_seen_;
+  const ReconTracker* recon_ = nullptr;  // failsafe_steps at the previous publish
   std::string csv_;
   bool finished_ = false;
   bool closed_ = false;
