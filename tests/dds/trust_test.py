@@ -160,15 +160,18 @@ def test_forged_gs():
     start, and states a step ahead. The onboards follow only their ground station; none
     exits."""
     models = make_models()
-    mf = mission_copy("navigate200", 200)
+    # 1,000 lockstep steps (a few seconds): the forger's reader matches the ground station's
+    # state writer before that writer matches it back, and under load the 200 steps this
+    # used to fly could end inside that gap, so the forger saw no step to forge against.
+    mf = mission_copy("navigate1000", 1000)
     forger = spawn([str(BIN / "loopback_forge"), "--forge", "gs"] + dds_args(), "forge.log")
     need_line("forge.log", "forged mission start 777", 20, "the forger did not start")
     uavs = [onboard(i, models) for i in range(2)]
     for i in range(2):
         need_line(f"onboard{i}.log", "cannot fly mission 777", 20, "the forged start was not refused")
     gs = groundstation(mf, 12)
-    # The last UAV only once the forger hears the ground station's steps: the 200 lockstep
-    # steps take a fraction of a second, less than a late discovery.
+    # The last UAV only once the forger hears the ground station's steps: the 1,000 lockstep
+    # steps take a few seconds, more than a late discovery.
     need_line("forge.log", "matched the ground station's state writer", 20,
               "the forger never matched the ground station")
     uavs.append(onboard(2, models))  # it gets both starts, in either order
@@ -176,7 +179,7 @@ def test_forged_gs():
     forger.send_signal(signal.SIGTERM)
     forger.wait(timeout=10)
     s = summary()
-    healthy(s, 200)
+    healthy(s, 1000)
     if rc not in (0, 1):
         fail(f"exit status {rc}")
     offline_matches(mf, models, 12)
