@@ -16,7 +16,10 @@
 // and 100 UAVs at 10 Hz (several per onboard process), one onboard process per UAV unless
 // --uavs-per-process says otherwise:
 //  scaleN_RATEhz_missed, _step_median_us, _step_p99_us, _ready_s, _load1 (load average
-//               before the run)
+//               before the run); where the time goes: _cpu_s (every process of the run,
+//               start-up included), _gs_cpu_per_step_us (the ground station's CPU per step
+//               while flying, all its threads), _gs_loop_cpu_s (its mission loop's thread),
+//               _publish_us (median: build and write a step's states)
 //  readyN_simple_s, readyN_server_s  start to every UAV ready (the first step can go) with
 //               simple discovery and with the ground station as Discovery Server
 // Models are random-weight actors made with swarm-model; everything runs on loopback.
@@ -24,6 +27,7 @@
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -217,6 +221,14 @@ std::string bench_keystore(const std::string& given, const fs::path& tmp) {
   return rc == 0 ? ks : "";
 }
 
+// CPU seconds of the waited-for children (and theirs: the onboard processes of a run).
+double children_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 double load1() {
   double l = -1.0;
   if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
@@ -260,13 +272,19 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
     Launch launch;
     launch.rate_hz = c.rate;
     launch.uavs_per_process = c.per_process;
+    const double cpu0 = children_cpu_s();
     auto r = mission(tmp, c.n, "realtime", steps, domain++, options.qos_file, "", launch);
+    const double cpu = children_cpu_s() - cpu0;
     std::printf("%s_uavs_per_process=%d\n%s_steps=%s\n%s_missed=%s\n%s_step_median_us=%s\n"
                 "%s_step_p99_us=%s\n%s_ready_s=%s\n%s_load1=%.2f\n",
                 key.c_str(), c.per_process, key.c_str(), r["steps"].c_str(), key.c_str(),
                 r["missed_deadlines"].c_str(), key.c_str(), r["step_median_us"].c_str(),
                 key.c_str(), r["step_p99_us"].c_str(), key.c_str(), r["ready_s"].c_str(),
                 key.c_str(), load);
+    std::printf("%s_cpu_s=%.2f\n%s_gs_cpu_per_step_us=%s\n%s_gs_loop_cpu_s=%s\n"
+                "%s_publish_us=%s\n",
+                key.c_str(), cpu, key.c_str(), r["cpu_per_step_us"].c_str(), key.c_str(),
+                r["loop_cpu_s"].c_str(), key.c_str(), r["phase_publish_us_median"].c_str());
     if (r["outcome"] == "error" || r["outcome"].empty()) {
       std::printf("%s_error=%s\n", key.c_str(), r["error"].empty() ? "no result" : r["error"].c_str());
     }

@@ -154,6 +154,13 @@
       </topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
+        <!-- No heartbeat piggybacked on each sample: with max_samples 1 the history is
+             always full, so Fast DDS sent a heartbeat with every step and every UAV's
+             reader answered it with an ACKNACK (N per step). The periodic heartbeat below
+             (50 ms, only while a sample is unacknowledged) still repairs a lost step within
+             one period, as before: a lost sample's piggybacked heartbeat was lost with it.
+             At 100 Hz each reader acknowledges once per 50 ms instead of every step. -->
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>

@@ -2,6 +2,8 @@
 
 #include "swarm/link/validate.hpp"
 
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <thread>
 
@@ -14,6 +16,17 @@ using Clock = std::chrono::steady_clock;
 std::uint64_t since_ns(Clock::time_point t0) {
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
+}
+
+double cpu_seconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double us_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
 Clock::duration seconds(double s) {
@@ -81,6 +94,13 @@ class Loop {
     std::fprintf(stderr, "swarm-groundstation: every UAV ready after %.2f s; flying\n",
                  result.ready_s);
     result.step_us.reserve(run_.steps());
+    RunResult::Phases& ph = result.phases;
+    for (auto* v : {&ph.publish_us, &ph.advance_us, &ph.status_us, &ph.hooks_us, &ph.polls}) {
+      v->reserve(run_.steps());
+    }
+    const Clock::time_point flight_start = Clock::now();
+    const double cpu0 = cpu_seconds(RUSAGE_SELF);
+    const double loop_cpu0 = cpu_seconds(RUSAGE_THREAD);
     const Clock::duration period = seconds(1.0 / config_.rate_hz);
     Clock::time_point tick = Clock::now();
     bool aborted = false;
@@ -90,10 +110,13 @@ class Loop {
         replan_pending_ = true;
       }
       apply_replace();
+      const Clock::time_point built = Clock::now();
       run_.fill_states(since_ns(t0_), states_);
       link_.expect_actions(run_.alive_count());
       const Clock::time_point sent = Clock::now();
       link_.publish_states(states_);
+      ph.publish_us.push_back(us_since(built));
+      int polls = 0;
       Clock::time_point deadline;
       if (config_.mode == Mode::kLockstep) {
         deadline = sent + seconds(config_.action_timeout);
@@ -121,6 +144,7 @@ class Loop {
         inbox_.clear();
         link_.poll(std::min(deadline, config_.mode == Mode::kLockstep ? resend : deadline),
                    inbox_);
+        ++polls;
         aborted = handle_inbox();
         if (aborted) break;
       }
@@ -131,11 +155,21 @@ class Loop {
       if (aborted) break;
       result.step_us.push_back(all_in ? step_us : -1.0);
       run_.note_step_us(all_in ? step_us : -1.0);
+      ph.polls.push_back(polls);
+      Clock::time_point t = Clock::now();
       run_.advance();
       if (run_.take_reassignment()) publish_groups();
+      ph.advance_us.push_back(us_since(t));
+      t = Clock::now();
       publish_status(link::Outcome::kRunning);
+      ph.status_us.push_back(us_since(t));
+      t = Clock::now();
       if (hooks.progress) hooks.progress(run_);
+      ph.hooks_us.push_back(us_since(t));
     }
+    result.flight_s = std::chrono::duration<double>(Clock::now() - flight_start).count();
+    result.flight_cpu_s = cpu_seconds(RUSAGE_SELF) - cpu0;
+    result.loop_cpu_s = cpu_seconds(RUSAGE_THREAD) - loop_cpu0;
     if (aborted) {
       run_.mark_aborted();
       mission_.command = link::Command::kAbort;

@@ -369,6 +369,18 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
                 static_cast<unsigned long long>(node.refused()),
                 static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us);
     std::printf("ready_s=%.3f\n", result.ready_s);
+    // Where the time goes (docs/scale.md): the loop's other phases, its wake-ups, its CPU.
+    const sg::RunResult::Phases& ph = result.phases;
+    std::printf("phase_publish_us_median=%.1f\nphase_advance_us_median=%.1f\n"
+                "phase_status_us_median=%.1f\nphase_hooks_us_median=%.1f\n"
+                "phase_hooks_us_p99=%.1f\npolls_per_step_median=%.0f\n",
+                sg::step_times(ph.publish_us).median_us, sg::step_times(ph.advance_us).median_us,
+                sg::step_times(ph.status_us).median_us, sg::step_times(ph.hooks_us).median_us,
+                sg::step_times(ph.hooks_us).p99_us, sg::step_times(ph.polls).median_us);
+    const double steps_flown = std::max(1, run.step());
+    std::printf("flight_s=%.3f\nflight_cpu_s=%.3f\nloop_cpu_s=%.3f\ncpu_per_step_us=%.1f\n",
+                result.flight_s, result.flight_cpu_s, result.loop_cpu_s,
+                1e6 * result.flight_cpu_s / steps_flown);
     std::printf("rejected_unauthorised=%llu\nrefused_foreign=%llu\nrefused_commands=%u\n",
                 static_cast<unsigned long long>(node.rejected_unauthorised()),
                 static_cast<unsigned long long>(result.foreign_statuses + result.foreign_actions),

@@ -18,8 +18,10 @@ using TopicId = dds::Participant::TopicId;
 
 namespace {
 
-// Longest sleep of the loop without news: bounds the reaction to stop() and to staleness.
-constexpr std::chrono::milliseconds kIdleWait{20};
+// Longest sleep of the loop without news (stop() and the step timeout wake it anyway); the
+// loop also wakes for each liveliness assertion. 50 ms, not 20: with several UAVs per
+// process every one of their loops woke 50 times a second for nothing (docs/scale.md).
+constexpr std::chrono::milliseconds kIdleWait{50};
 // A status sample at least this often while flying, so operators see progress.
 constexpr std::chrono::milliseconds kStatusPeriod{200};
 // Liveliness assertion period of the status writer: ten per 500 ms lease
@@ -206,6 +208,12 @@ void OnboardNode::answer_if_due() {
   }
   dds::to_msg(a, action_sample_);
   action_writer_->write(&action_sample_);
+  // The onboard path of a step: its states taken -> its action written (docs/scale.md).
+  const double answer_us =
+      std::chrono::duration<double, std::micro>(Clock::now() - state_in_).count();
+  answer_us_sum_ += answer_us;
+  answer_us_max_ = std::max(answer_us_max_, answer_us);
+  ++answers_;
   answered_step_ = k;
   // A status after the first step carries a measured inference time on every mission, even
   // one shorter than the status period; the last step ends the mission on board.
@@ -439,6 +447,7 @@ void OnboardNode::handle_states() {
       continue;
     }
     last_gs_sample_ = Clock::now();
+    state_in_ = last_gs_sample_;
     dds::from_msg(state_sample_, state_msg_);
     if (const link::Refusal why = link::check(state_msg_)) {
       refuse("step states sample", why);
@@ -537,7 +546,8 @@ int OnboardNode::run(const std::string& model_path) {
     // States the listener could not take (it never waits for this lock), and the timeout.
     handle_states();
     answer_if_due();
-    wait_until = Clock::now() + kIdleWait;
+    // The next liveliness assertion is due at last_assert + kAssertPeriod: wake for it.
+    wait_until = std::min(Clock::now() + kIdleWait, last_assert + kAssertPeriod);
     if (agent_->has_mission() && pending_step_ > answered_step_) {
       const auto due = pending_since_ + std::chrono::duration_cast<Clock::duration>(
                                             std::chrono::duration<double>(
@@ -558,6 +568,11 @@ int OnboardNode::run(const std::string& model_path) {
                uav_id_, answered_step_, agent_->failsafe_count(),
                static_cast<unsigned long long>(refused_),
                static_cast<unsigned long long>(ignored_foreign_));
+  // The onboard path (docs/scale.md): a step's states taken -> its action written.
+  std::fprintf(stderr, "swarm-onboard[%d]: states taken -> action written: mean %.0f us, max "
+                       "%.0f us over %llu answers\n",
+               uav_id_, answers_ > 0 ? answer_us_sum_ / static_cast<double>(answers_) : 0.0,
+               answer_us_max_, static_cast<unsigned long long>(answers_));
   return 0;
 }
 

@@ -100,6 +100,17 @@ struct RunResult {
   link::Outcome outcome = link::Outcome::kFailed;
   std::string error;  // set when the mission could not be flown (e.g. UAVs not ready)
   std::vector<double> step_us;  // per step: states out -> all actions in, us
+  // Where the rest of a step's time goes (docs/scale.md, "Where the time goes"), per step in
+  // us: building and writing the states sample; the world step with its records and metrics;
+  // the mission status; the hooks (progress line, live map); and how often the loop woke
+  // (polls) in the step. The process's and the loop thread's CPU seconds during the flight
+  // tell a CPU-bound ground station from one that waits.
+  struct Phases {
+    std::vector<double> publish_us, advance_us, status_us, hooks_us, polls;
+  } phases;
+  double flight_s = 0.0;      // from the first step's states to the end of the last step
+  double flight_cpu_s = 0.0;  // CPU of the whole process (every thread) meanwhile
+  double loop_cpu_s = 0.0;    // CPU of the mission loop's thread meanwhile
   double ready_s = -1.0;        // s from the mission's start to every UAV ready (-1: never)
   std::uint64_t dropped = 0;    // received messages that found no room in the inbox
   std::uint64_t rejected = 0;   // actions rejected (unknown uav or invalid), all UAVs

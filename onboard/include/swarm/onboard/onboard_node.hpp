@@ -149,6 +149,12 @@ class OnboardNode {
   std::uint64_t ignored_foreign_ = 0;
   link::LogLimit foreign_log_;
   std::chrono::steady_clock::time_point last_gs_sample_{};
+  // When the last states sample of the ground station was taken, and the answers' latency
+  // from it (states taken -> action written); under agent_mutex_.
+  std::chrono::steady_clock::time_point state_in_{};
+  double answer_us_sum_ = 0.0;
+  double answer_us_max_ = 0.0;
+  std::uint64_t answers_ = 0;
   // The loss of the previous ground station, reported in every status detail until the
   // first step of the next mission is answered ("" = none).
   std::string gs_lost_note_;
