@@ -120,3 +120,47 @@ TEST(TrainerTrainingRun, RolloutIsReproducibleAndDumpsAppliedActions) {
   const sw::EpisodeMetrics e4 = st::rollout_episode(p, pol, 5, 4);
   EXPECT_NE(e3.returns[3], e4.returns[3]);
 }
+
+// train.shield: the mission's shield flies between the noisy actors and the world, so the
+// training episodes collide far less than the same run without it (same seed: same resets,
+// same noise stream), and the result counts the actions it changed.
+TEST(TrainerTrainingRun, TrainingWithTheShieldFliesShieldedActions) {
+  const auto dir = temp_dir("shield");
+  auto run = [&](bool shield, long long* collisions) {
+    const std::string cfg = (dir / (shield ? "on.yaml" : "off.yaml")).string();
+    {
+      std::ofstream f(cfg);
+      f << "mission: " << SWARM_SOURCE_DIR << "/config/missions/navigate.yaml\n"
+        << "train:\n  algorithm: maddpg\n  batch_size: 128\n  update_every: 25\n  warmup: 2000\n"
+        << "  noise_std: 0.5\n  episodes: 300\n  seed: 3\n  shield: " << (shield ? "true" : "false") << "\n";
+    }
+    const st::TrainConfig config = st::load_train_config(cfg);
+    EXPECT_EQ(config.shield.enabled, shield);
+    EXPECT_DOUBLE_EQ(config.shield.margin, 0.1);  // navigate.yaml's shield section
+    st::TrainOptions opt;
+    opt.out_dir = (dir / (shield ? "on" : "off")).string();
+    opt.quiet = true;
+    opt.git_commit = "test";
+    const st::TrainResult res = st::train(config, opt);
+    std::ifstream csv(opt.out_dir + "/train.csv");
+    std::string line;
+    std::getline(csv, line);
+    *collisions = 0;
+    while (std::getline(csv, line)) {  // episode,reward_0..2,R,uav_collisions,...
+      std::size_t at = 0;
+      for (int k = 0; k < 5; ++k) at = line.find(',', at) + 1;
+      *collisions += std::stoll(line.substr(at));
+    }
+    return res;
+  };
+  long long with = 0, without = 0;
+  const st::TrainResult on = run(true, &with);
+  const st::TrainResult off = run(false, &without);
+  std::printf("training collisions: %lld with the shield, %lld without; %llu actions changed\n", with, without,
+              static_cast<unsigned long long>(on.shield_interventions));
+  EXPECT_EQ(off.shield_interventions, 0u);
+  EXPECT_GT(on.shield_interventions, 0u);
+  EXPECT_GT(without, 0);
+  EXPECT_LT(with * 3, without);
+  std::filesystem::remove_all(dir);
+}

@@ -136,6 +136,8 @@ TrainConfig load_train_config(const std::string& path) {
   c.threads = t.get_int("threads", c.threads, 1, 64);
   c.shared_batch = t.get_bool("shared_batch", c.shared_batch);
   c.team_reward = t.get_double("team_reward", c.team_reward, 0.0, 1.0);
+  c.shield = shield::parse_params(mission.shield, c.mission_path);
+  c.shield.enabled = t.get_bool("shield", false);
   // The default, batch x episode length, can pass INT_MAX (65536 x 100000): clamp it.
   const long long default_warmup =
       std::min(100000000LL, static_cast<long long>(c.batch_size) * c.params.episode_length);

@@ -65,6 +65,11 @@ int cmd_train(const TrainArgs& a) {
   getrusage(RUSAGE_SELF, &ru);
   std::fprintf(stderr, "done: %d episodes, %lld env steps, %lld learning rounds, %.1f s (%.1f s learning), peak RSS %.0f MiB\n",
                r.episodes, r.env_steps, r.learning_rounds, r.wall_s, r.learn_s, ru.ru_maxrss / 1024.0);
+  if (c.shield.enabled) {
+    std::fprintf(stderr, "trained with the shield (train.shield): it changed %llu actions, %.2f per episode\n",
+                 static_cast<unsigned long long>(r.shield_interventions),
+                 static_cast<double>(r.shield_interventions) / std::max(1, r.episodes));
+  }
   return 0;
 }
 

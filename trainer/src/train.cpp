@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "swarm/plot/svg.hpp"
@@ -179,6 +180,7 @@ class EpisodePlayer {
         rew_(static_cast<std::size_t>(n_)),
         r_(static_cast<std::size_t>(n_)),
         u_(static_cast<std::size_t>(n_)) {
+    if (config.shield.enabled) shield_ = std::make_unique<shield::TeamShield>(p_, config.shield);
     metrics_.start(n_);
   }
 
@@ -189,8 +191,11 @@ class EpisodePlayer {
     world::observe_all(p_, s, obs_);
     if (ep == 0) first_obs_ = obs_;
     metrics_.start(n_);
+    if (shield_) shield_->reset();
     for (int t = 1; t <= p_.episode_length; ++t) {
       noisy_actions(noise);
+      // The buffer keeps act_, what the actors chose; the world flies what the shield lets through.
+      if (shield_) res.shield_interventions += static_cast<std::uint64_t>(shield_->apply(s, u_.data()));
       world::step(p_, s, u_.data());
       world::observe_all(p_, s, next_obs_);
       world::rewards(p_, s, r_.data());
@@ -235,6 +240,7 @@ class EpisodePlayer {
   std::vector<double> r_;
   std::vector<world::Vec2> u_;
   world::EpisodeMetrics metrics_;
+  std::unique_ptr<shield::TeamShield> shield_;
 };
 
 // train.svg: the literature-scale return R per episode, as the mean over bins of about

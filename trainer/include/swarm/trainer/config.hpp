@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
 #include "swarm/world/world.hpp"
 
@@ -48,6 +49,11 @@ struct TrainConfig {
   // r_i <- (1 - w) r_i + w * (sum of r_j over i's team). Teams: the UAVs (navigate) or the
   // pursuers, and the targets. The paper trains navigate on the cluster's total (w = 1).
   double team_reward = 0.0;
+  // Train with the collision shield between the actors (with their exploration noise) and
+  // the world: `train.shield: true` turns on the mission's `shield:` section (its margin,
+  // horizon and contacts) for training. The replay buffer keeps the actors' actions, so the
+  // shield is part of the world each agent learns in, as it is when the policy flies.
+  shield::Params shield;
 
   // The mission, with the reward scheme and episode length of this config applied.
   world::MissionParams params;

@@ -27,6 +27,7 @@ struct TrainResult {
   double wall_s = 0.0;
   double learn_s = 0.0;        // time inside learning rounds
   double final_noise_std = 0.0;
+  std::uint64_t shield_interventions = 0;  // actions the shield changed (train.shield)
 };
 
 // Seeding: episode e resets the world with Rng(world::episode_seed(config.seed, e));
