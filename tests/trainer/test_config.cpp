@@ -156,3 +156,32 @@ TEST(TrainerConfig, WhatCannotFitInMemoryIsRefusedNamingTheKey) {
   EXPECT_GT(m.replay, 400u << 20);
   EXPECT_LT(m.total(), st::kMaxTrainingBytes / 4);
 }
+
+TEST(TrainerConfig, ShieldInTrainingTakesTheMissionsShieldAndItsPenaltyNeedsIt) {
+  const auto dir = std::filesystem::temp_directory_path() / ("swarm-cfg-shield-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "s.yaml").string();
+  auto write = [&](const std::string& train) {
+    std::ofstream f(path);
+    f << "mission: " << SWARM_SOURCE_DIR << "/config/missions/reconnaissance.yaml\ntrain:\n" << train;
+  };
+  write("  shield: true\n  shield_penalty: 2.5\n");
+  const st::TrainConfig c = st::load_train_config(path);
+  EXPECT_TRUE(c.shield.enabled);
+  EXPECT_DOUBLE_EQ(c.shield.margin, 0.15);  // reconnaissance.yaml's shield section
+  EXPECT_TRUE(c.shield.contacts);
+  EXPECT_DOUBLE_EQ(c.shield_penalty, 2.5);
+  write("  algorithm: maddpg\n");
+  EXPECT_FALSE(st::load_train_config(path).shield.enabled);  // off unless asked, whatever the mission says
+  for (const std::string bad : {"  shield_penalty: 1\n", "  shield: true\n  shield_penalty: -1\n", "  shield: maybe\n"}) {
+    write(bad);
+    try {
+      st::load_train_config(path);
+      FAIL() << "accepted: " << bad;
+    } catch (const swarm::world::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("s.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("shield"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}

@@ -138,6 +138,10 @@ TrainConfig load_train_config(const std::string& path) {
   c.team_reward = t.get_double("team_reward", c.team_reward, 0.0, 1.0);
   c.shield = shield::parse_params(mission.shield, c.mission_path);
   c.shield.enabled = t.get_bool("shield", false);
+  c.shield_penalty = t.get_double("shield_penalty", 0.0, 0.0, 100.0);
+  if (c.shield_penalty > 0.0 && !c.shield.enabled) {
+    t.fail("shield_penalty", "needs shield: true (the penalty is for the shield's interventions in training)");
+  }
   // The default, batch x episode length, can pass INT_MAX (65536 x 100000): clamp it.
   const long long default_warmup =
       std::min(100000000LL, static_cast<long long>(c.batch_size) * c.params.episode_length);

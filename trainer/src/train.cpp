@@ -179,7 +179,8 @@ class EpisodePlayer {
         act_(static_cast<std::size_t>(n_ * world::kActDim)),
         rew_(static_cast<std::size_t>(n_)),
         r_(static_cast<std::size_t>(n_)),
-        u_(static_cast<std::size_t>(n_)) {
+        u_(static_cast<std::size_t>(n_)),
+        proposed_(u_.size()) {
     if (config.shield.enabled) shield_ = std::make_unique<shield::TeamShield>(p_, config.shield);
     metrics_.start(n_);
   }
@@ -195,11 +196,22 @@ class EpisodePlayer {
     for (int t = 1; t <= p_.episode_length; ++t) {
       noisy_actions(noise);
       // The buffer keeps act_, what the actors chose; the world flies what the shield lets through.
-      if (shield_) res.shield_interventions += static_cast<std::uint64_t>(shield_->apply(s, u_.data()));
+      if (shield_) {
+        proposed_ = u_;
+        res.shield_interventions += static_cast<std::uint64_t>(shield_->apply(s, u_.data()));
+      }
       world::step(p_, s, u_.data());
       world::observe_all(p_, s, next_obs_);
       world::rewards(p_, s, r_.data());
       mix_team_rewards(p_, config_.team_reward, r_.data(), rew_.data());
+      if (shield_ && config_.shield_penalty > 0.0) {
+        for (int i = 0; i < n_; ++i) {  // the shield returns a safe action unchanged, bit for bit
+          const auto k = static_cast<std::size_t>(i);
+          if (u_[k].x != proposed_[k].x || u_[k].y != proposed_[k].y) {
+            rew_[k] -= static_cast<float>(config_.shield_penalty);
+          }
+        }
+      }
       metrics_.add(t, world::metrics(p_, s), r_.data());
       buffer_.add(obs_.data(), act_.data(), rew_.data(), next_obs_.data());
       obs_.swap(next_obs_);
@@ -238,7 +250,7 @@ class EpisodePlayer {
   world::Rng noise_rng_;
   std::vector<float> obs_, next_obs_, first_obs_, act_, rew_;
   std::vector<double> r_;
-  std::vector<world::Vec2> u_;
+  std::vector<world::Vec2> u_, proposed_;
   world::EpisodeMetrics metrics_;
   std::unique_ptr<shield::TeamShield> shield_;
 };

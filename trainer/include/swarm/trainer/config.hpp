@@ -54,6 +54,10 @@ struct TrainConfig {
   // horizon and contacts) for training. The replay buffer keeps the actors' actions, so the
   // shield is part of the world each agent learns in, as it is when the policy flies.
   shield::Params shield;
+  // With the shield in training: this is taken from the training reward of an agent in
+  // every step where the shield changed its action, so the actors learn to need it less
+  // instead of leaning on it (0: the shield only flies).
+  double shield_penalty = 0.0;
 
   // The mission, with the reward scheme and episode length of this config applied.
   world::MissionParams params;
