@@ -171,9 +171,15 @@ TEST(TrainerConfig, ShieldInTrainingTakesTheMissionsShieldAndItsPenaltyNeedsIt) 
   EXPECT_DOUBLE_EQ(c.shield.margin, 0.15);  // reconnaissance.yaml's shield section
   EXPECT_TRUE(c.shield.contacts);
   EXPECT_DOUBLE_EQ(c.shield_penalty, 2.5);
+  write("  shield: true\n  shield_margin: 0\n  shield_horizon: 2\n");  // training's own margin and horizon
+  const st::TrainConfig own = st::load_train_config(path);
+  EXPECT_DOUBLE_EQ(own.shield.margin, 0.0);
+  EXPECT_EQ(own.shield.horizon, 2);
+  EXPECT_TRUE(own.shield.contacts);
   write("  algorithm: maddpg\n");
   EXPECT_FALSE(st::load_train_config(path).shield.enabled);  // off unless asked, whatever the mission says
-  for (const std::string bad : {"  shield_penalty: 1\n", "  shield: true\n  shield_penalty: -1\n", "  shield: maybe\n"}) {
+  for (const std::string bad : {"  shield_penalty: 1\n", "  shield: true\n  shield_penalty: -1\n", "  shield: maybe\n",
+                            "  shield: true\n  shield_horizon: 0\n", "  shield: true\n  shield_margin: .nan\n"}) {
     write(bad);
     try {
       st::load_train_config(path);

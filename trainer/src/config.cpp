@@ -138,6 +138,10 @@ TrainConfig load_train_config(const std::string& path) {
   c.team_reward = t.get_double("team_reward", c.team_reward, 0.0, 1.0);
   c.shield = shield::parse_params(mission.shield, c.mission_path);
   c.shield.enabled = t.get_bool("shield", false);
+  // The shield of training may differ from the mission's (a smaller margin or horizon
+  // intervenes only when a collision is near, so the actors' actions keep their effect).
+  c.shield.margin = t.get_double("shield_margin", c.shield.margin, 0.0, 10.0);
+  c.shield.horizon = t.get_int("shield_horizon", c.shield.horizon, 1, shield::kMaxHorizon);
   c.shield_penalty = t.get_double("shield_penalty", 0.0, 0.0, 100.0);
   if (c.shield_penalty > 0.0 && !c.shield.enabled) {
     t.fail("shield_penalty", "needs shield: true (the penalty is for the shield's interventions in training)");

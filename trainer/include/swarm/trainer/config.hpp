@@ -51,7 +51,8 @@ struct TrainConfig {
   double team_reward = 0.0;
   // Train with the collision shield between the actors (with their exploration noise) and
   // the world: `train.shield: true` turns on the mission's `shield:` section (its margin,
-  // horizon and contacts) for training. The replay buffer keeps the actors' actions, so the
+  // horizon and contacts) for training; train.shield_margin and train.shield_horizon
+  // override the first two. The replay buffer keeps the actors' actions, so the
   // shield is part of the world each agent learns in, as it is when the policy flies.
   shield::Params shield;
   // With the shield in training: this is taken from the training reward of an agent in

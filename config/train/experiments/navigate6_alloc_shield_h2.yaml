@@ -1,4 +1,4 @@
-# Experiment (docs/results.md, "What we tried"): navigate6_alloc_shield.yaml with shield_penalty 5: trained with the shield, and 5 taken from a UAV's training reward in each step where the shield changed its action (issue 11 part 3).
+# Experiment (docs/results.md, "What we tried"): navigate6_alloc_shield.yaml with a training shield that intervenes only when a collision is near (margin 0, horizon 2; the mission's: 0.1 m, 6 steps), so the actors' actions keep their effect (issue 11 part 3).
 mission: ../../missions/navigate6.yaml   # relative to this file
 train:
   algorithm: improved
@@ -26,4 +26,5 @@ train:
   checkpoint_every: 1000 # episodes
   threads: 1
   shield: true           # fly the mission's shield in training (the buffer keeps the actors' actions)
-  shield_penalty: 5      # taken from the reward when the shield changed the action
+  shield_margin: 0       # m (the mission's: 0.1)
+  shield_horizon: 2      # steps (the mission's: 6)
