@@ -56,7 +56,9 @@ void Report::load() {
   if (!opt_.experiments.empty()) {
     std::vector<fs::path> dirs;
     for (const auto& e : fs::directory_iterator(opt_.experiments)) {
-      if (fs::exists(e.path() / "eval.json")) dirs.push_back(e.path());
+      // The 3-UAV experiments only: Fig. 11's collisions of 6 UAVs are on another scale.
+      const bool six = e.path().filename().string().rfind("navigate6_", 0) == 0;
+      if (fs::exists(e.path() / "eval.json") && !six) dirs.push_back(e.path());
     }
     std::sort(dirs.begin(), dirs.end());
     for (const auto& d : dirs) experiment_runs_.push_back(read_run(d, "navigate", d.filename().string(), 1));

@@ -201,11 +201,18 @@ void Report::experiments() {
     if (e.path().extension() == ".yaml") configs.push_back(e.path());
   }
   std::sort(configs.begin(), configs.end());
+  auto baseline6 = [&](const std::string& policy) {
+    const auto it = figures_.find("baseline.navigate6." + policy + ".R");
+    return it == figures_.end() ? std::string("missing") : it->second;
+  };
   md_ << "## What we tried for the navigate targets\n\n"
       << "Each row is one config of `config/train/experiments/`, run by `scripts/experiments.sh NAME` (seed 1, "
       << "evaluated on the same episodes as the tables above); the results are in `docs/results/experiments/NAME/`.\n\n"
+      << "R and collisions with the shield on are flown with the config's committed mission file (its `shield:` "
+         "section); navigate6 rows are 6-UAV missions (their R is on another scale: random "
+      << baseline6("random") << ", the oracle " << baseline6("oracle") << ").\n\n"
       << "| experiment | what it changes (the config's first line) | episodes | R | collisions / episode | "
-         "success rate |\n|---|---|---|---|---|---|\n";
+         "success rate | R, shield on | avoidable collisions, shield on |\n|---|---|---|---|---|---|---|---|\n";
   const std::regex done("done: ([0-9]+) episodes");
   for (const auto& c : configs) {
     const std::string name = c.stem().string();
@@ -216,7 +223,7 @@ void Report::experiments() {
     const fs::path d = opt_.experiments / name;
     if (opt_.experiments.empty() || !fs::exists(d / "eval.json")) {
       for (const std::string k : {"R", "collisions", "success_rate"}) record("experiments." + name + "." + k, NAN, 1);
-      md_ << "| " << name << " | " << first << " | not run | | | |\n";
+      md_ << "| " << name << " | " << first << " | not run | | | | | |\n";
       continue;
     }
     const json e = read_json(d / "eval.json");
@@ -237,9 +244,17 @@ void Report::experiments() {
     }
     for (const std::string k : {"R", "collisions", "success_rate"})
       record("experiments." + name + "." + k, eval_value(e, k).value_or(NAN), k == "R" ? 1 : 2);
+    std::string shielded = " - | - |";
+    if (fs::exists(d / "eval_shield.json")) {
+      const json es = read_json(d / "eval_shield.json");
+      record("experiments." + name + ".shield_R", eval_value(es, "R").value_or(NAN), 1);
+      record("experiments." + name + ".shield_avoidable", eval_value(es, "avoidable_collisions").value_or(NAN), 3);
+      shielded = " " + figures_["experiments." + name + ".shield_R"] + " | " +
+                 figures_["experiments." + name + ".shield_avoidable"] + " |";
+    }
     md_ << "| " << name << " | " << first << " | " << episodes << " | " << figures_["experiments." + name + ".R"]
         << " | " << figures_["experiments." + name + ".collisions"] << " | "
-        << figures_["experiments." + name + ".success_rate"] << " |\n";
+        << figures_["experiments." + name + ".success_rate"] << " |" << shielded << "\n";
   }
   md_ << "\n";
 }

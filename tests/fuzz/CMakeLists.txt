@@ -19,7 +19,7 @@ target_link_libraries(fuzz_mission PRIVATE swarm::plan swarm::warnings)
 add_executable(fuzz_train_config fuzz_train_config.cpp
   ${PROJECT_SOURCE_DIR}/trainer/src/config.cpp ${swarm_fuzz_common})
 target_include_directories(fuzz_train_config PRIVATE ${PROJECT_SOURCE_DIR}/trainer/include)
-target_link_libraries(fuzz_train_config PRIVATE swarm::world swarm::warnings)
+target_link_libraries(fuzz_train_config PRIVATE swarm::world swarm::shield swarm::warnings)
 
 add_executable(fuzz_dds fuzz_dds.cpp ${swarm_fuzz_common})
 target_link_libraries(fuzz_dds PRIVATE swarm::dds swarm::warnings)

@@ -1,11 +1,11 @@
-# Experiment (docs/results.md, "What we tried"): navigate6_alloc_shield.yaml with a training shield that intervenes only when a collision is near (margin 0, horizon 2; the mission's: 0.1 m, 6 steps), so the actors' actions keep their effect (issue 11 part 3).
+# Experiment (docs/results.md, "What we tried"): navigate6_alloc.yaml with learning rates 1e-3 (issue 11 part 3: 6 UAVs did not learn at 1e-2).
 mission: ../../missions/navigate6.yaml   # relative to this file
 train:
   algorithm: improved
   actor_hidden: [128, 128]
   critic_hidden: [128, 128]
-  lr_actor: 0.01
-  lr_critic: 0.01
+  lr_actor: 0.001
+  lr_critic: 0.001
   gamma: 0.95
   tau: 0.01              # Polyak rate per learning round
   batch_size: 1024
@@ -25,6 +25,3 @@ train:
   seed: 1
   checkpoint_every: 1000 # episodes
   threads: 1
-  shield: true           # fly the mission's shield in training (the buffer keeps the actors' actions)
-  shield_margin: 0       # m (the mission's: 0.1)
-  shield_horizon: 2      # steps (the mission's: 6)
