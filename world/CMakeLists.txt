@@ -7,6 +7,7 @@ add_library(swarm_world
   src/episode.cpp
   src/file.cpp
   src/groups.cpp
+  src/groups_navigate.cpp
 )
 add_library(swarm::world ALIAS swarm_world)
 target_include_directories(swarm_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -7,7 +7,8 @@ add_executable(trainer_tests
   test_config.cpp
   test_training_run.cpp
   test_cli.cpp
-  test_eval.cpp)
+  test_eval.cpp
+  test_eval_navgroups.cpp)
 target_link_libraries(trainer_tests PRIVATE swarm::trainer swarm::warnings GTest::gtest_main
   nlohmann_json::nlohmann_json)
 # test_cli.cpp runs the real program.
@@ -24,6 +25,12 @@ add_test(NAME functional_eval_refuses_models_of_another_n
   COMMAND sh -c "set -e; rc=0; \"$1\" eval --models \"$2/models/navigate\" \
       --mission \"$2/config/missions/navigate6.yaml\" --episodes 1 2> \"$3/n_mismatch.err\" || rc=$?; \
     test $rc -ne 0; grep -q '3 model files (trained for 3 UAVs) but .*navigate6.yaml has 6 UAVs' \"$3/n_mismatch.err\""
+    sh $<TARGET_FILE:swarm-trainer> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+# In groups of three (world.group_size) the mission takes 3-UAV models, and refuses 6-UAV ones.
+add_test(NAME functional_eval_groups_refuse_models_of_another_n
+  COMMAND sh -c "set -e; rc=0; \"$1\" eval --models \"$2/models/navigate6\" \
+      --mission \"$2/config/missions/reconnaissance6_groups.yaml\" --episodes 1 2> \"$3/g_mismatch.err\" || rc=$?; \
+    test $rc -ne 0; grep -q '6 model files (trained for 6 UAVs) but .*reconnaissance6_groups.yaml flies 6 UAVs in groups of 3; each group has 3 UAVs' \"$3/g_mismatch.err\""
     sh $<TARGET_FILE:swarm-trainer> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 if(TARGET swarm_groundstation)
   add_test(NAME functional_groundstation_refuses_models_of_another_n

@@ -145,7 +145,20 @@ int cmd_eval(const EvalArgs& a) {
   }
   if (!have_params) throw std::runtime_error("eval: give --models DIR or --mission FILE");
   const int n = world::num_agents(params);
-  if (kind == trainer::PolicyKind::kActor && params.group_size > 0) {
+  if (kind == trainer::PolicyKind::kActor && world::navigate_groups(params)) {
+    // Navigate in groups: the actors of a group_size-UAV navigate world, UAV `slot` of each
+    // group flying agent<slot>.actor on its group observation (world/groups.hpp).
+    const int g = params.group_size;
+    policy::require_agent_count(a.models, policy::model_files(a.models), g,
+                                (a.mission.empty() ? std::string("the mission stored in the models") : a.mission) +
+                                    " flies " + std::to_string(n) + " UAVs in groups of " + std::to_string(g) +
+                                    "; each group");
+    for (int i = 0; i < g; ++i) {
+      if (actors[i].meta.obs_dim != world::group_obs_dim(params, 0))
+        throw std::runtime_error(policy::model_path(a.models, i) + ": obs_dim " + std::to_string(actors[i].meta.obs_dim) +
+                                 " but its group observation has " + std::to_string(world::group_obs_dim(params, 0)));
+    }
+  } else if (kind == trainer::PolicyKind::kActor && params.group_size > 0) {
     // In groups: the actors of a group_size-pursuer, one-target world (slot order, then the
     // target), each on its group observation (world/groups.hpp).
     const int g = params.group_size;

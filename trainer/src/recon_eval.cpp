@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 namespace swarm::trainer {
 namespace {
@@ -28,14 +29,20 @@ EpisodeStats episode_with_loss(const world::MissionParams& p, const plan::ReconS
   if (shield != nullptr) shield->reset();
   sink(0, s, nullptr);
   replanned = first.planned_fraction;
+  // In groups (world/groups.hpp): assigned on the planned points, as rollout_episode does;
+  // at the re-plan the groups keep their members and their landmarks are matched again.
+  world::Groups groups;
+  if (p.group_size > 0) groups = world::assign_groups(p, s);
+  const world::Groups* gp = p.group_size > 0 ? &groups : nullptr;
   for (int t = 1; t <= p.episode_length; ++t) {
     if (t - 1 == at) {  // the step boundary after the loss
       const std::vector<world::Vec2> parked{s.p[static_cast<std::size_t>(lost)]};
       const plan::Plan re = plan::plan_for(spec, p.num_uavs - 1, parked);
       s.fixed = plan::replan_places(re.points, parked);
       replanned = re.planned_fraction;
+      if (gp != nullptr) world::relandmark_groups(p, s, groups);
     }
-    policy.act(p, s, rng, u.data());
+    policy.act(p, s, rng, u.data(), gp);
     if (shield != nullptr) out.shield_interventions += shield->apply(s, u.data());
     if (t - 1 >= at) u[static_cast<std::size_t>(lost)] = {0.0, 0.0};
     world::step(p, s, u.data());
@@ -57,6 +64,7 @@ ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::Recon
   sum.seed = seed;
   sum.episodes = n;
   sum.uavs = p.num_uavs;
+  sum.group_size = p.group_size;
   sum.episode_length = p.episode_length;
   sum.radius = spec.radius;
   sum.shield = shield_params;
@@ -128,7 +136,7 @@ std::string recon_table(const ReconEvalSummary& s) {
   }
   std::snprintf(
       buf, sizeof buf,
-      "mission reconnaissance, %d UAVs, footprint %.3f m, policy %s, shield %s, %d episodes of %d "
+      "mission reconnaissance, %d UAVs%s, footprint %.3f m, policy %s, shield %s, %d episodes of %d "
       "steps, seed %llu\n"
       "  planned points      %s\n"
       "  planned_fraction    %.4f (Lloyd alone %.4f)\n"
@@ -137,7 +145,8 @@ std::string recon_table(const ReconEvalSummary& s) {
       "  collisions          %.3f / episode, %.3f beyond the spawn floor; collision-free %.3f\n"
       "  shield              %.2f interventions / episode\n"
       "  goal + safe         %.3f (covered >= %.2f x planned, collisions within the success rule)\n",
-      s.uavs, s.radius, s.policy.c_str(), s.shield.enabled ? "on" : "off", s.episodes,
+      s.uavs, s.group_size > 0 ? (" in groups of " + std::to_string(s.group_size)).c_str() : "", s.radius,
+      s.policy.c_str(), s.shield.enabled ? "on" : "off", s.episodes,
       s.episode_length, static_cast<unsigned long long>(s.seed), points.c_str(),
       s.plan.planned_fraction, s.plan.lloyd_fraction, s.covered.mean, s.covered.ci95,
       s.covered_min, s.ratio.mean, s.ratio.ci95, s.ratio_min, kReconGoalShare, s.goal_rate,
@@ -155,6 +164,7 @@ std::string recon_json(const ReconEvalSummary& s) {
   j["episodes"] = s.episodes;
   j["episode_length"] = s.episode_length;
   j["uavs"] = s.uavs;
+  if (s.group_size > 0) j["group_size"] = s.group_size;
   j["footprint_radius"] = s.radius;
   nlohmann::json points = nlohmann::json::array();
   for (const world::Vec2& q : s.plan.points) points.push_back({q.x, q.y});

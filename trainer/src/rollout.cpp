@@ -117,7 +117,10 @@ void JointPolicy::act_own(const world::MissionParams& p, const world::State& s, 
     case PolicyKind::kActor: {
       if (groups != nullptr) {
         const int g = p.group_size;
-        if (static_cast<int>(runners_.size()) != g + 1)
+        if (world::navigate_groups(p) && static_cast<int>(runners_.size()) != g)
+          throw std::invalid_argument("JointPolicy: " + std::to_string(runners_.size()) + " actors, a mission in groups of " +
+                                      std::to_string(g) + " flies those of " + std::to_string(g) + " UAVs");
+        if (!world::navigate_groups(p) && static_cast<int>(runners_.size()) != g + 1)
           throw std::invalid_argument("JointPolicy: " + std::to_string(runners_.size()) + " actors, a mission in groups of " +
                                       std::to_string(g) + " flies those of " + std::to_string(g) + " pursuers and a target");
         const world::AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};

@@ -238,6 +238,18 @@ MissionParams parse_world(MapReader& w, Mission mission) {
     p.occupy_radius = w.get_double("occupy_radius", p.occupy_radius, 1e-6, 10.0);
     MapReader uav = w.child("uav");
     read_kind(uav, p.uav);
+    // Groups (docs/world.md "Strikes and groups"): UAVs and landmarks in groups of group_size.
+    p.group_size = w.get_int("group_size", p.group_size, 0, kMaxGroupSize);
+    if (p.group_size > 0 && (p.num_uavs % p.group_size != 0 || p.num_landmarks != p.num_uavs)) {
+      w.fail("group_size", std::to_string(p.num_uavs) + " UAVs and " + std::to_string(p.num_landmarks) +
+                               " landmarks do not make groups of " + std::to_string(p.group_size) +
+                               " (uavs = landmarks = group_size x groups)");
+    }
+    if (p.group_size > 0 && (p.num_uavs / p.group_size > kMaxGroupTargets || p.num_uavs > kMaxNavGroupUavs)) {
+      w.fail("group_size", "navigate groups fly at most " + std::to_string(kMaxGroupTargets) + " groups and " +
+                               std::to_string(kMaxNavGroupUavs) + " UAVs, not " + std::to_string(p.num_uavs) +
+                               " UAVs in groups of " + std::to_string(p.group_size));
+    }
   } else {
     p.num_targets = w.get_int("targets", p.num_targets, 1, kMaxAgents - p.num_uavs);
     p.num_obstacles = w.get_int("obstacles", p.num_obstacles, 0, kMaxPlaces);
@@ -353,6 +365,7 @@ std::string mission_yaml(const MissionParams& p, const std::string& comment) {
        << "\n  landmark_spawn: " << num(p.landmark_spawn)
        << "\n  occupy_radius: " << num(p.occupy_radius) << "\n  uav: " << kind_yaml(p.uav)
        << "\n";
+    if (p.group_size > 0) os << "  group_size: " << p.group_size << "\n";  // absent without groups
   } else {
     os << "  pursuers: " << p.num_uavs << "\n  targets: " << p.num_targets
        << "\n  obstacles: " << p.num_obstacles << "\n  obstacle_size: " << num(p.obstacle_size)

@@ -1,5 +1,6 @@
 // Groups of pursuers for several targets (swarm/world/groups.hpp says the algorithm).
 #include "swarm/world/groups.hpp"
+#include "groups_navigate.hpp"
 
 #include <limits>
 #include <stdexcept>
@@ -12,7 +13,7 @@ namespace {
 
 void require_groups(const MissionParams& p) {
   if (p.mission != Mission::kRoundup || p.group_size <= 0) {
-    throw std::invalid_argument("groups: the mission flies no groups (roundup with group_size > 0)");
+    throw std::invalid_argument("groups: the mission flies no roundup groups (roundup with group_size > 0)");
   }
   validate(p);
 }
@@ -74,6 +75,7 @@ Groups groups_from_map(const MissionParams& p, const std::vector<int>& target_in
 }
 
 Groups assign_groups(const MissionParams& p, const State& s) {
+  if (navigate_groups(p)) return assign_navigate_groups(p, s);
   require_groups(p);
   const int n = p.num_uavs;
   const int k = p.num_targets;
@@ -122,6 +124,11 @@ int group_chasing(const Groups& g, int target) {
 MissionParams group_params(const MissionParams& p) {
   MissionParams q = p;
   q.num_uavs = p.group_size;
+  if (p.mission == Mission::kNavigate) {
+    q.num_landmarks = p.group_size;
+    q.group_size = 0;
+    return q;
+  }
   q.num_targets = 1;
   q.strike = false;
   q.group_size = 0;
@@ -130,6 +137,7 @@ MissionParams group_params(const MissionParams& p) {
 
 int group_obs_dim(const MissionParams& p, int agent) {
   const MissionParams q = group_params(p);
+  if (p.mission == Mission::kNavigate) return obs_dim(q, 0);
   return obs_dim(q, agent < p.num_uavs ? 0 : q.num_uavs);
 }
 
@@ -153,6 +161,10 @@ void observe_in_group(const MissionParams& p, const Groups& g, int grp, int targ
 }  // namespace
 
 void observe_group(const MissionParams& p, const Groups& g, int agent, const AgentsView& view, float* out) {
+  if (p.mission == Mission::kNavigate) {
+    observe_navigate_group(p, g, agent, view, out);
+    return;
+  }
   const int grp = g.group_of[static_cast<std::size_t>(agent)];
   observe_in_group(p, g, grp, g.target_of[static_cast<std::size_t>(grp)], g.slot_of[static_cast<std::size_t>(agent)],
                    view, out);

@@ -146,10 +146,16 @@ void validate(const MissionParams& p) {
   check(std::isfinite(p.reward_margin) && p.reward_margin >= 0 && p.reward_margin <= 1.0,
         "reward_margin", "in [0, 1] m");
   check(!p.strike || p.mission == Mission::kRoundup, "strike", "false outside roundup");
-  check(p.group_size == 0 ||
-            (p.mission == Mission::kRoundup && p.group_size >= 1 && p.group_size <= kMaxGroupSize &&
-             p.num_targets <= kMaxGroupTargets && p.num_uavs == p.group_size * p.num_targets),
+  check(p.group_size == 0 || p.mission == Mission::kNavigate ||
+            (p.group_size >= 1 && p.group_size <= kMaxGroupSize && p.num_targets <= kMaxGroupTargets &&
+             p.num_uavs == p.group_size * p.num_targets),
         "group_size", "0, or in roundup in [1, 8] with pursuers = group_size x targets and at most 4 targets");
+  check(p.group_size == 0 || p.mission == Mission::kRoundup ||
+            (p.group_size >= 1 && p.group_size <= kMaxGroupSize && p.num_uavs % p.group_size == 0 &&
+             p.num_uavs / p.group_size <= kMaxGroupTargets && p.num_uavs <= kMaxNavGroupUavs &&
+             p.num_landmarks == p.num_uavs),
+        "group_size", "0, or in navigate in [1, 8] with uavs = landmarks = group_size x groups, at most 4 groups "
+        "and 12 UAVs");
   check(episode_record_bytes(p.episode_length, num_agents(p)) <= kMaxEpisodeBytes,
         "episode_length", "such that (episode_length + 1) x agents x 64 bytes fits in 1 GiB");
 }

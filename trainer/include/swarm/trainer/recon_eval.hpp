@@ -22,6 +22,7 @@ struct ReconEvalSummary {
   std::uint64_t seed = 0;
   int episodes = 0;
   int uavs = 0;
+  int group_size = 0;  // UAVs per group (world.group_size; 0 = no groups)
   int episode_length = 0;
   double radius = 0.0;  // m
   plan::Plan plan;      // the points and planned_fraction

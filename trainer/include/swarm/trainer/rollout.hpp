@@ -46,6 +46,8 @@ class JointPolicy {
   // kActor: one actor per agent, in agent order. A mission in groups (group_size g > 0)
   // takes the g + 1 actors of a g-pursuer, one-target world instead: a pursuer flies the
   // actor of its slot in its group, a target the last one, each on its group observation.
+  // Navigate in groups: the g actors of a g-UAV navigate world, UAV `slot` of a group the
+  // slot's actor.
   explicit JointPolicy(const std::vector<policy::Actor>& actors);
   PolicyKind kind() const { return kind_; }
   // `groups`: the mission's groups (required when p.group_size > 0 and actors fly).

@@ -1,0 +1,42 @@
+# Reconnaissance with 6 UAVs in two groups of three (issue 11; docs/missions.md): the mission
+# of reconnaissance6.yaml (the same area, footprint, planner, shield and run), but each UAV
+# observes only its group's three UAVs and three points, so the trained 3-UAV navigate actors
+# fly it: swarm-trainer eval --models models/navigate --mission THIS_FILE.
+# reconnaissance6.yaml stays the flat 6-UAV mission of the 6-UAV actors (models/navigate6).
+mission: reconnaissance
+reconnaissance:
+  # The area: a polygon, vertices in order (either sense), m. Here the 2 m x 2 m square the
+  # navigate actors were trained in (landmarks spawn in [-1, 1]^2: world.landmark_spawn).
+  area: [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+  # Each UAV's detection footprint on the ground: a disc of `radius` m, or the cone of a
+  # camera at `altitude` m with a full field of view of `fov` degrees
+  # (radius = altitude * tan(fov / 2)).
+  footprint: {radius: 0.45}
+  grid: 60               # cells per side of the planning grid
+  eval_grid: 200         # cells per side of the grid the covered fractions are estimated on
+  lloyd_iterations: 100  # Lloyd relaxation rounds (it stops earlier once the points settle)
+  search_iterations: 400 # rounds of the local search on the covered fraction
+  seed: 1                # k-means++ initialisation of the points
+  restarts: 8            # starts (k-means++ draws) planned; the one covering most is flown
+  separation: 0.45       # m kept between two points: 2 x uav.size + the shield margin
+world:
+  uavs: 6                # one point per UAV (landmarks = uavs)
+  group_size: 3          # two groups of 3 UAVs and 3 points (docs/world.md "Strikes and groups")
+  episode_length: 50     # steps: the navigate actors settle on their points within ~25
+success:
+  max_collisions: 0
+  count: avoidable
+shield:
+  enabled: true
+  margin: 0.15           # m beyond the two radii; navigate.yaml has 0.1 (docs/missions.md)
+  horizon: 6
+  # Predict the contact forces too: a pair overlapping at reset bounces apart at full
+  # speed, into a third UAV that took both as still (docs/shield.md, docs/missions.md).
+  contacts: true
+run:
+  seed: 1
+  mode: lockstep
+  rate_hz: 10
+  ready_timeout: 20
+  action_timeout: 2
+  steps: 0
