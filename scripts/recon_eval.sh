@@ -3,7 +3,8 @@
 # covered fractions of config/missions/reconnaissance.yaml (3 UAVs) with the shipped
 # navigate actors (shield on as shipped, and off, and with UAV 1 lost at step 10 or 20 and
 # the others re-planned), and of reconnaissance6.yaml (6 UAVs)
-# with models/navigate6 when it is there, each beside the oracle and random policies, on
+# with models/navigate6 when it is there, of reconnaissance6_groups.yaml (6 UAVs in two
+# groups of three with the 3-UAV actors), each beside the oracle and random policies, on
 # held-out episodes (seed 200000; the shield margin was chosen on seed 100000), then
 # tables.md. Needs a build (scripts/test.sh or scripts/demo.sh builds one).
 #
@@ -40,6 +41,11 @@ else
   rm -f "$out/recon6_actor.json" "$out/recon6_actor.txt"
   swarm_log "no models/navigate6: 6 UAVs with the oracle and random policies only"
 fi
+# Six UAVs in two groups of three (world.group_size: 3), flown by the 3-UAV navigate actors.
+run recon6_groups_actor reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate"
+run recon6_groups_actor_shield_off reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --shield off
+run recon6_groups_actor_lose1at10 reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --lose 1@10
+run recon6_groups_actor_lose1at20 reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --lose 1@20
 run recon6_oracle reconnaissance6.yaml --policy oracle
 run recon6_random reconnaissance6.yaml --policy random
 
@@ -53,7 +59,8 @@ for f in sorted(out.glob("recon*.json")):
     lost = f", UAV {j['lost_uav']} lost at step {j['lost_at_step']}" if "lost_uav" in j else ""
     planned = (f"{j['replanned_fraction']['mean']:.4f} (re-planned; {j['planned_fraction']:.4f} for all)"
                if lost else f"{j['planned_fraction']:.4f}")
-    rows.append(f"| {f.stem} | {j['uavs']}{lost} | {j['policy']} | {'on' if j['shield']['enabled'] else 'off'} "
+    groups = f" in groups of {j['group_size']}" if "group_size" in j else ""
+    rows.append(f"| {f.stem} | {j['uavs']}{groups}{lost} | {j['policy']} | {'on' if j['shield']['enabled'] else 'off'} "
                 f"| {planned} | {c['mean']:.4f} ± {c['ci95']:.4f} (min {c['min']:.4f}) "
                 f"| {r['mean']:.4f} (min {r['min']:.4f}) | {j['goal_rate']:.3f} "
                 f"| {j['collisions_beyond_floor']['mean']:.3f} | {j['collision_free_rate']:.3f} |")

@@ -220,7 +220,11 @@ class Loop {
   void set_groups(link::MissionInfo& m) const {
     const world::Groups& g = run_.groups();
     if (g.size == 0) return;
-    for (int i = 0; i < run_.params().num_uavs; ++i) m.uavs[static_cast<std::size_t>(i)].target = world::target_of_pursuer(g, i);
+    const bool navigate = world::navigate_groups(run_.params());  // target: the matched landmark
+    for (int i = 0; i < run_.params().num_uavs; ++i) {
+      m.uavs[static_cast<std::size_t>(i)].target =
+          navigate ? g.landmark_of[static_cast<std::size_t>(i)] : world::target_of_pursuer(g, i);
+    }
   }
 
   // A strike moved a group to another target: the next step's states carry the new

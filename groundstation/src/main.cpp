@@ -134,6 +134,17 @@ int parse_options(int argc, char** argv, Options& o) {
   return swarm::cli::parse(app, argc, argv);
 }
 
+// Navigate: the UAV count the models must be trained for (in groups, a group's: world/groups.hpp),
+// and how the mission is named in the refusal.
+int navigate_models(const swarm::world::MissionParams& p) {
+  return p.group_size > 0 ? p.group_size : swarm::world::num_agents(p);
+}
+std::string navigate_label(const swarm::world::MissionParams& p, const std::string& file) {
+  if (p.group_size == 0) return file;
+  return file + " flies " + std::to_string(p.num_uavs) + " UAVs in groups of " + std::to_string(p.group_size) +
+         "; each group";
+}
+
 // Reads the mission file and applies the command line to it; warns about options that do
 // nothing. Throws on bad input, naming the file and key.
 Mission build_mission(const Options& o) {
@@ -151,14 +162,14 @@ Mission build_mission(const Options& o) {
     // Navigate: models for another UAV count are refused before the mission starts (issue 11 part 3).
     if (m.file.params.mission == swarm::world::Mission::kNavigate) {
       swarm::policy::require_agent_count(o.require_models, swarm::policy::model_files(o.require_models),
-                                         swarm::world::num_agents(m.file.params), o.mission_file);
+                                         navigate_models(m.file.params), navigate_label(m.file.params, o.mission_file));
     }
     // The checksums are those of the files each UAV flies (require_models, once the
     // mission's groups are known); run.model_checksums is overridden.
     config.model_checksums.clear();
     const int g = m.file.params.group_size;
     const std::size_t files = swarm::policy::model_files(o.require_models).size();
-    if (g > 0 && files != static_cast<std::size_t>(g) + 1) {
+    if (g > 0 && m.file.params.mission == swarm::world::Mission::kRoundup && files != static_cast<std::size_t>(g) + 1) {
       throw std::runtime_error("--require-models " + o.require_models + ": " + std::to_string(files) +
                                " actor files, a mission in groups of " + std::to_string(g) +
                                " needs those of " + std::to_string(g) + " pursuers and a target");
@@ -183,8 +194,8 @@ Mission build_mission(const Options& o) {
     } else {
       for (const std::string& f : config.models) files.push_back((fs::path(o.models_dir) / f).string());
     }
-    swarm::policy::require_agent_count(o.models_dir, files, swarm::world::num_agents(m.file.params),
-                                       o.mission_file);
+    swarm::policy::require_agent_count(o.models_dir, files, navigate_models(m.file.params),
+                                       navigate_label(m.file.params, o.mission_file));
   }
   if (!o.launch && !o.models_dir.empty()) {
     std::fprintf(stderr, "swarm-groundstation: warning: --models does nothing without "
@@ -475,6 +486,21 @@ int main(int argc, char** argv) {
                              "points %.2f m apart (reconnaissance.separation)\n",
                      mission.recon->options.min_separation);
       }
+    }
+    if (swarm::world::navigate_groups(run.params())) {
+      // Navigate in groups (world/groups.hpp): who flies with whom, and to which landmarks.
+      const swarm::world::Groups& g = run.groups();
+      std::string line;
+      for (int grp = 0; grp < swarm::world::num_groups(run.params()); ++grp) {
+        std::string uavs, landmarks;
+        for (int k = 0; k < g.size; ++k) {
+          uavs += (k ? "," : "") + std::to_string(g.members[static_cast<std::size_t>(grp * g.size + k)]);
+          landmarks += (k ? "," : "") + std::to_string(g.landmarks[static_cast<std::size_t>(grp * g.size + k)]);
+        }
+        line += (grp ? "; uavs " : "uavs ") + uavs + " landmarks " + landmarks;
+      }
+      std::fprintf(stderr, "swarm-groundstation: groups: %s (UAV slot k of a group flies agent<k>.actor)\n",
+                   line.c_str());
     }
     if (o.target == "flee") run.set_scripted_targets();
     for (std::size_t i = 0; i < mission.config.model_checksums.size(); ++i) {

@@ -81,9 +81,11 @@ link::MissionInfo MissionRun::mission_info(link::Command command, double state_t
   m.shield_contacts = shield_.contacts;
   m.group_size = params_.group_size;
   if (params_.group_size > 0) {
+    const bool navigate = world::navigate_groups(params_);  // target: the matched landmark
     for (int i = 0; i < params_.num_uavs; ++i) {
       m.uavs[static_cast<std::size_t>(i)].group = groups_.group_of[static_cast<std::size_t>(i)];
-      m.uavs[static_cast<std::size_t>(i)].target = world::target_of_pursuer(groups_, i);
+      m.uavs[static_cast<std::size_t>(i)].target =
+          navigate ? groups_.landmark_of[static_cast<std::size_t>(i)] : world::target_of_pursuer(groups_, i);
     }
   }
   return m;
@@ -233,6 +235,8 @@ void MissionRun::replace_fixed(const std::vector<world::Vec2>& fixed) {
   const std::string why = check_places(fixed);
   if (!why.empty()) throw std::invalid_argument("replace: " + why);
   state_.fixed = fixed;
+  // Navigate in groups: the members stay, the new landmarks are matched again (world/groups.hpp).
+  if (world::navigate_groups(params_)) world::relandmark_groups(params_, state_, groups_);
   if (revision_step_ != state_.t) {  // one revision per step boundary (shared with a reassignment)
     ++revision_;
     revision_step_ = state_.t;
@@ -248,6 +252,8 @@ void MissionRun::set_initial_fixed(const std::vector<world::Vec2>& fixed) {
   if (!why.empty()) throw std::invalid_argument("initial places: " + why);
   state_.fixed = fixed;
   initial_fixed_ = fixed;
+  // Navigate in groups: assigned on these places, as eval's rollout does.
+  if (world::navigate_groups(params_)) groups_ = world::assign_groups(params_, state_);
 }
 
 void MissionRun::answer_command(bool ok, const std::string& reply) {

@@ -166,6 +166,21 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     }
     j["reassignments"] = reassigned;
   }
+  if (world::navigate_groups(run.params())) {
+    // Navigate in groups (world/groups.hpp): each group's UAVs (slot order) and its landmarks
+    // (indices into the landmarks flown last), as at the end of the mission.
+    json groups = json::array();
+    const world::Groups& g = run.groups();
+    for (int grp = 0; grp < world::num_groups(run.params()); ++grp) {
+      json members = json::array(), landmarks = json::array();
+      for (int k = 0; k < g.size; ++k) {
+        members.push_back(g.members[static_cast<std::size_t>(grp * g.size + k)]);
+        landmarks.push_back(g.landmarks[static_cast<std::size_t>(grp * g.size + k)]);
+      }
+      groups.push_back({{"uavs", members}, {"landmarks", landmarks}});
+    }
+    j["groups"] = groups;
+  }
   j["missed_deadlines"] = run.total_missed();
   j["rejected_unknown"] = run.rejected_unknown();
   // Who may say what (docs/security.md): samples refused because another writer is bound to

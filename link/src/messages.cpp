@@ -42,6 +42,7 @@ world::MissionParams params_of(const MissionInfo& m) {
   p.num_uavs = m.num_uavs;
   if (m.kind == world::Mission::kNavigate) {
     p.num_landmarks = static_cast<int>(m.fixed.size());
+    p.group_size = m.group_size;
   } else {
     p.num_targets = m.num_targets;
     p.num_obstacles = static_cast<int>(m.fixed.size());
@@ -54,6 +55,19 @@ world::MissionParams params_of(const MissionInfo& m) {
 
 world::Groups groups_of(const MissionInfo& m) {
   const world::MissionParams p = params_of(m);
+  if (world::navigate_groups(p)) {
+    // Navigate: `group` and `target` (the matched landmark) of each UAV.
+    std::vector<int> group(static_cast<std::size_t>(std::max(0, p.num_uavs)), -1);
+    std::vector<int> landmark(group.size(), -1);
+    for (const Assignment& a : m.uavs) {
+      if (a.uav_id < 0 || a.uav_id >= p.num_uavs) continue;
+      group[static_cast<std::size_t>(a.uav_id)] = a.group;
+      landmark[static_cast<std::size_t>(a.uav_id)] = a.target;
+    }
+    world::Groups g = world::navigate_groups_from_map(p, group, landmark);
+    g.revision = static_cast<int>(m.revision);
+    return g;
+  }
   std::vector<int> group(static_cast<std::size_t>(std::max(0, p.num_uavs)), -1);
   for (const Assignment& a : m.uavs) {
     if (a.uav_id >= 0 && a.uav_id < p.num_uavs) group[static_cast<std::size_t>(a.uav_id)] = a.group;

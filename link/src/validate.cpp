@@ -126,19 +126,48 @@ void check_assignments(const MissionInfo& m, int agents, Refusal& r) {
       r.set("uavs: uav %d model_checksum is not a hex checksum", a.uav_id);
       return;
     }
-    const bool in_group = m.group_size > 0 && a.role == world::Role::kPursuer;
+    const bool nav_group = m.group_size > 0 && a.role == world::Role::kUav;
+    const bool in_group = nav_group || (m.group_size > 0 && a.role == world::Role::kPursuer);
     if (!in_group && (a.group != -1 || a.target != -1)) {
       r.set("uavs: uav %d has group %d and target %d, it flies in no group (-1, -1)", a.uav_id, a.group,
             a.target);
       return;
     }
-    if (in_group && (a.group < 0 || a.group >= m.num_targets || a.target < m.num_uavs || a.target >= agents)) {
+    // Navigate in groups: `target` is the index of the UAV's matched landmark (in places).
+    if (nav_group && (a.group < 0 || a.group >= m.num_uavs / m.group_size || a.target < 0 ||
+                      a.target >= static_cast<int>(m.fixed.size()))) {
+      r.set("uavs: uav %d has group %d and landmark %d: must be in [0, %d) and [0, %zu)", a.uav_id, a.group,
+            a.target, m.num_uavs / m.group_size, m.fixed.size());
+      return;
+    }
+    if (!nav_group && in_group &&
+        (a.group < 0 || a.group >= m.num_targets || a.target < m.num_uavs || a.target >= agents)) {
       r.set("uavs: uav %d has group %d and target %d: must be in [0, %d) and [%d, %d)", a.uav_id, a.group,
             a.target, m.num_targets, m.num_uavs, agents);
       return;
     }
   }
   if (m.group_size == 0) return;
+  if (m.kind == world::Mission::kNavigate) {
+    // Every group has group_size UAVs, every landmark is matched to one UAV.
+    int members[world::kMaxGroupTargets] = {};
+    bool matched[world::kMaxNavGroupUavs] = {};
+    for (const Assignment& a : m.uavs) {
+      if (matched[a.target]) {
+        r.set("uavs: landmark %d is matched to two UAVs", a.target);
+        return;
+      }
+      matched[a.target] = true;
+      ++members[a.group];
+    }
+    for (int g = 0; g < m.num_uavs / m.group_size; ++g) {
+      if (members[g] != m.group_size) {
+        r.set("uavs: group %d has %d UAVs, group_size is %d", g, members[g], m.group_size);
+        return;
+      }
+    }
+    return;
+  }
   // Every group has group_size pursuers, all naming the same target.
   int members[world::kMaxGroupTargets] = {};
   int target[world::kMaxGroupTargets];
@@ -206,12 +235,20 @@ Refusal check(const MissionInfo& m) {
     r.set("num_targets %d: must be at least 1, with num_uavs at most %d agents", m.num_targets,
           kMaxUavs);
   }
-  if (m.group_size != 0 &&
-      (navigate || m.group_size < 1 || m.group_size > world::kMaxGroupSize ||
-       m.num_targets > world::kMaxGroupTargets || m.num_uavs != m.group_size * m.num_targets)) {
+  if (m.group_size != 0 && !navigate &&
+      (m.group_size < 1 || m.group_size > world::kMaxGroupSize || m.num_targets > world::kMaxGroupTargets ||
+       m.num_uavs != m.group_size * m.num_targets)) {
     r.set("group_size %d: must be 0, or in roundup in [1, %d] with num_uavs = group_size x num_targets and "
           "at most %d targets",
           m.group_size, world::kMaxGroupSize, world::kMaxGroupTargets);
+  }
+  if (m.group_size != 0 && navigate && r.ok() &&
+      (m.group_size < 1 || m.group_size > world::kMaxGroupSize || m.num_uavs % m.group_size != 0 ||
+       m.num_uavs / m.group_size > world::kMaxGroupTargets || m.num_uavs > world::kMaxNavGroupUavs ||
+       static_cast<int>(m.fixed.size()) != m.num_uavs)) {
+    r.set("group_size %d: must be 0, or in navigate in [1, %d] with num_uavs = places = group_size x groups, at "
+          "most %d groups and %d UAVs",
+          m.group_size, world::kMaxGroupSize, world::kMaxGroupTargets, world::kMaxNavGroupUavs);
   }
   if (!r.ok()) return r;
   // Navigate needs a landmark; roundup may fly without obstacles.

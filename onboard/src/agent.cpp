@@ -75,11 +75,17 @@ std::string Agent::fit(const link::MissionInfo& m) const {
     return "model role " + actor_.meta.role + ", mission assigns role " +
            world::to_string(mine->role);
   }
-  if (m.kind == world::Mission::kNavigate && actor_.meta.num_agents != world::num_agents(params)) {
+  // Navigate in groups: each group flies the models of a group_size-UAV world.
+  if (m.kind == world::Mission::kNavigate && params.group_size > 0 && actor_.meta.num_agents != params.group_size) {
+    return "model trained for " + std::to_string(actor_.meta.num_agents) + " UAVs, mission flies groups of " +
+           std::to_string(params.group_size) + " UAVs";
+  }
+  if (m.kind == world::Mission::kNavigate && params.group_size == 0 &&
+      actor_.meta.num_agents != world::num_agents(params)) {
     return "model trained for " + std::to_string(actor_.meta.num_agents) + " UAVs, mission has " +
            std::to_string(world::num_agents(params)) + " UAVs";
   }
-  // In groups a UAV observes only its own group: the 3-pursuer layout (world/groups.hpp).
+  // In groups a UAV observes only its own group: the 3-pursuer (3-UAV) layout (world/groups.hpp).
   const int dim = params.group_size > 0 ? world::group_obs_dim(params, uav_id_) : world::obs_dim(params, uav_id_);
   if (runner_->obs_dim() != dim) {
     return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", mission needs " +

@@ -99,3 +99,13 @@ foreach(name fly lost six)
   set_tests_properties(recon_${name} PROPERTIES TIMEOUT 150 LABELS dds
     FAIL_REGULAR_EXPRESSION "FAIL ")
 endforeach()
+# Reconnaissance in groups of three (tests/dds/recon_groups_test.py): 6 UAVs flown by the
+# 3-UAV navigate actors in two groups, equal to swarm-trainer eval; a UAV lost, the others
+# re-planned in the same groups.
+foreach(name fly lost)
+  add_test(NAME recon_groups_${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/recon_groups_test.py
+            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
+  set_tests_properties(recon_groups_${name} PROPERTIES TIMEOUT 180 LABELS dds
+    FAIL_REGULAR_EXPRESSION "FAIL ")
+endforeach()

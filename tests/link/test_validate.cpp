@@ -374,3 +374,41 @@ TEST(Validate, MissionGroupsAreConsistent) {
   target_grouped.uavs[6].group = 0;
   EXPECT_FALSE(link::check(target_grouped).ok());
 }
+
+// Navigate in groups (world/groups.hpp): 6 UAVs in 2 groups of three, `target` the index of
+// each UAV's matched landmark.
+TEST(Validate, NavigateGroupsAreConsistent) {
+  link::MissionInfo m = navigate();
+  m.num_uavs = 6;
+  m.group_size = 3;
+  m.fixed = {{0.5, 0.0}, {-0.5, 0.0}, {0.5, 0.5}, {-0.5, 0.5}, {0.5, -0.5}, {-0.5, -0.5}};
+  m.uavs.clear();
+  const int group[6] = {1, 0, 1, 0, 1, 0};
+  for (int i = 0; i < 6; ++i) m.uavs.push_back({i, world::Role::kUav, "", group[i], 5 - i});
+  ASSERT_TRUE(link::check(m).ok()) << link::check(m).what();
+  const world::Groups g = link::groups_of(m);
+  EXPECT_EQ(g.members, (std::vector<int>{1, 3, 5, 0, 2, 4}));
+  EXPECT_EQ(g.landmarks, (std::vector<int>{0, 2, 4, 1, 3, 5}));
+  EXPECT_EQ(g.landmark_of, (std::vector<int>{5, 4, 3, 2, 1, 0}));
+  EXPECT_EQ(link::params_of(m).group_size, 3);
+  link::MissionInfo twice = m;  // a landmark matched to two UAVs
+  twice.uavs[0].target = 4;
+  EXPECT_FALSE(link::check(twice).ok());
+  link::MissionInfo four = m;  // a group of four
+  four.uavs[0].group = 0;
+  EXPECT_FALSE(link::check(four).ok());
+  link::MissionInfo outside = m;  // a landmark beyond the places
+  outside.uavs[0].target = 6;
+  EXPECT_FALSE(link::check(outside).ok());
+  link::MissionInfo ungrouped = m;  // group_size 0 with groups sent
+  ungrouped.group_size = 0;
+  EXPECT_FALSE(link::check(ungrouped).ok());
+  link::MissionInfo few = m;  // groups need one landmark per UAV
+  few.fixed.pop_back();
+  for (auto& a : few.uavs) a.target = std::min(a.target, 4);
+  EXPECT_FALSE(link::check(few).ok());
+  link::MissionInfo missing = m;  // a UAV without a group
+  missing.uavs[2].group = -1;
+  missing.uavs[2].target = -1;
+  EXPECT_FALSE(link::check(missing).ok());
+}

@@ -30,8 +30,9 @@ struct Assignment {
   int uav_id = 0;  // = agent index
   world::Role role = world::Role::kUav;
   std::string model_checksum;  // "" = any model of the right role and dims
-  int group = -1;   // roundup in groups: this pursuer's group (-1 = none)
-  int target = -1;  // roundup in groups: the agent index of its group's target (-1 = none)
+  int group = -1;   // in groups: this pursuer's (navigate: UAV's) group (-1 = none)
+  int target = -1;  // roundup in groups: the agent index of its group's target; navigate in
+                    // groups: the index in `fixed` of this UAV's matched landmark (-1 = none)
 };
 
 struct MissionInfo {
@@ -51,7 +52,7 @@ struct MissionInfo {
   double shield_margin = 0.1;   // m
   int shield_horizon = 6;       // steps
   bool shield_contacts = false; // the shield predicts contact forces (shield::Params::contacts)
-  int group_size = 0;           // roundup: pursuers per group (0 = no groups; Mission.idl)
+  int group_size = 0;           // pursuers (navigate: UAVs) per group (0 = no groups; Mission.idl)
 };
 
 // One UAV's state (UavState.idl).
