@@ -35,7 +35,7 @@ struct Partition {
       return;
     }
     cur[static_cast<std::size_t>(first)] = group;
-    int members[kMaxGroupSize] = {first};
+    int members[kMaxGroupSize + 1] = {first};  // + 1: room the compiler cannot rule out
     fill(group, members, 1, first + 1, total);
     cur[static_cast<std::size_t>(first)] = -1;
   }
