@@ -9,7 +9,8 @@ add_executable(onboard_gs_tests
   test_run_config.cpp
   test_sender_book.cpp
   test_recon.cpp
-  test_uav_list.cpp)
+  test_uav_list.cpp
+  test_navgroups.cpp)
 target_link_libraries(onboard_gs_tests PRIVATE
   swarm::onboard_core swarm::gs_core swarm::policy swarm::world
   nlohmann_json::nlohmann_json swarm::warnings GTest::gtest_main)
