@@ -8,10 +8,13 @@
 // from_msg throws DdsError. Anything else that escapes is what a peer could do to a process.
 #include <cstdint>
 #include <cstring>
+#include <exception>
+#include <string>
 
 #include "fuzz_support.hpp"
 #include "swarm/dds/checked_type.hpp"
 #include "swarm/dds/participant.hpp"
+#include "swarm/link/messages.hpp"
 #include "swarm/link/validate.hpp"
 #include "swarm/msg/ActionCommandPubSubTypes.h"
 #include "swarm/msg/AgentStatusPubSubTypes.h"
@@ -28,7 +31,14 @@ void judge(const Plain& plain) {
 }
 void judge(const swarm::link::ActionMsg&) {}  // judged by MissionRun::submit (tested there)
 void judge(const swarm::link::MissionInfo& m) {
-  (void)swarm::link::check(m);  // the onboard's reading
+  // The onboard's reading; a mission in groups that passes it has groups (world/groups.hpp).
+  if (swarm::link::check(m).ok() && m.group_size > 0) {
+    try {
+      (void)swarm::link::groups_of(m);
+    } catch (const std::exception& e) {
+      swarm::fuzz::unexpected("dds", (std::string("groups_of threw on a checked mission: ") + e.what()).c_str());
+    }
+  }
   (void)swarm::link::check_command(m);  // the ground station's reading of an operator command
 }
 

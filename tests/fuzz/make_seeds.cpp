@@ -104,6 +104,18 @@ void dds_seeds(const fs::path& dir) {
   msg::Mission m;
   to_msg(mission, m);
   write_sample<msg::MissionPubSubType>(dir / "mission", 2, m);
+  // Navigate in groups (world/groups.hpp): 6 UAVs, two groups, target = matched landmark.
+  link::MissionInfo grouped;
+  grouped.mission_id = 8;
+  grouped.kind = swarm::world::Mission::kNavigate;
+  grouped.num_uavs = 6;
+  grouped.group_size = 3;
+  grouped.fixed = {{0.6, 0.0}, {-0.6, 0.0}, {0.6, 0.6}, {-0.6, 0.6}, {0.6, -0.6}, {-0.6, -0.6}};
+  for (int i = 0; i < 6; ++i) grouped.uavs.push_back({i, swarm::world::Role::kUav, "", 1 - i % 2, 5 - i});
+  grouped.step_limit = 50;
+  msg::Mission g;
+  to_msg(grouped, g);
+  write_sample<msg::MissionPubSubType>(dir / "mission_navgroups", 2, g);
   link::MissionInfo replace;
   replace.command = link::Command::kReplace;
   replace.mission_id = 7;
