@@ -3,6 +3,7 @@
 add_library(swarm_shield
   src/shield.cpp
   src/params.cpp
+  src/floor.cpp
 )
 add_library(swarm::shield ALIAS swarm_shield)
 target_include_directories(swarm_shield PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -31,6 +31,10 @@ shield:
   # Predict the contact forces too: a pair overlapping at reset bounces apart at full
   # speed, into a third UAV that took both as still (docs/shield.md, docs/missions.md).
   contacts: true
+  # ... over the whole horizon (a spawn pair is kicked twice), and when no action is safe
+  # escape from the first contact, sharing the escape with the UAV in the way
+  # (docs/shield.md; 6 UAVs crowd the square).
+  crowd: true
 run:
   seed: 1
   mode: lockstep

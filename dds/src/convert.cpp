@@ -119,6 +119,7 @@ void to_msg(const link::MissionInfo& in, msg::Mission& out) {
   out.shield_margin(in.shield_margin);
   out.shield_horizon(static_cast<std::uint16_t>(in.shield_horizon));
   out.shield_contacts(in.shield_contacts);
+  out.shield_crowd(in.shield_crowd);
   out.group_size(static_cast<std::uint16_t>(in.group_size));
 }
 
@@ -150,6 +151,7 @@ void from_msg(const msg::Mission& in, link::MissionInfo& out) {
   out.shield_margin = in.shield_margin();
   out.shield_horizon = in.shield_horizon();
   out.shield_contacts = in.shield_contacts();
+  out.shield_crowd = in.shield_crowd();
   out.group_size = in.group_size();  // checked by link::check
 }
 

@@ -79,6 +79,7 @@ link::MissionInfo MissionRun::mission_info(link::Command command, double state_t
   m.shield_margin = shield_.margin;
   m.shield_horizon = shield_.horizon;
   m.shield_contacts = shield_.contacts;
+  m.shield_crowd = shield_.crowd;
   m.group_size = params_.group_size;
   if (params_.group_size > 0) {
     const bool navigate = world::navigate_groups(params_);  // target: the matched landmark

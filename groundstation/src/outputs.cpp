@@ -114,7 +114,8 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
   j["shield"] = {{"enabled", run.shield_params().enabled},
                  {"margin", run.shield_params().margin},
                  {"horizon", run.shield_params().horizon},
-                 {"contacts", run.shield_params().contacts}};
+                 {"contacts", run.shield_params().contacts},
+                 {"crowd", run.shield_params().crowd}};
   j["shield_interventions"] = run.total_shield_interventions();
   if (!result.error.empty()) {
     // Nothing was flown: no metrics, which would read as a flown mission's zeros.

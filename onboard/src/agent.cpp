@@ -111,6 +111,7 @@ std::string Agent::accept(const link::MissionInfo& m) {
   shield_params.margin = m.shield_margin;
   shield_params.horizon = m.shield_horizon;
   shield_params.contacts = m.shield_contacts;
+  shield_params.crowd = m.shield_crowd;
   try {
     shield::validate(shield_params);
   } catch (const std::exception& e) {

@@ -54,6 +54,16 @@ inline world::Vec2 contact_force(const world::MissionParams& w, world::Vec2 pa, 
   return {w.contact_force * d.x / dist * pen, w.contact_force * d.y / dist * pen};
 }
 
+// The same, zero (without evaluating the softplus) beyond 40 contact margins from contact,
+// where it is below 1e-17 of the contact force: for the joint prediction's many pairs.
+inline world::Vec2 contact_force_near(const world::MissionParams& w, world::Vec2 pa, world::Vec2 pb,
+                                      double dmin) {
+  const world::Vec2 d = pa - pb;
+  const double reach = dmin + 40.0 * w.contact_margin;
+  if (!(d.x * d.x + d.y * d.y < reach * reach)) return {};
+  return contact_force(w, pa, pb, dmin);
+}
+
 inline void cap_speed(world::Vec2& v, double max_speed) {
   if (max_speed <= 0.0) return;
   const double s = std::sqrt(v.x * v.x + v.y * v.y);
@@ -89,17 +99,34 @@ Shield::Shield(const world::MissionParams& world, int agent, const Params& param
     // Other UAVs of ours; never the target a pursuer must catch.
     if (j == agent || !shielded(world_, j)) continue;
     const double r = own.size + world::kind_of(world_, j).size + params_.margin;
-    obstacles_.push_back({j, false, r, r * r});
+    obstacles_.push_back({j, false, r, r * r, world::kind_of(world_, j).accel});
   }
   if (world_.mission == world::Mission::kRoundup) {
     for (int k = 0; k < world_.num_obstacles; ++k) {
       const double r = own.size + world_.obstacle_size + params_.margin;
-      obstacles_.push_back({k, true, r, r * r});
+      obstacles_.push_back({k, true, r, r * r, 0.0});
     }
   }
   predicted_.assign(obstacles_.size() * static_cast<std::size_t>(params_.horizon), {});
   offsets_ = candidate_offsets();
+  // Displacement at step h + 2 per unit of a constant action from now on, per unit of
+  // accel (no speed cap): dt^2 x sum over m <= h of (1 + keep + ... + keep^m).
+  gain_.assign(static_cast<std::size_t>(params_.horizon), 0.0);
+  {
+    const double keep = 1.0 - world_.damping;
+    double v = 0.0, x = 0.0;
+    for (int h = 0; h < params_.horizon; ++h) {
+      v = v * keep + 1.0;
+      x += v;
+      gain_[h] = x * world_.dt * world_.dt;
+    }
+  }
   prev_p_.assign(static_cast<std::size_t>(n), {});
+  if (params_.crowd) {
+    jq_.assign(static_cast<std::size_t>(n), {});
+    jv_.assign(static_cast<std::size_t>(n), {});
+    jf_.assign(static_cast<std::size_t>(n), {});
+  }
   reset();
 }
 
@@ -111,7 +138,7 @@ void Shield::reset() {
 }
 
 world::Vec2 Shield::contact_on(int j, const world::Vec2* p, const world::Vec2* fixed) const {
-  if (!params_.contacts) return {};
+  if (!params_.predicts_contacts()) return {};
   const int n = world::num_agents(world_);
   const double size_j = world::kind_of(world_, j).size;
   world::Vec2 f{};
@@ -131,6 +158,78 @@ void Shield::remember(int step, const world::AgentsView& view) {
   prev_step_ = step;
 }
 
+void Shield::predict_jointly(int step, const world::AgentsView& view, bool have_prev) {
+  (void)step;
+  const double dt = world_.dt;
+  const double keep = 1.0 - world_.damping;
+  const int n = world::num_agents(world_);
+  const int h_max = params_.horizon;
+  const bool obstacles_collide = world_.mission == world::Mission::kRoundup && view.fixed != nullptr;
+  // Velocities now (estimated as in filter()) and positions after the next step.
+  for (int j = 0; j < n; ++j) {
+    world::Vec2 q = view.p[j];
+    world::Vec2 v{};
+    if (j == agent_) {
+      v = v0_;
+    } else if (have_prev) {
+      v = (q - prev_p_[j]) * (1.0 / dt) * keep + contact_on(j, prev_p_.data(), view.fixed) * dt;
+      cap_speed(v, world::kind_of(world_, j).max_speed);
+    }
+    if (!world::finite(q) || !world::finite(v)) q = {kInf, kInf}, v = {};
+    jq_[j] = q;
+    jv_[j] = v;
+  }
+  // The world's order, step by step from the positions seen (k = 0): forces at the
+  // positions of step t + k, positions advance with the old velocity, then the velocity
+  // takes damping and force. This UAV takes part at k = 0 and 1 (its positions there do
+  // not depend on its action); later its positions are the candidate's, and a candidate
+  // that comes that close is unsafe anyway.
+  for (int k = 0; k <= h_max; ++k) {
+    const bool forces = k < h_max;  // the last velocity is not needed
+    if (forces) {
+      for (int j = 0; j < n; ++j) jf_[j] = {};
+      const bool with_own = k <= 1;
+      for (int a = 0; a < n; ++a) {
+        if (a == agent_ && !with_own) continue;
+        const double size_a = world::kind_of(world_, a).size;
+        for (int b = a + 1; b < n; ++b) {
+          if (b == agent_ && !with_own) continue;
+          const world::Vec2 f =
+              contact_force_near(world_, jq_[a], jq_[b], size_a + world::kind_of(world_, b).size);
+          jf_[a] += f;
+          jf_[b] -= f;
+        }
+        if (obstacles_collide) {
+          for (int m = 0; m < world_.num_obstacles; ++m)
+            jf_[a] += contact_force_near(world_, jq_[a], view.fixed[m], size_a + world_.obstacle_size);
+        }
+      }
+      if (k == 1) {
+        own_contact_dv2_ = jf_[agent_] * dt;
+        if (!world::finite(own_contact_dv2_)) own_contact_dv2_ = {};
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      if (j == agent_) {
+        jq_[j] = p1_;  // used at k = 1 only
+        continue;
+      }
+      jq_[j] += jv_[j] * dt;
+      if (forces) {
+        jv_[j] = jv_[j] * keep + jf_[j] * dt;
+        cap_speed(jv_[j], world::kind_of(world_, j).max_speed);
+        if (!world::finite(jv_[j])) jv_[j] = {};
+      }
+    }
+    if (k >= 1) {  // positions after step t + k + 1
+      for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+        const Obstacle& ob = obstacles_[o];
+        predicted_[o * h_max + (k - 1)] = ob.fixed ? view.fixed[ob.index] : jq_[ob.index];
+      }
+    }
+  }
+}
+
 double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst, double floor) const {
   const double dt = world_.dt;
   const double keep = 1.0 - world_.damping;
@@ -145,7 +244,8 @@ double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst, double 
     p += v * dt;  // own position after step h + 2
     for (std::size_t o = 0; o < m; ++o) {
       const Obstacle& ob = obstacles_[o];
-      const world::Vec2 d = p - predicted_[o * h_max + h];
+      world::Vec2 d = p - predicted_[o * h_max + h];
+      if (static_cast<int>(o) == recip_) d += c * (ob.accel * gain_[h]);
       const double d2 = d.x * d.x + d.y * d.y;
       if (stop_if_unsafe) {
         if (d2 < ob.radius2) return -1.0;  // only the sign is asked for: no sqrt
@@ -162,9 +262,45 @@ double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst, double 
       }
     }
     v = v * keep + dv;
+    if (h == 0 && params_.crowd) v += own_contact_dv2_;
     cap_speed(v, own_speed_cap_);
   }
   return best;
+}
+
+int Shield::first_contact(world::Vec2 c, double* gap) const {
+  const double dt = world_.dt;
+  const double keep = 1.0 - world_.damping;
+  const world::Vec2 dv = c * (accel_ * dt);
+  world::Vec2 p = p1_;
+  world::Vec2 v = v0_ * keep + dv + own_contact_dv_;
+  cap_speed(v, own_speed_cap_);
+  const int h_max = params_.horizon;
+  const std::size_t m = obstacles_.size();
+  for (int h = 0; h < h_max; ++h) {
+    p += v * dt;
+    bool hit = false;
+    double worst = kInf;
+    for (std::size_t o = 0; o < m; ++o) {
+      const Obstacle& ob = obstacles_[o];
+      world::Vec2 d = p - predicted_[o * h_max + h];
+      if (static_cast<int>(o) == recip_) d += c * (ob.accel * gain_[h]);
+      const double touch = ob.radius - params_.margin;
+      const double d2 = d.x * d.x + d.y * d.y;
+      if (d2 < touch * touch) {
+        hit = true;
+        worst = std::min(worst, std::sqrt(d2) - touch);
+      }
+    }
+    if (hit) {
+      *gap = worst;
+      return h;
+    }
+    v = v * keep + dv;
+    if (h == 0 && params_.crowd) v += own_contact_dv2_;
+    cap_speed(v, own_speed_cap_);
+  }
+  return h_max;
 }
 
 world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 u) {
@@ -193,6 +329,10 @@ world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 
   // last acceleration instead was measured worse: a swerve is not held (docs/shield.md).
   const bool have_prev = prev_step_ >= 0 && step == prev_step_ + 1;
   const int h_max = params_.horizon;
+  own_contact_dv2_ = {};
+  if (params_.crowd) {
+    predict_jointly(step, view, have_prev);
+  } else {
   for (std::size_t o = 0; o < obstacles_.size(); ++o) {
     const Obstacle& ob = obstacles_[o];
     world::Vec2 q = ob.fixed ? view.fixed[ob.index] : view.p[ob.index];
@@ -216,6 +356,7 @@ world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 
       q += v * dt;
       predicted_[o * h_max + h] = q;
     }
+  }
   }
   remember(step, view);
 
@@ -255,18 +396,58 @@ world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 
   if (found) {
     best_clear = clearance(best, false, nullptr);
   } else {
-    // None is safe: the one that keeps the most clearance (ties: the nearest).
+    // None is safe: the one that keeps the most clearance (ties: the nearest). With
+    // `crowd`, the one whose first contact (the radii touching, margin aside) comes
+    // latest, then the shallowest contact there (the most clearance when none touches):
+    // a candidate held constant is a pessimistic model of the later steps, so the
+    // nearest contact is the one to avoid first.
     best_key = key(uc);
+    // With `crowd` the worst threat, when it is a UAV of ours (its shield runs this same
+    // rule), is taken to escape by the mirror of our action, so that both share the
+    // escape instead of each taking the other as coasting.
+    if (params_.crowd && worst >= 0 && !obstacles_[worst].fixed) {
+      recip_ = worst;
+      best_clear = clearance(uc, false, nullptr);
+    }
+    double best_depth = 0.0;  // crowd: the gap at the first contact (< 0)
+    int best_hit = params_.crowd ? first_contact(uc, &best_depth) : 0;
     for (const world::Vec2& off : offsets_) {
       const world::Vec2 c = as_flown(uc + off);
-      const double cl = clearance(c, false, nullptr, best_clear);
       const double k = key(c);
+      if (params_.crowd) {
+        double depth = 0.0;
+        const int hit = first_contact(c, &depth);
+        if (hit < best_hit) continue;
+        if (hit < params_.horizon) {
+          // Both touch at the same step: the shallower contact there wins.
+          if (hit == best_hit && (depth < best_depth || (depth == best_depth && k >= best_key))) continue;
+          best = c;
+          best_key = k;
+          best_hit = hit;
+          best_depth = depth;
+          best_clear = clearance(c, false, nullptr);
+          continue;
+        }
+        const double cl = clearance(c, false, nullptr, hit == best_hit ? best_clear : -kInf);
+        if (hit > best_hit || cl > best_clear || (cl == best_clear && k < best_key)) {
+          best = c;
+          best_clear = cl;
+          best_key = k;
+          best_hit = hit;
+        }
+        continue;
+      }
+      const double cl = clearance(c, false, nullptr, best_clear);
       if (cl > best_clear || (cl == best_clear && k < best_key)) {
         best = c;
         best_clear = cl;
         best_key = k;
       }
     }
+  }
+  if (recip_ >= 0) {
+    recip_ = -1;
+    best_clear = clearance(best, false, nullptr);
   }
   last_clearance_ = best_clear;
   if (best == u) return u;

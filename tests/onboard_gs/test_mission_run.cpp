@@ -286,11 +286,13 @@ TEST(MissionRun, CollisionsMakeAMetGoalFailUnderTheSuccessRule) {
   shield.enabled = true;
   shield.margin = 0.2;
   shield.contacts = true;
+  shield.crowd = true;
   run.set_rules(world::SuccessRule{}, shield);
   const swarm::link::MissionInfo info = run.mission_info(swarm::link::Command::kStart, 1.0);
   EXPECT_TRUE(info.shield_enabled);
   EXPECT_EQ(info.shield_margin, 0.2);
   EXPECT_TRUE(info.shield_contacts);
+  EXPECT_TRUE(info.shield_crowd);
   ActionMsg a = action(0, 0, 0.1f, 0.0f);
   a.shielded = true;
   run.submit(a);

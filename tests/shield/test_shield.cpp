@@ -245,6 +245,9 @@ std::string config_error(const std::string& text) {
 TEST(Shield, MissionFileSectionIsStrict) {
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  enabled: true\n  margin: 0.1\n  horizon: 8\n"), "");
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  contacts: true\n"), "");
+  EXPECT_EQ(config_error("mission: navigate\nshield:\n  crowd: true\n"), "");
+  EXPECT_EQ(config_error("mission: navigate\nshield:\n  crowd: yes please\n"),
+            ":3: shield.crowd: expected true or false");
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  contacts: 2\n"),
             ":3: shield.contacts: expected true or false");
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  enabled: true\n  horizen: 8\n"),

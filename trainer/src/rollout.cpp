@@ -374,7 +374,7 @@ std::string summary_json(const EvalSummary& s) {
   j["collisions_beyond_floor"] = stat(s.collisions_beyond_floor);
   j["obstacle_contacts_beyond_floor"] = stat(s.obstacle_contacts_beyond_floor);
   j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon},
-                 {"contacts", s.shield.contacts}};
+                 {"contacts", s.shield.contacts}, {"crowd", s.shield.crowd}};
   j["shield_interventions"] = stat(s.shield_interventions);
   j["landmarks_occupied"] = stat(s.landmarks_occupied);
   j["success_rate"] = s.success_rate;

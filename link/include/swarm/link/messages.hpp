@@ -52,6 +52,7 @@ struct MissionInfo {
   double shield_margin = 0.1;   // m
   int shield_horizon = 6;       // steps
   bool shield_contacts = false; // the shield predicts contact forces (shield::Params::contacts)
+  bool shield_crowd = false;    // shield::Params::crowd
   int group_size = 0;           // pursuers (navigate: UAVs) per group (0 = no groups; Mission.idl)
 };
 

@@ -29,6 +29,19 @@ struct Params {
   // overlap bounces both apart at full speed), on the others and on this UAV. Off by
   // default: the missions tuned without it fly as before (docs/shield.md).
   bool contacts = false;
+  // Crowds (several UAVs, a spawn pair bouncing into a third): implies `contacts` and adds
+  // (1) the contact forces over the whole horizon, not only the first step: the others
+  // push each other at every predicted step, and this UAV's second step gets the push of
+  // the positions after the first (right after reset those are the positions seen, so a
+  // spawn pair is kicked twice); (2) when no candidate is safe, the one whose first
+  // predicted contact (the radii touching, margin aside) comes latest, then the shallowest
+  // contact there, instead of the most clearance over the horizon; (3) in that search the
+  // worst threat, when it is a UAV of ours (its shield runs the same rule), is taken to
+  // escape by the mirror of this UAV's action, so both share the escape instead of each
+  // taking the other as coasting. Off by default (reconnaissance6.yaml: true;
+  // docs/shield.md).
+  bool crowd = false;
+  bool predicts_contacts() const { return contacts || crowd; }
 };
 constexpr int kMaxHorizon = 50;
 
@@ -69,15 +82,23 @@ class Shield {
     bool fixed;
     double radius;   // m, the obstacle's radius + own radius + margin
     double radius2;  // m^2, radius squared
+    double accel;    // m/s^2 per unit action (agents; 0 for fixed ones)
   };
   // Minimum clearance of candidate c over the horizon; with stop_if_unsafe it returns -1
   // at the first intrusion found (and otherwise +inf). `worst` (may be null) gets the
   // obstacle it was against. It returns as soon as the minimum is below `floor`.
   double clearance(world::Vec2 c, bool stop_if_unsafe, int* worst,
                    double floor = -std::numeric_limits<double>::infinity()) const;
+  // The first predicted step (0-based, as in predicted_) at which candidate c touches an
+  // obstacle (the radii alone, without the margin); horizon when it never does.
+  // `gap` gets the deepest gap at that step (< 0; untouched when it never does).
+  int first_contact(world::Vec2 c, double* gap) const;
   void remember(int step, const world::AgentsView& view);
   // The world's contact force (m/s^2, mass 1) on agent j at positions p (every agent's).
   world::Vec2 contact_on(int j, const world::Vec2* p, const world::Vec2* fixed) const;
+  // crowd: predicts every other agent jointly (their contacts on each other at
+  // every step) into predicted_, and own_contact_dv2_.
+  void predict_jointly(int step, const world::AgentsView& view, bool have_prev);
 
   world::MissionParams world_;
   Params params_;
@@ -87,11 +108,15 @@ class Shield {
   double accel_ = 0.0;
   std::vector<Obstacle> obstacles_;
   std::vector<world::Vec2> predicted_;  // obstacles x horizon: positions at steps 2..H+1
+  std::vector<double> gain_;             // horizon: displacement per unit action / accel (crowd)
+  int recip_ = -1;                      // crowd: the obstacle taken to mirror the candidate
   std::vector<world::Vec2> offsets_;    // candidate actions relative to the actor's
   std::vector<world::Vec2> prev_p_;     // every agent's position in the previous view
   int prev_step_ = -1;
   world::Vec2 p1_, v0_;                 // own position after step 1, own velocity now
   world::Vec2 own_contact_dv_;          // own velocity change from contacts in the next step
+  world::Vec2 own_contact_dv2_;         // crowd: the same in the step after it
+  std::vector<world::Vec2> jq_, jv_, jf_;  // crowd: every agent's predicted state, force
   bool last_changed_ = false;
   std::uint32_t interventions_ = 0;
   double last_clearance_ = 0.0;
