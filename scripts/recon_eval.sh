@@ -60,14 +60,19 @@ for f in sorted(out.glob("recon*.json")):
     planned = (f"{j['replanned_fraction']['mean']:.4f} (re-planned; {j['planned_fraction']:.4f} for all)"
                if lost else f"{j['planned_fraction']:.4f}")
     groups = f" in groups of {j['group_size']}" if "group_size" in j else ""
-    rows.append(f"| {f.stem} | {j['uavs']}{groups}{lost} | {j['policy']} | {'on' if j['shield']['enabled'] else 'off'} "
+    sh = j["shield"]
+    shield = ("on" + (" (crowd)" if sh.get("crowd") else " (contacts)" if sh.get("contacts") else "")
+              if sh["enabled"] else "off")
+    rows.append(f"| {f.stem} | {j['uavs']}{groups}{lost} | {j['policy']} | {shield} "
                 f"| {planned} | {c['mean']:.4f} ± {c['ci95']:.4f} (min {c['min']:.4f}) "
                 f"| {r['mean']:.4f} (min {r['min']:.4f}) | {j['goal_rate']:.3f} "
-                f"| {j['collisions_beyond_floor']['mean']:.3f} | {j['collision_free_rate']:.3f} |")
+                f"| {j['collisions_beyond_floor']['mean']:.3f} | {j['collision_free_rate']:.3f} "
+                f"| {j['collisions_beyond_crowd_floor']['mean']:.3f} | {j['beyond_crowd_floor_free_rate']:.3f} |")
 text = (f"# Reconnaissance results ({episodes} episodes, seed {seed}; scripts/recon_eval.sh)\n\n"
         "| run | UAVs | policy | shield | planned_fraction | covered_fraction at the end | "
         "covered / planned | episodes with covered >= 0.95 x planned | collisions beyond the "
-        "spawn floor / episode | episodes without them |\n|---|---|---|---|---|---|---|---|---|---|\n"
+        "spawn floor / episode | episodes without them | collisions beyond the crowd floor / episode | "
+        "episodes without them |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n"
         + "\n".join(rows) + "\n")
 (out / "tables.md").write_text(text)
 print(text)

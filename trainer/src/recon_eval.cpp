@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "swarm/shield/floor.hpp"
+
 namespace swarm::trainer {
 namespace {
 
@@ -72,12 +74,12 @@ ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::Recon
   const plan::AreaGrid grid(spec.area, spec.options.eval_grid);
   std::unique_ptr<shield::TeamShield> shield;
   if (shield_params.enabled) shield = std::make_unique<shield::TeamShield>(p, shield_params);
-  std::vector<double> covered, ratio, col, beyond, interventions, replans;
+  std::vector<double> covered, ratio, col, beyond, interventions, replans, crowd, beyond_crowd;
   sum.lose_uav = lose_uav;
   sum.lose_step = lose_step;
   std::vector<unsigned char> live(static_cast<std::size_t>(p.num_uavs), 1);
   sum.course.assign(static_cast<std::size_t>(p.episode_length) + 1, 0.0);
-  int goals = 0, safe = 0, free = 0;
+  int goals = 0, safe = 0, free = 0, free_crowd = 0;
   for (int e = 0; e < n; ++e) {
     double last = 0.0;
     const StepSink sink = [&](int step, const world::State& s, const world::Vec2*) {
@@ -99,6 +101,13 @@ ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::Recon
     col.push_back(st.collisions);
     const int counted = world::counted_collisions(st, st.floor, world::SuccessRule{0, 0, true});
     beyond.push_back(counted);
+    {
+      world::Rng rng(world::episode_seed(seed, static_cast<std::uint64_t>(e)));
+      const int forced = shield::crowd_floor(p, world::reset(p, rng));  // the episode's reset state
+      crowd.push_back(forced);
+      beyond_crowd.push_back(std::max(0, st.collisions - forced));
+      free_crowd += st.collisions <= forced ? 1 : 0;
+    }
     interventions.push_back(st.shield_interventions);
     const bool goal = r >= kReconGoalShare;
     goals += goal ? 1 : 0;
@@ -112,6 +121,9 @@ ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::Recon
   sum.ratio_min = ratio.empty() ? 0.0 : *std::min_element(ratio.begin(), ratio.end());
   sum.collisions = stat_of(col);
   sum.collisions_beyond_floor = stat_of(beyond);
+  sum.crowd_floor_steps = stat_of(crowd);
+  sum.collisions_beyond_crowd_floor = stat_of(beyond_crowd);
+  sum.beyond_crowd_free_rate = n > 0 ? static_cast<double>(free_crowd) / n : 0.0;
   sum.shield_interventions = stat_of(interventions);
   sum.goal_rate = n > 0 ? static_cast<double>(goals) / n : 0.0;
   sum.safe_goal_rate = n > 0 ? static_cast<double>(safe) / n : 0.0;
@@ -143,6 +155,7 @@ std::string recon_table(const ReconEvalSummary& s) {
       "  covered_fraction    %.4f +- %.4f (min %.4f), at the last step\n"
       "  covered / planned   %.4f +- %.4f (min %.4f); >= %.2f in %.3f of the episodes\n"
       "  collisions          %.3f / episode, %.3f beyond the spawn floor; collision-free %.3f\n"
+      "  crowd floor         %.3f / episode forced, %.3f beyond it; none beyond in %.3f\n"
       "  shield              %.2f interventions / episode\n"
       "  goal + safe         %.3f (covered >= %.2f x planned, collisions within the success rule)\n",
       s.uavs, s.group_size > 0 ? (" in groups of " + std::to_string(s.group_size)).c_str() : "", s.radius,
@@ -151,6 +164,7 @@ std::string recon_table(const ReconEvalSummary& s) {
       s.plan.planned_fraction, s.plan.lloyd_fraction, s.covered.mean, s.covered.ci95,
       s.covered_min, s.ratio.mean, s.ratio.ci95, s.ratio_min, kReconGoalShare, s.goal_rate,
       s.collisions.mean, s.collisions_beyond_floor.mean, s.collision_free_rate,
+      s.crowd_floor_steps.mean, s.collisions_beyond_crowd_floor.mean, s.beyond_crowd_free_rate,
       s.shield_interventions.mean, s.safe_goal_rate, kReconGoalShare);
   return buf;
 }
@@ -182,6 +196,9 @@ std::string recon_json(const ReconEvalSummary& s) {
   j["collisions"] = stat(s.collisions);
   j["collisions_beyond_floor"] = stat(s.collisions_beyond_floor);
   j["collision_free_rate"] = s.collision_free_rate;
+  j["crowd_floor_steps"] = stat(s.crowd_floor_steps);
+  j["collisions_beyond_crowd_floor"] = stat(s.collisions_beyond_crowd_floor);
+  j["beyond_crowd_floor_free_rate"] = s.beyond_crowd_free_rate;
   j["shield_interventions"] = stat(s.shield_interventions);
   if (s.lose_uav >= 0) {
     j["lost_uav"] = s.lose_uav;
@@ -189,7 +206,7 @@ std::string recon_json(const ReconEvalSummary& s) {
     j["replanned_fraction"] = stat(s.replanned);
   }
   j["shield"] = {{"enabled", s.shield.enabled}, {"margin", s.shield.margin}, {"horizon", s.shield.horizon},
-                 {"contacts", s.shield.contacts}};
+                 {"contacts", s.shield.contacts}, {"crowd", s.shield.crowd}};
   return j.dump(2) + "\n";
 }
 

@@ -35,6 +35,10 @@ struct ReconEvalSummary {
   std::vector<double> course;   // mean covered_fraction after step t = 0..T
   Stat collisions, collisions_beyond_floor, shield_interventions;
   double collision_free_rate = 0.0;  // episodes with no collision beyond the spawn floor
+  // The crowd floor (shield::crowd_floor: collisions forced in the first steps whatever
+  // anyone does) and what is beyond it, per episode; episodes with nothing beyond it.
+  Stat crowd_floor_steps, collisions_beyond_crowd_floor;
+  double beyond_crowd_free_rate = 0.0;
   shield::Params shield;
   // A loss flown offline (--lose UAV@STEP): from step lose_step on UAV lose_uav flies the
   // failsafe (zero) action and the others fly a re-plan, as the ground station does.
