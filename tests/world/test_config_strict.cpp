@@ -147,7 +147,9 @@ TEST(unit_config_strict, mission_yaml_reads_back_exactly) {
     EXPECT_EQ(q.damping, p.damping);
     EXPECT_EQ(q.uav.accel, p.uav.accel);
     EXPECT_EQ(q.uav.size, p.uav.size);
-    if (m == sw::Mission::kRoundup) EXPECT_EQ(q.target.max_speed, p.target.max_speed);
+    if (m == sw::Mission::kRoundup) {
+      EXPECT_EQ(q.target.max_speed, p.target.max_speed);
+    }
     EXPECT_EQ(q.episode_length, 77);
     EXPECT_EQ(q.reward, sw::RewardScheme::kPaper);
     EXPECT_EQ(q.reward_margin, 0.3);
