@@ -90,10 +90,13 @@ int main(int argc, char** argv) {
   bench->add_option("--seed", seed, "scene seed");
   bench->add_option("--margin", sp.margin, "shield margin, m")->check(CLI::Range(0.0, 10.0));
   bench->add_option("--horizon", sp.horizon, "shield horizon, steps")->check(CLI::Range(1, sh::kMaxHorizon));
+  bench->add_flag("--contacts", sp.contacts, "predict the contact forces (shield.contacts)");
+  bench->add_flag("--crowd", sp.crowd, "the crowd option (shield.crowd; implies --contacts)");
   SWARM_CLI_PARSE(app, argc, argv);
 
-  std::printf("shield margin %.3f m, horizon %d steps, %d scenes per case (seed %llu)\n", sp.margin,
-              sp.horizon, scenes, static_cast<unsigned long long>(seed));
+  std::printf("shield margin %.3f m, horizon %d steps%s, %d scenes per case (seed %llu)\n", sp.margin,
+              sp.horizon, sp.crowd ? ", crowd" : sp.contacts ? ", contacts" : "", scenes,
+              static_cast<unsigned long long>(seed));
   std::printf("%-22s %10s %10s %10s %10s | %9s %10s %10s\n", "case", "mean us", "p50 us", "p99 us",
               "max us", "searched", "mean us", "p99 us");
   struct Case {
@@ -101,11 +104,12 @@ int main(int argc, char** argv) {
     sw::MissionParams p;
   };
   std::vector<Case> cases;
-  for (int n : {3, 10, 30}) {
+  for (int n : {3, 6, 10, 30}) {
+    if (n == 6 && !sp.crowd) continue;  // the crowd option's mission size (reconnaissance6.yaml)
     sw::MissionParams p = sw::default_params(sw::Mission::kNavigate);
     p.num_uavs = n;
     p.num_landmarks = n;
-    cases.push_back({n == 3 ? "navigate N=3" : n == 10 ? "navigate N=10" : "navigate N=30", p});
+    cases.push_back({n == 3 ? "navigate N=3" : n == 6 ? "navigate N=6" : n == 10 ? "navigate N=10" : "navigate N=30", p});
   }
   cases.push_back({"roundup 3+1, 2 obst.", sw::default_params(sw::Mission::kRoundup)});
   for (const Case& c : cases) {
