@@ -33,6 +33,7 @@ shield:
   # Predict the contact forces too: a pair overlapping at reset bounces apart at full
   # speed, into a third UAV that took both as still (docs/shield.md, docs/missions.md).
   contacts: true
+  crowd: true            # 6 UAVs crowd the square (docs/shield.md), as in reconnaissance6.yaml
 run:
   seed: 1
   mode: lockstep
