@@ -179,7 +179,7 @@ TEST(TrainerConfig, ShieldInTrainingTakesTheMissionsShieldAndItsPenaltyNeedsIt) 
   write("  algorithm: maddpg\n");
   EXPECT_FALSE(st::load_train_config(path).shield.enabled);  // off unless asked, whatever the mission says
   for (const std::string bad : {"  shield_penalty: 1\n", "  shield: true\n  shield_penalty: -1\n", "  shield: maybe\n",
-                            "  shield: true\n  shield_horizon: 0\n", "  shield: true\n  shield_margin: .nan\n"}) {
+                            "  shield: true\n  shield_horizon: 0\n", "  shield_margin: 0\n", "  shield: false\n  shield_horizon: 2\n", "  shield: true\n  shield_margin: .nan\n"}) {
     write(bad);
     try {
       st::load_train_config(path);

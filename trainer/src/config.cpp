@@ -143,8 +143,8 @@ TrainConfig load_train_config(const std::string& path) {
   c.shield.margin = t.get_double("shield_margin", c.shield.margin, 0.0, 10.0);
   c.shield.horizon = t.get_int("shield_horizon", c.shield.horizon, 1, shield::kMaxHorizon);
   c.shield_penalty = t.get_double("shield_penalty", 0.0, 0.0, 100.0);
-  if (c.shield_penalty > 0.0 && !c.shield.enabled) {
-    t.fail("shield_penalty", "needs shield: true (the penalty is for the shield's interventions in training)");
+  for (const char* key : {"shield_margin", "shield_horizon", "shield_penalty"}) {
+    if (t.has(key) && !c.shield.enabled) t.fail(key, "needs shield: true (it sets the shield of training)");
   }
   // The default, batch x episode length, can pass INT_MAX (65536 x 100000): clamp it.
   const long long default_warmup =
