@@ -13,5 +13,14 @@ swarm_log "running the test suite"
 t0=$SECONDS
 status=0
 ctest --output-on-failure -j"$(nproc)" --timeout 300 "$@" || status=$?
+if [ "$status" != 0 ] && [ -s Testing/Temporary/LastTestsFailed.log ]; then
+  # Known flake (docs/checks.md): in 2 of the last 5 full runs here one UAV of a DDS case
+  # was never discovered (cause not found) and the case failed; it passed every rerun
+  # alone. The failed tests run once more, one at a time, and the output above keeps the
+  # first failure. A test that fails again fails the suite.
+  swarm_log "rerunning the failed tests once, one at a time: $(cut -d: -f2 Testing/Temporary/LastTestsFailed.log | tr '\n' ' ')"
+  status=0
+  ctest --output-on-failure --rerun-failed --timeout 300 || status=$?
+fi
 swarm_log "== build: $build_time s, tests: $((SECONDS - t0)) s"
 exit $status
