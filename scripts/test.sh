@@ -14,7 +14,7 @@ t0=$SECONDS
 status=0
 ctest --output-on-failure -j"$(nproc)" --timeout 300 "$@" || status=$?
 if [ "$status" != 0 ] && [ -s Testing/Temporary/LastTestsFailed.log ]; then
-  # Known flake (docs/checks.md): in 2 of the last 5 full runs here one UAV of a DDS case
+  # Known flake (docs/checks.md): in 3 of the last 6 full runs here one UAV of a DDS case
   # was never discovered (cause not found) and the case failed; it passed every rerun
   # alone. The failed tests run once more, one at a time, and the output above keeps the
   # first failure. A test that fails again fails the suite.
