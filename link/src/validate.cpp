@@ -150,7 +150,7 @@ void check_assignments(const MissionInfo& m, int agents, Refusal& r) {
   if (m.group_size == 0) return;
   if (m.kind == world::Mission::kNavigate) {
     // Every group has group_size UAVs, every landmark is matched to one UAV.
-    int members[world::kMaxGroupTargets] = {};
+    int members[world::kMaxNavGroupUavs] = {};
     bool matched[world::kMaxNavGroupUavs] = {};
     for (const Assignment& a : m.uavs) {
       if (matched[a.target]) {
@@ -244,11 +244,10 @@ Refusal check(const MissionInfo& m) {
   }
   if (m.group_size != 0 && navigate && r.ok() &&
       (m.group_size < 1 || m.group_size > world::kMaxGroupSize || m.num_uavs % m.group_size != 0 ||
-       m.num_uavs / m.group_size > world::kMaxGroupTargets || m.num_uavs > world::kMaxNavGroupUavs ||
-       static_cast<int>(m.fixed.size()) != m.num_uavs)) {
-    r.set("group_size %d: must be 0, or in navigate in [1, %d] with num_uavs = places = group_size x groups, at "
-          "most %d groups and %d UAVs",
-          m.group_size, world::kMaxGroupSize, world::kMaxGroupTargets, world::kMaxNavGroupUavs);
+       m.num_uavs > world::kMaxNavGroupUavs || static_cast<int>(m.fixed.size()) != m.num_uavs)) {
+    r.set("group_size %d: must be 0, or in navigate in [1, %d] with num_uavs = places = group_size x groups and "
+          "at most %d UAVs",
+          m.group_size, world::kMaxGroupSize, world::kMaxNavGroupUavs);
   }
   if (!r.ok()) return r;
   // Navigate needs a landmark; roundup may fly without obstacles.

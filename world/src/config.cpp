@@ -245,10 +245,9 @@ MissionParams parse_world(MapReader& w, Mission mission) {
                                " landmarks do not make groups of " + std::to_string(p.group_size) +
                                " (uavs = landmarks = group_size x groups)");
     }
-    if (p.group_size > 0 && (p.num_uavs / p.group_size > kMaxGroupTargets || p.num_uavs > kMaxNavGroupUavs)) {
-      w.fail("group_size", "navigate groups fly at most " + std::to_string(kMaxGroupTargets) + " groups and " +
-                               std::to_string(kMaxNavGroupUavs) + " UAVs, not " + std::to_string(p.num_uavs) +
-                               " UAVs in groups of " + std::to_string(p.group_size));
+    if (p.group_size > 0 && p.num_uavs > kMaxNavGroupUavs) {
+      w.fail("group_size", "navigate groups fly at most " + std::to_string(kMaxNavGroupUavs) + " UAVs, not " +
+                               std::to_string(p.num_uavs) + " UAVs in groups of " + std::to_string(p.group_size));
     }
   } else {
     p.num_targets = w.get_int("targets", p.num_targets, 1, kMaxAgents - p.num_uavs);
@@ -271,6 +270,7 @@ MissionParams parse_world(MapReader& w, Mission mission) {
     }
   }
   p.agent_spawn = w.get_double("agent_spawn", p.agent_spawn, 1e-6, 100.0);
+  p.spawn_separation = w.get_double("spawn_separation", p.spawn_separation, 0.0, 100.0);
   p.dt = w.get_double("dt", p.dt, 1e-6, 1.0);
   p.damping = w.get_double("damping", p.damping, 0.0, 0.999);
   p.contact_force = w.get_double("contact_force", p.contact_force, 0.0, 1e6);
@@ -375,7 +375,9 @@ std::string mission_yaml(const MissionParams& p, const std::string& comment) {
     if (p.strike) os << "  strike: true\n";
     if (p.group_size > 0) os << "  group_size: " << p.group_size << "\n";
   }
-  os << "  agent_spawn: " << num(p.agent_spawn) << "\n  dt: " << num(p.dt)
+  os << "  agent_spawn: " << num(p.agent_spawn) << "\n";
+  if (p.spawn_separation > 0) os << "  spawn_separation: " << num(p.spawn_separation) << "\n";  // MPE: absent
+  os << "  dt: " << num(p.dt)
      << "\n  damping: " << num(p.damping) << "\n  contact_force: " << num(p.contact_force)
      << "\n  contact_margin: " << num(p.contact_margin)
      << "\n  episode_length: " << p.episode_length << "\n  reward: " << to_string(p.reward)

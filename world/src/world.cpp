@@ -139,6 +139,15 @@ void validate(const MissionParams& p) {
   check(p.contact_force >= 0, "contact_force", ">= 0");
   check(p.contact_margin > 0, "contact_margin", "> 0");
   check(p.agent_spawn > 0 && p.landmark_spawn > 0 && p.obstacle_spawn > 0, "spawn", "> 0");
+  // Random sequential placement of discs of diameter s (centres in a square of side 2a, so
+  // the discs in one of side 2a + s) jams near 55 % of that area covered; at most 30 % keeps
+  // every reset far from jamming (tests/world/test_spawn_separation.cpp).
+  const double side = 2.0 * p.agent_spawn + p.spawn_separation;
+  const double disc = 0.25 * 3.14159265358979 * p.spawn_separation * p.spawn_separation;
+  check(std::isfinite(p.spawn_separation) && p.spawn_separation >= 0 &&
+            num_agents(p) * disc <= 0.3 * side * side,
+        "spawn_separation",
+        ">= 0 m, with agents x pi (spawn_separation / 2)^2 at most 30 % of (2 agent_spawn + spawn_separation)^2");
   check(p.episode_length >= 1 && p.episode_length <= kMaxEpisodeLength, "episode_length",
         "in [1, 1000000]");
   check(p.reward != RewardScheme::kAlloc || p.mission == Mission::kNavigate, "reward",
@@ -152,10 +161,9 @@ void validate(const MissionParams& p) {
         "group_size", "0, or in roundup in [1, 8] with pursuers = group_size x targets and at most 4 targets");
   check(p.group_size == 0 || p.mission == Mission::kRoundup ||
             (p.group_size >= 1 && p.group_size <= kMaxGroupSize && p.num_uavs % p.group_size == 0 &&
-             p.num_uavs / p.group_size <= kMaxGroupTargets && p.num_uavs <= kMaxNavGroupUavs &&
+             p.num_uavs <= kMaxNavGroupUavs &&
              p.num_landmarks == p.num_uavs),
-        "group_size", "0, or in navigate in [1, 8] with uavs = landmarks = group_size x groups, at most 4 groups "
-        "and 12 UAVs");
+        "group_size", "0, or in navigate in [1, 8] with uavs = landmarks = group_size x groups and at most 12 UAVs");
   check(episode_record_bytes(p.episode_length, num_agents(p)) <= kMaxEpisodeBytes,
         "episode_length", "such that (episode_length + 1) x agents x 64 bytes fits in 1 GiB");
 }
@@ -205,9 +213,27 @@ State reset(const MissionParams& p, Rng& rng) {
   s.p.resize(n);
   s.v.assign(n, Vec2{});
   s.fixed.resize(f);
-  for (auto& a : s.p) {
+  const double sep2 = p.spawn_separation * p.spawn_separation;
+  for (int i = 0; i < n; ++i) {
+    Vec2& a = s.p[static_cast<std::size_t>(i)];
     a.x = rng.uniform(-p.agent_spawn, p.agent_spawn);
     a.y = rng.uniform(-p.agent_spawn, p.agent_spawn);
+    if (sep2 <= 0.0) continue;  // MPE: one draw per agent, the golden episodes' stream
+    // Redraw until this agent is spawn_separation from every agent before it. validate()
+    // keeps the discs to 30 % of the square, well short of jamming, so a free place is hit
+    // within a few hundred draws; should 10,000 not do, the last draw stays.
+    auto too_close = [&](const Vec2& q) {
+      for (int j = 0; j < i; ++j) {
+        const double dx = q.x - s.p[static_cast<std::size_t>(j)].x;
+        const double dy = q.y - s.p[static_cast<std::size_t>(j)].y;
+        if (dx * dx + dy * dy < sep2) return true;
+      }
+      return false;
+    };
+    for (int tries = 1; tries < 10000 && too_close(a); ++tries) {
+      a.x = rng.uniform(-p.agent_spawn, p.agent_spawn);
+      a.y = rng.uniform(-p.agent_spawn, p.agent_spawn);
+    }
   }
   const double r = p.mission == Mission::kNavigate ? p.landmark_spawn : p.obstacle_spawn;
   for (auto& l : s.fixed) {

@@ -24,8 +24,9 @@ constexpr int kMaxModelFileBytes = 262144;
 // assignment searches every partition, so it stays small: 12!/(3!^4) = 369,600 at most).
 constexpr int kMaxGroupSize = 8;
 constexpr int kMaxGroupTargets = 4;
-// Navigate in groups: at most kMaxGroupTargets groups and this many UAVs (the matching is a
-// dynamic program over 2^N sets of landmarks; 15,400 partitions of 12 landmarks in fours of 3).
+// Navigate in groups: at most this many UAVs, in any number of groups (the matching is a
+// dynamic program over 2^N sets of landmarks; the most partitions of 12 landmarks, 15,400,
+// are fours of 3; groups of 1 have one).
 constexpr int kMaxNavGroupUavs = 12;
 // Steps in one episode.
 constexpr int kMaxEpisodeLength = 1000000;

@@ -54,6 +54,10 @@ struct MissionParams {
   double agent_spawn = 1.0;      // agents spawn in U[-a, a]^2
   double landmark_spawn = 1.0;   // navigate landmarks spawn in U[-a, a]^2
   double obstacle_spawn = 0.9;   // roundup obstacles spawn in U[-a, a]^2
+  // m between any two agents' centres at reset; 0 (MPE, the golden episodes): agents spawn
+  // independently and may overlap. > 0: each agent is redrawn until it is this far from the
+  // ones before it (docs/world.md "Spawn separation"). Model files carry it only when > 0.
+  double spawn_separation = 0.0;
   int episode_length = 25;       // steps, then truncation
   RewardScheme reward = RewardScheme::kStandard;
   // m added to the sum of radii when the `alloc` reward penalises two UAVs for being too
