@@ -4,7 +4,9 @@
 # navigate actors (shield on as shipped, and off, and with UAV 1 lost at step 10 or 20 and
 # the others re-planned), and of reconnaissance6.yaml (6 UAVs)
 # with models/navigate6 when it is there, of reconnaissance6_groups.yaml (6 UAVs in two
-# groups of three with the 3-UAV actors), each beside the oracle and random policies, on
+# groups of three with the 3-UAV actors) and of reconnaissance6_assigned.yaml (6 UAVs in
+# groups of one with the 1-UAV actor of models/navigate1); the 6-UAV missions also with MPE's
+# independent spawns (--spawn-separation 0), each beside the oracle and random policies, on
 # held-out episodes (seed 200000; the shield margin was chosen on seed 100000), then
 # tables.md. Needs a build (scripts/test.sh or scripts/demo.sh builds one).
 #
@@ -46,7 +48,15 @@ run recon6_groups_actor reconnaissance6_groups.yaml --models "$SWARM_ROOT/models
 run recon6_groups_actor_shield_off reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --shield off
 run recon6_groups_actor_lose1at10 reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --lose 1@10
 run recon6_groups_actor_lose1at20 reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --lose 1@20
+run recon6_groups_actor_mpe_spawns reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --spawn-separation 0
+# Six UAVs in groups of one: each flies the 1-UAV actor to the point the matching gave it.
+run recon6_assigned_actor reconnaissance6_assigned.yaml --models "$SWARM_ROOT/models/navigate1"
+run recon6_assigned_actor_shield_off reconnaissance6_assigned.yaml --models "$SWARM_ROOT/models/navigate1" --shield off
+run recon6_assigned_actor_mpe_spawns reconnaissance6_assigned.yaml --models "$SWARM_ROOT/models/navigate1" --spawn-separation 0
+run recon6_assigned_actor_lose1at10 reconnaissance6_assigned.yaml --models "$SWARM_ROOT/models/navigate1" --lose 1@10
+run recon6_assigned_actor_lose1at20 reconnaissance6_assigned.yaml --models "$SWARM_ROOT/models/navigate1" --lose 1@20
 run recon6_oracle reconnaissance6.yaml --policy oracle
+run recon6_oracle_mpe_spawns reconnaissance6.yaml --policy oracle --spawn-separation 0
 run recon6_random reconnaissance6.yaml --policy random
 
 python3 - "$out" "$episodes" "$seed" <<'PY'
@@ -60,6 +70,8 @@ for f in sorted(out.glob("recon*.json")):
     planned = (f"{j['replanned_fraction']['mean']:.4f} (re-planned; {j['planned_fraction']:.4f} for all)"
                if lost else f"{j['planned_fraction']:.4f}")
     groups = f" in groups of {j['group_size']}" if "group_size" in j else ""
+    if j["uavs"] > 3:  # the 6-UAV missions: pads 0.45 m apart, or MPE's independent spawns
+        groups += f", spawned {j['spawn_separation']} m apart" if "spawn_separation" in j else ", MPE spawns"
     sh = j["shield"]
     shield = ("on" + (" (crowd)" if sh.get("crowd") else " (contacts)" if sh.get("contacts") else "")
               if sh["enabled"] else "off")

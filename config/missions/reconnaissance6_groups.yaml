@@ -22,6 +22,10 @@ reconnaissance:
 world:
   uavs: 6                # one point per UAV (landmarks = uavs)
   group_size: 3          # two groups of 3 UAVs and 3 points (docs/world.md "Strikes and groups")
+  # UAVs take off from pads at least this far apart (m; 2 x uav.size + the shield margin):
+  # with MPE's independent spawns, 6 UAVs in this square overlap at reset in about 2 of 3
+  # episodes and bounce into each other (docs/world.md "Spawn separation").
+  spawn_separation: 0.45
   episode_length: 50     # steps: the navigate actors settle on their points within ~25
 success:
   max_collisions: 0

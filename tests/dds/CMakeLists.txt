@@ -101,8 +101,8 @@ foreach(name fly lost six)
 endforeach()
 # Reconnaissance in groups of three (tests/dds/recon_groups_test.py): 6 UAVs flown by the
 # 3-UAV navigate actors in two groups, equal to swarm-trainer eval; a UAV lost, the others
-# re-planned in the same groups.
-foreach(name fly lost)
+# re-planned in the same groups; 6 UAVs in groups of one, each on its assigned point.
+foreach(name fly lost assigned)
   add_test(NAME recon_groups_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/recon_groups_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

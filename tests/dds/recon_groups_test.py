@@ -6,7 +6,10 @@ station and --require-models), then flies lockstep with the shipped 3-UAV naviga
 --require-models, equal to `swarm-trainer eval` on the same seed, in the groups this test
 computes itself from the reset state (least-distance matching, compact triples). `lost`: an
 onboard process is killed mid-flight; the others fly a re-plan in the same groups (members
-kept, landmarks matched again) to the end of the mission.
+kept, landmarks matched again) to the end of the mission. `assigned`:
+config/missions/reconnaissance6_assigned.yaml (groups of one, UAVs spawned 0.45 m apart)
+refuses the 3-UAV actors, then flies lockstep with models/navigate1, each UAV on the point of
+the least-distance matching, equal to `swarm-trainer eval`, with no collision.
 Each test has its own DDS domain (SWARM_TEST_DOMAIN_BASE plus a slot) and topic prefix.
 Usage: recon_groups_test.py BIN_DIR SOURCE_DIR TEST_NAME
 """
@@ -25,7 +28,7 @@ from case_runner import Case, domain_base  # noqa: E402  (tests/dds/case_runner.
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 MODELS = SRC / "models" / "navigate"
 MISSION = SRC / "config" / "missions" / "reconnaissance6_groups.yaml"
-OFFSETS = {"fly": 0, "lost": 1}
+OFFSETS = {"fly": 0, "lost": 1, "assigned": 20}
 DOMAIN = (domain_base() + 30 + (os.getpid() % 10) * 2 + OFFSETS[NAME]) % 233
 PREFIX = f"recon_groups_{NAME}_{os.getpid()}"
 CASE = Case(f"recon_groups_{NAME}", SRC, DOMAIN, PREFIX, f"swarm_recon_groups_{NAME}_")
@@ -58,9 +61,9 @@ def expected_groups(uavs, points):
     return groups
 
 
-def offline(seed):
+def offline(seed, models=MODELS, mission=MISSION):
     out = TMP / "eval.json"
-    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(MODELS), "--mission", str(MISSION),
+    subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission", str(mission),
                     "--episodes", "1", "--seed", str(seed), "--json", str(out)],
                    check=True, stdout=subprocess.DEVNULL, timeout=60)
     return json.loads(out.read_text())
@@ -156,6 +159,46 @@ def test_lost():
           f"{[x['uavs'] for x in g]}: covered {s['covered_fraction']:.4f} of {s['planned_fraction']:.4f}")
 
 
+def test_assigned():
+    mission = SRC / "config" / "missions" / "reconnaissance6_assigned.yaml"
+    models = SRC / "models" / "navigate1"
+    want = "flies 6 UAVs in groups of 1; each group has 1 UAVs: use models trained for 1 UAVs"
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--out", str(TMP / "bad"),
+                "--timeout", "5", "--launch-onboard", "--models", str(MODELS)] + dds_args(), "bad.log")
+    rc = finish(gs, 30, "bad.log")
+    if rc != 2 or want not in CASE.text("bad.log"):
+        fail(f"3-UAV models for groups of 1: exit {rc}, expected 2 and {want!r}:\n" + CASE.text("bad.log"))
+    seed = 3
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--out", str(TMP / "out"),
+                "--seed", str(seed), "--launch-onboard", "--models", str(models), "--timeout", "30"] + dds_args(),
+               "gs.log")
+    rc = finish(gs, 120)
+    s = summary()
+    if s["mission"] != "reconnaissance" or s["steps"] != 50 or len(s["uavs"]) != 6 or rc != 0 or not s["success"]:
+        fail(f"mission not flown to success: exit {rc}, {s['outcome']}, {s['steps']} steps, {s.get('verdict')}")
+    start = reset_positions()
+    closest = min(dist(a, b) for a, b in itertools.combinations(start, 2))
+    if closest < 0.45:
+        fail(f"two UAVs spawned {closest:.3f} m apart, the mission keeps 0.45 m")
+    points = s["reconnaissance"]["plans"][0]["points"]
+    n = len(start)
+    match = min(itertools.permutations(range(n)),
+                key=lambda perm: sum(dist(start[i], points[perm[i]]) for i in range(n)))
+    want_groups = [{"uavs": [match.index(l)], "landmarks": [l]} for l in range(n)]
+    if s.get("groups") != want_groups:
+        fail(f"groups {s.get('groups')}, expected the least-distance matching {want_groups}")
+    e = offline(seed, models, mission)
+    if e.get("group_size") != 1 or e.get("spawn_separation") != 0.45:
+        fail(f"eval flew no groups of one or other spawns: {e.get('group_size')}, {e.get('spawn_separation')}")
+    if abs(e["covered_fraction"]["mean"] - s["covered_fraction"]) > 1e-12 or e["collisions"]["mean"] != s["collisions"]:
+        fail(f"over DDS differs from eval: covered {s['covered_fraction']} vs {e['covered_fraction']['mean']}, "
+             f"collisions {s['collisions']} vs {e['collisions']['mean']}")
+    if s["collisions"] != 0 or not s["covered_fraction"] >= 0.95 * s["planned_fraction"]:
+        fail(f"covered {s['covered_fraction']} of {s['planned_fraction']} planned, {s['collisions']} collisions")
+    print(f"6 UAVs each on its matched point {match}: planned {s['planned_fraction']:.4f}, covered "
+          f"{s['covered_fraction']:.4f}, no collision, as offline")
+
+
 def groups_slots_from_log():
     line = [ln for ln in CASE.text("gs.log").splitlines() if "groups: " in ln]
     if not line:
@@ -171,4 +214,4 @@ def groups_slots_from_log():
 
 
 if __name__ == "__main__":
-    CASE.run(f"recon_groups_{NAME}", {"fly": test_fly, "lost": test_lost}[NAME])
+    CASE.run(f"recon_groups_{NAME}", {"fly": test_fly, "lost": test_lost, "assigned": test_assigned}[NAME])

@@ -85,6 +85,7 @@ struct EvalArgs {
   std::string target_models;   // roundup: the targets' actors from another run
   std::string shield;  // "", on, off
   std::string lose;    // reconnaissance: UAV@STEP
+  double spawn_separation = -1.0;  // m; < 0: the mission's world.spawn_separation
 };
 
 // Roundup: --target flee or --target-models DIR replace the targets' policy.
@@ -121,6 +122,17 @@ void apply_target(const EvalArgs& a, const world::MissionParams& params, trainer
   pol.set_target_models(targets);
 }
 
+// --dump DIR: DIR/trajectories.csv with its header (null without --dump).
+std::FILE* open_dump(const std::string& dir) {
+  if (dir.empty()) return nullptr;
+  std::filesystem::create_directories(dir);
+  const std::string path = (std::filesystem::path(dir) / "trajectories.csv").string();
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  trainer::write_dump_header(f);
+  return f;
+}
+
 int cmd_eval(const EvalArgs& a) {
   const trainer::PolicyKind kind = trainer::policy_kind_from_string(a.policy);
   std::vector<policy::Actor> actors;
@@ -144,6 +156,14 @@ int cmd_eval(const EvalArgs& a) {
     }
   }
   if (!have_params) throw std::runtime_error("eval: give --models DIR or --mission FILE");
+  if (a.spawn_separation >= 0.0) {
+    params.spawn_separation = a.spawn_separation;
+    try {
+      world::validate(params);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("eval: --spawn-separation: world.") + e.what());
+    }
+  }
   const int n = world::num_agents(params);
   if (kind == trainer::PolicyKind::kActor && world::navigate_groups(params)) {
     // Navigate in groups: the actors of a group_size-UAV navigate world, UAV `slot` of each
@@ -196,7 +216,6 @@ int cmd_eval(const EvalArgs& a) {
   apply_target(a, params, pol);
   if (const std::optional<plan::ReconSpec> recon = plan::recon_of(mission)) {
     // Reconnaissance: the planned points are the landmarks; coverage figures (docs/missions.md).
-    if (!a.dump.empty()) throw std::runtime_error("eval: --dump is not supported for reconnaissance");
     int lose_uav = -1, lose_step = 0;
     if (!a.lose.empty()) {
       char tail = 0;
@@ -207,9 +226,11 @@ int cmd_eval(const EvalArgs& a) {
                                  std::to_string(params.num_uavs) + " and a step below " +
                                  std::to_string(params.episode_length));
     }
+    std::FILE* dump = open_dump(a.dump);
     const trainer::ReconEvalSummary s = trainer::evaluate_recon(
         params, *recon, pol, static_cast<std::uint64_t>(a.seed), a.episodes, shield_params, mission.success,
-        lose_uav, lose_step);
+        lose_uav, lose_step, dump);
+    if (dump != nullptr) std::fclose(dump);
     std::fputs(trainer::recon_table(s).c_str(), stdout);
     if (!a.json.empty()) {
       std::ofstream out(a.json);
@@ -218,14 +239,7 @@ int cmd_eval(const EvalArgs& a) {
     }
     return 0;
   }
-  std::FILE* dump = nullptr;
-  if (!a.dump.empty()) {
-    std::filesystem::create_directories(a.dump);
-    const std::string path = (std::filesystem::path(a.dump) / "trajectories.csv").string();
-    dump = std::fopen(path.c_str(), "w");
-    if (dump == nullptr) throw std::runtime_error(path + ": cannot open for writing");
-    trainer::write_dump_header(dump);
-  }
+  std::FILE* dump = open_dump(a.dump);
   if (!a.lose.empty()) throw std::runtime_error("eval: --lose is for reconnaissance missions");
   trainer::EvalSummary s =
       trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump, shield_params,
@@ -274,6 +288,9 @@ int main(int argc, char** argv) {
   eval->add_option("--dump", ea.dump, "write DIR/trajectories.csv (episode,step,uav,x,y,vx,vy,ax,ay)");
   eval->add_option("--shield", ea.shield, "on | off: the collision shield (overrides the mission's shield.enabled)")
       ->check(CLI::IsMember({"on", "off"}));
+  eval->add_option("--spawn-separation", ea.spawn_separation,
+                   "m between the agents at reset (overrides the mission's world.spawn_separation; 0: MPE spawns)")
+      ->check(CLI::Range(0.0, 100.0));
   eval->add_option("--lose", ea.lose,
                    "reconnaissance: UAV@STEP flies the failsafe from STEP on, the others a re-plan");
 

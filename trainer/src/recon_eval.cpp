@@ -60,13 +60,15 @@ EpisodeStats episode_with_loss(const world::MissionParams& p, const plan::ReconS
 ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::ReconSpec& spec,
                                 JointPolicy& policy, std::uint64_t seed, int n,
                                 const shield::Params& shield_params,
-                                const world::SuccessRule& success, int lose_uav, int lose_step) {
+                                const world::SuccessRule& success, int lose_uav, int lose_step,
+                                std::FILE* dump_csv) {
   ReconEvalSummary sum;
   sum.policy = to_string(policy.kind());
   sum.seed = seed;
   sum.episodes = n;
   sum.uavs = p.num_uavs;
   sum.group_size = p.group_size;
+  sum.spawn_separation = p.spawn_separation;
   sum.episode_length = p.episode_length;
   sum.radius = spec.radius;
   sum.shield = shield_params;
@@ -82,7 +84,13 @@ ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::Recon
   int goals = 0, safe = 0, free = 0, free_crowd = 0;
   for (int e = 0; e < n; ++e) {
     double last = 0.0;
-    const StepSink sink = [&](int step, const world::State& s, const world::Vec2*) {
+    const StepSink sink = [&](int step, const world::State& s, const world::Vec2* u) {
+      if (dump_csv != nullptr) {  // --dump: the rows of swarm-trainer eval's trajectories.csv
+        for (std::size_t i = 0; i < s.p.size(); ++i) {
+          const world::Vec2 a = u != nullptr ? u[i] : world::Vec2{};
+          std::fputs(world::trajectory_row(e, step, static_cast<int>(i), s.p[i], s.v[i], a).c_str(), dump_csv);
+        }
+      }
       if (lose_uav >= 0) live[static_cast<std::size_t>(lose_uav)] = step > lose_step ? 0 : 1;
       last = grid.covered(s.p.data(), p.num_uavs, spec.radius, live.data());
       sum.course[static_cast<std::size_t>(step)] += last / n;
@@ -146,9 +154,12 @@ std::string recon_table(const ReconEvalSummary& s) {
     points += "\n" + std::string(buf);
     points.pop_back();
   }
+  char sep[64] = "";
+  if (s.spawn_separation > 0) std::snprintf(sep, sizeof sep, ", spawned %.2f m apart", s.spawn_separation);
+  const std::string spawn = sep;
   std::snprintf(
       buf, sizeof buf,
-      "mission reconnaissance, %d UAVs%s, footprint %.3f m, policy %s, shield %s, %d episodes of %d "
+      "mission reconnaissance, %d UAVs%s%s, footprint %.3f m, policy %s, shield %s, %d episodes of %d "
       "steps, seed %llu\n"
       "  planned points      %s\n"
       "  planned_fraction    %.4f (Lloyd alone %.4f)\n"
@@ -158,7 +169,7 @@ std::string recon_table(const ReconEvalSummary& s) {
       "  crowd floor         %.3f / episode forced, %.3f beyond it; none beyond in %.3f\n"
       "  shield              %.2f interventions / episode\n"
       "  goal + safe         %.3f (covered >= %.2f x planned, collisions within the success rule)\n",
-      s.uavs, s.group_size > 0 ? (" in groups of " + std::to_string(s.group_size)).c_str() : "", s.radius,
+      s.uavs, s.group_size > 0 ? (" in groups of " + std::to_string(s.group_size)).c_str() : "", spawn.c_str(), s.radius,
       s.policy.c_str(), s.shield.enabled ? "on" : "off", s.episodes,
       s.episode_length, static_cast<unsigned long long>(s.seed), points.c_str(),
       s.plan.planned_fraction, s.plan.lloyd_fraction, s.covered.mean, s.covered.ci95,
@@ -179,6 +190,7 @@ std::string recon_json(const ReconEvalSummary& s) {
   j["episode_length"] = s.episode_length;
   j["uavs"] = s.uavs;
   if (s.group_size > 0) j["group_size"] = s.group_size;
+  if (s.spawn_separation > 0) j["spawn_separation"] = s.spawn_separation;
   j["footprint_radius"] = s.radius;
   nlohmann::json points = nlohmann::json::array();
   for (const world::Vec2& q : s.plan.points) points.push_back({q.x, q.y});

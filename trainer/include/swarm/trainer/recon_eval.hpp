@@ -4,6 +4,8 @@
 // and counts what the UAVs' footprints cover after each step.
 #pragma once
 
+#include <cstdio>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@ struct ReconEvalSummary {
   int episodes = 0;
   int uavs = 0;
   int group_size = 0;  // UAVs per group (world.group_size; 0 = no groups)
+  double spawn_separation = 0.0;  // m (world.spawn_separation; 0 = MPE spawns)
   int episode_length = 0;
   double radius = 0.0;  // m
   plan::Plan plan;      // the points and planned_fraction
@@ -52,7 +55,7 @@ ReconEvalSummary evaluate_recon(const world::MissionParams& p, const plan::Recon
                                 JointPolicy& policy, std::uint64_t seed, int n,
                                 const shield::Params& shield = {},
                                 const world::SuccessRule& success = {}, int lose_uav = -1,
-                                int lose_step = 0);
+                                int lose_step = 0, std::FILE* dump_csv = nullptr);
 std::string recon_table(const ReconEvalSummary& s);
 std::string recon_json(const ReconEvalSummary& s);
 

@@ -1,0 +1,49 @@
+# Reconnaissance with 6 UAVs, each flying alone to the point the ground station assigned it
+# (issue 11; docs/missions.md): the mission of reconnaissance6.yaml (the same area, footprint,
+# planner, spawn pads, shield and run) in groups of one. The ground station's least-total-
+# distance matching (world/groups.hpp) gives each UAV one point, each UAV observes only itself
+# and that point (the world of navigate1.yaml), and the collision shield alone keeps the UAVs
+# apart: swarm-trainer eval --models models/navigate1 --mission THIS_FILE.
+# reconnaissance6_groups.yaml flies groups of three with the cooperative 3-UAV actors.
+mission: reconnaissance
+reconnaissance:
+  # The area: a polygon, vertices in order (either sense), m. Here the 2 m x 2 m square the
+  # navigate actors were trained in (landmarks spawn in [-1, 1]^2: world.landmark_spawn).
+  area: [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+  # Each UAV's detection footprint on the ground: a disc of `radius` m, or the cone of a
+  # camera at `altitude` m with a full field of view of `fov` degrees
+  # (radius = altitude * tan(fov / 2)).
+  footprint: {radius: 0.45}
+  grid: 60               # cells per side of the planning grid
+  eval_grid: 200         # cells per side of the grid the covered fractions are estimated on
+  lloyd_iterations: 100  # Lloyd relaxation rounds (it stops earlier once the points settle)
+  search_iterations: 400 # rounds of the local search on the covered fraction
+  seed: 1                # k-means++ initialisation of the points
+  restarts: 8            # starts (k-means++ draws) planned; the one covering most is flown
+  separation: 0.45       # m kept between two points: 2 x uav.size + the shield margin
+world:
+  uavs: 6                # one point per UAV (landmarks = uavs)
+  group_size: 1          # six groups of one UAV and its point (docs/world.md "Strikes and groups")
+  # UAVs take off from pads at least this far apart (m; 2 x uav.size + the shield margin):
+  # with MPE's independent spawns, 6 UAVs in this square overlap at reset in about 2 of 3
+  # episodes and bounce into each other (docs/world.md "Spawn separation").
+  spawn_separation: 0.45
+  episode_length: 50     # steps: the navigate actors settle on their points within ~25
+success:
+  max_collisions: 0
+  count: avoidable
+shield:
+  enabled: true
+  margin: 0.15           # m beyond the two radii; navigate.yaml has 0.1 (docs/missions.md)
+  horizon: 6
+  # Predict the contact forces too: a pair overlapping at reset bounces apart at full
+  # speed, into a third UAV that took both as still (docs/shield.md, docs/missions.md).
+  contacts: true
+  crowd: true            # 6 UAVs crowd the square (docs/shield.md), as in reconnaissance6.yaml
+run:
+  seed: 1
+  mode: lockstep
+  rate_hz: 10
+  ready_timeout: 20
+  action_timeout: 2
+  steps: 0
