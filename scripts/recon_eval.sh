@@ -49,7 +49,13 @@ run recon6_groups_actor_shield_off reconnaissance6_groups.yaml --models "$SWARM_
 run recon6_groups_actor_lose1at10 reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --lose 1@10
 run recon6_groups_actor_lose1at20 reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --lose 1@20
 run recon6_groups_actor_mpe_spawns reconnaissance6_groups.yaml --models "$SWARM_ROOT/models/navigate" --spawn-separation 0
-# Six UAVs in groups of one: each flies the 1-UAV actor to the point the matching gave it.
+# Six UAVs in groups of one: each flies the 1-UAV actor to the point the matching gave it;
+# first that actor on its own 1-UAV navigate world (the seed of docs/results.md), and the oracle.
+for pol in actor oracle; do
+  "$bin/swarm-trainer" eval --models "$SWARM_ROOT/models/navigate1" --policy $pol --episodes "$episodes" \
+    --seed 100000 > "$out/navigate1_$pol.txt"
+done
+swarm_log "navigate1: $(grep -E 'R \(literature' "$out/navigate1_actor.txt" | tr -s ' '), oracle $(grep -E 'R \(literature' "$out/navigate1_oracle.txt" | tr -s ' ')"
 run recon6_assigned_actor reconnaissance6_assigned.yaml --models "$SWARM_ROOT/models/navigate1"
 run recon6_assigned_actor_shield_off reconnaissance6_assigned.yaml --models "$SWARM_ROOT/models/navigate1" --shield off
 run recon6_assigned_actor_mpe_spawns reconnaissance6_assigned.yaml --models "$SWARM_ROOT/models/navigate1" --spawn-separation 0
