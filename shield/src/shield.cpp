@@ -158,8 +158,7 @@ void Shield::remember(int step, const world::AgentsView& view) {
   prev_step_ = step;
 }
 
-void Shield::predict_jointly(int step, const world::AgentsView& view, bool have_prev) {
-  (void)step;
+void Shield::predict_jointly(const world::AgentsView& view, bool have_prev) {
   const double dt = world_.dt;
   const double keep = 1.0 - world_.damping;
   const int n = world::num_agents(world_);
@@ -230,25 +229,44 @@ void Shield::predict_jointly(int step, const world::AgentsView& view, bool have_
   }
 }
 
-double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst, double floor) const {
+template <class Visit>
+int Shield::walk_own(world::Vec2 c, Visit&& visit) const {
   const double dt = world_.dt;
   const double keep = 1.0 - world_.damping;
   const world::Vec2 dv = c * (accel_ * dt);
   world::Vec2 p = p1_;
   world::Vec2 v = v0_ * keep + dv + own_contact_dv_;
   cap_speed(v, own_speed_cap_);
-  double best = kInf;
   const int h_max = params_.horizon;
-  const std::size_t m = obstacles_.size();
   for (int h = 0; h < h_max; ++h) {
     p += v * dt;  // own position after step h + 2
+    if (visit(h, p)) return h;
+    v = v * keep + dv;
+    if (h == 0 && params_.crowd) v += own_contact_dv2_;
+    cap_speed(v, own_speed_cap_);
+  }
+  return h_max;
+}
+
+world::Vec2 Shield::offset(std::size_t o, int h, world::Vec2 p, world::Vec2 c) const {
+  world::Vec2 d = p - predicted_[o * static_cast<std::size_t>(params_.horizon) + static_cast<std::size_t>(h)];
+  if (static_cast<int>(o) == recip_) d += c * (obstacles_[o].accel * gain_[static_cast<std::size_t>(h)]);
+  return d;
+}
+
+double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst, double floor) const {
+  double best = kInf;
+  const std::size_t m = obstacles_.size();
+  walk_own(c, [&](int h, world::Vec2 p) {
     for (std::size_t o = 0; o < m; ++o) {
       const Obstacle& ob = obstacles_[o];
-      world::Vec2 d = p - predicted_[o * h_max + h];
-      if (static_cast<int>(o) == recip_) d += c * (ob.accel * gain_[h]);
+      const world::Vec2 d = offset(o, h, p, c);
       const double d2 = d.x * d.x + d.y * d.y;
       if (stop_if_unsafe) {
-        if (d2 < ob.radius2) return -1.0;  // only the sign is asked for: no sqrt
+        if (d2 < ob.radius2) {  // only the sign is asked for: no sqrt
+          best = -1.0;
+          return true;
+        }
         continue;
       }
       // Only a distance below best + radius can lower the minimum: most pairs need no sqrt.
@@ -258,49 +276,31 @@ double Shield::clearance(world::Vec2 c, bool stop_if_unsafe, int* worst, double 
       if (gap < best) {
         best = gap;
         if (worst) *worst = static_cast<int>(o);
-        if (best < floor) return best;  // the caller cannot use it any more
+        if (best < floor) return true;  // the caller cannot use it any more
       }
     }
-    v = v * keep + dv;
-    if (h == 0 && params_.crowd) v += own_contact_dv2_;
-    cap_speed(v, own_speed_cap_);
-  }
+    return false;
+  });
   return best;
 }
 
 int Shield::first_contact(world::Vec2 c, double* gap) const {
-  const double dt = world_.dt;
-  const double keep = 1.0 - world_.damping;
-  const world::Vec2 dv = c * (accel_ * dt);
-  world::Vec2 p = p1_;
-  world::Vec2 v = v0_ * keep + dv + own_contact_dv_;
-  cap_speed(v, own_speed_cap_);
-  const int h_max = params_.horizon;
   const std::size_t m = obstacles_.size();
-  for (int h = 0; h < h_max; ++h) {
-    p += v * dt;
+  return walk_own(c, [&](int h, world::Vec2 p) {
     bool hit = false;
-    double worst = kInf;
+    double deepest = kInf;
     for (std::size_t o = 0; o < m; ++o) {
-      const Obstacle& ob = obstacles_[o];
-      world::Vec2 d = p - predicted_[o * h_max + h];
-      if (static_cast<int>(o) == recip_) d += c * (ob.accel * gain_[h]);
-      const double touch = ob.radius - params_.margin;
+      const world::Vec2 d = offset(o, h, p, c);
+      const double touch = obstacles_[o].radius - params_.margin;
       const double d2 = d.x * d.x + d.y * d.y;
       if (d2 < touch * touch) {
         hit = true;
-        worst = std::min(worst, std::sqrt(d2) - touch);
+        deepest = std::min(deepest, std::sqrt(d2) - touch);
       }
     }
-    if (hit) {
-      *gap = worst;
-      return h;
-    }
-    v = v * keep + dv;
-    if (h == 0 && params_.crowd) v += own_contact_dv2_;
-    cap_speed(v, own_speed_cap_);
-  }
-  return h_max;
+    if (hit) *gap = deepest;
+    return hit;
+  });
 }
 
 world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 u) {
@@ -331,7 +331,7 @@ world::Vec2 Shield::filter(int step, const world::AgentsView& view, world::Vec2 
   const int h_max = params_.horizon;
   own_contact_dv2_ = {};
   if (params_.crowd) {
-    predict_jointly(step, view, have_prev);
+    predict_jointly(view, have_prev);
   } else {
   for (std::size_t o = 0; o < obstacles_.size(); ++o) {
     const Obstacle& ob = obstacles_[o];

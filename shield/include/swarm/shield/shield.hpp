@@ -93,12 +93,20 @@ class Shield {
   // obstacle (the radii alone, without the margin); horizon when it never does.
   // `gap` gets the deepest gap at that step (< 0; untouched when it never does).
   int first_contact(world::Vec2 c, double* gap) const;
+  // Walks candidate c's own predicted trajectory (c held constant): visit(h, p) gets this
+  // UAV's position after step h + 2 for h = 0 .. horizon - 1 and stops the walk by returning
+  // true. Returns the h it stopped at (horizon when it never did).
+  template <class Visit>
+  int walk_own(world::Vec2 c, Visit&& visit) const;
+  // This UAV at p minus obstacle o at predicted step h, with the mirrored escape of the
+  // obstacle taken to mirror candidate c (crowd).
+  world::Vec2 offset(std::size_t o, int h, world::Vec2 p, world::Vec2 c) const;
   void remember(int step, const world::AgentsView& view);
   // The world's contact force (m/s^2, mass 1) on agent j at positions p (every agent's).
   world::Vec2 contact_on(int j, const world::Vec2* p, const world::Vec2* fixed) const;
   // crowd: predicts every other agent jointly (their contacts on each other at
   // every step) into predicted_, and own_contact_dv2_.
-  void predict_jointly(int step, const world::AgentsView& view, bool have_prev);
+  void predict_jointly(const world::AgentsView& view, bool have_prev);
 
   world::MissionParams world_;
   Params params_;
