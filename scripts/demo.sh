@@ -7,8 +7,10 @@
 # spawned overlapping): a mission with more avoidable ones than its success rule allows
 # (success: count: avoidable, at most 0) has failed.
 #
-#   scripts/demo.sh [--mission navigate|roundup] [--seed S] [--mode realtime|lockstep]
+#   scripts/demo.sh [--mission NAME] [--seed S] [--mode realtime|lockstep]
 #                   [--domain D] [--http HOST:PORT]
+# --mission: a file of config/missions/ without .yaml (navigate, roundup, reconnaissance,
+#   reconnaissance6_assigned, ...), flown with the shipped models it is made for.
 # --domain: the DDS domain id (0-232; default: one derived from this shell's PID).
 # --http: also serve the live map there (e.g. 127.0.0.1:8080); it stays up until Ctrl-C.
 set -euo pipefail
@@ -29,10 +31,13 @@ while [ $# -gt 0 ]; do
         { swarm_log "error: --domain needs an id 0-232"; exit 2; }
       domain=$2; shift 2 ;;
     --http) http=(--http "$2"); shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
   esac
 done
+
+[ -f "$SWARM_ROOT/config/missions/$mission.yaml" ] ||
+  { swarm_log "error: no mission config/missions/$mission.yaml (see --help)"; exit 2; }
 
 swarm_install_deps
 mkdir -p "$SWARM_BUILD"
@@ -46,7 +51,15 @@ set -e
 [ "$build_status" -eq 0 ] || { tail -40 "$SWARM_BUILD/build.log" >&2; swarm_log "error: build failed (log: $SWARM_BUILD/build.log)"; exit 1; }
 swarm_log "built (log: $SWARM_BUILD/build.log)"
 
-models="$SWARM_ROOT/models/$mission"
+# The shipped models each mission file is flown with (models/README.md, docs/missions.md).
+case "$mission" in
+  roundup_*) models=roundup ;;
+  reconnaissance | reconnaissance6_groups) models=navigate ;;
+  reconnaissance6) models=navigate6 ;;
+  reconnaissance6_assigned) models=navigate1 ;;
+  *) models=$mission ;;
+esac
+models="$SWARM_ROOT/models/$models"
 [ -d "$models" ] || { swarm_log "error: no shipped models in $models"; exit 1; }
 "$SWARM_BUILD/bin/swarm-model" verify "$models"/agent*.actor
 
