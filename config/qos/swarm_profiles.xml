@@ -38,6 +38,12 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
+        <!-- A port-less initial peer (the default profile's 127.0.0.1 below) means the
+             metatraffic ports of participant indices 0..99 of the domain: 100, the number
+             of port mutations Fast DDS tries (mutation_tries), so every participant that
+             can get a port on this host is reached; 7410 + 2 x 99 stays inside the domain's
+             250 ports. -->
+        <maxInitialPeersRange>100</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -61,6 +67,22 @@
               <sec>1</sec>
             </leaseAnnouncement>
           </discovery_config>
+          <!-- Participant discovery by unicast only, to the initial peers (127.0.0.1, the
+               ports of participant indices 0..99, see maxInitialPeersRange): a metatraffic
+               unicast locator given here means Fast DDS opens no metatraffic multicast
+               socket. With multicast, every announcement reached a participant twice, on
+               its multicast and its unicast socket, each with its own receive thread, and
+               with DDS Security Fast DDS 2.9.1 ran the two in its SecurityManager at once:
+               in some secure starts of 3 UAVs at once one participant's authentication
+               never completed and that UAV was never seen (docs/checks.md, "One UAV never
+               discovered", has the counts of tests/dds/startup_repro.py; races of that code
+               were fixed upstream after 2.9.1: eProsima/Fast-DDS#3362, #4188, #4268). -->
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
         </builtin>
       </rtps>
     </participant>

@@ -64,7 +64,8 @@ add_executable(loopback_deploy_forge deploy_forge.cpp)
 target_link_libraries(loopback_deploy_forge PRIVATE swarm::dds swarm::deploy swarm::cli
                                                     swarm::warnings)
 # idle_stop: an idle secure onboard exits promptly on SIGTERM and uses little CPU.
-foreach(name lockstep deploy_fly deploy_refused idle_stop)
+# unicast_discovery: no metatraffic multicast socket; 3 secure UAVs started at once fly.
+foreach(name lockstep deploy_fly deploy_refused idle_stop unicast_discovery)
   add_test(NAME secure_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/secure_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${SWARM_TEST_KEYS}/main ${name})

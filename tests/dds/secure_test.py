@@ -18,7 +18,8 @@ from case_runner import Case, domain_base, random_models  # noqa: E402  (tests/d
 
 BIN, SRC, KEYS, NAME = (pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]),
                         pathlib.Path(sys.argv[3]), sys.argv[4])
-OFFSETS = {"lockstep": 0, "deploy_fly": 1, "deploy_refused": 2, "idle_stop": 3}
+OFFSETS = {"lockstep": 0, "deploy_fly": 1, "deploy_refused": 2, "idle_stop": 3,
+           "unicast_discovery": 4}
 # SWARM_TEST_DOMAIN_BASE (default 0) plus a per-PID slot, as in loopback_test.py.
 DOMAIN = (domain_base() + (os.getpid() % 19) * 12 + OFFSETS[NAME]) % 233
 PREFIX = f"secure_{NAME}_{os.getpid()}"
@@ -205,9 +206,52 @@ def test_idle_stop():
           f"{took:.2f} s after SIGTERM")
 
 
+def udp_ports(pid):
+    """Local UDP ports of the sockets process `pid` holds (/proc/PID/fd, /proc/net/udp)."""
+    inodes = set()
+    for fd in pathlib.Path(f"/proc/{pid}/fd").iterdir():
+        try:
+            link = os.readlink(fd)
+        except OSError:
+            continue
+        if link.startswith("socket:["):
+            inodes.add(link[8:-1])
+    ports = set()
+    for table in ("/proc/net/udp", "/proc/net/udp6"):
+        for line in pathlib.Path(table).read_text().splitlines()[1:]:
+            f = line.split()
+            if f[9] in inodes:
+                ports.add(int(f[1].rsplit(":", 1)[1], 16))
+    return ports
+
+
+def test_unicast_discovery():
+    """Participant discovery is unicast only (config/qos/swarm_profiles.xml): no process
+    opens the domain's metatraffic multicast port 7400 + 250 D, where each announcement
+    also arrived on a second receive thread, the cause of the secure startup flake
+    (docs/checks.md, "One UAV never discovered"); each holds a metatraffic unicast port of
+    the domain, and three secure UAVs started at once with their ground station fly."""
+    models = make_models("models", 100)
+    uavs = [spawn([str(BIN / "swarm-onboard"), "--uav", str(i), "--model",
+                   str(models / f"agent{i}.actor")] + dds_args(), f"onboard{i}.log")
+            for i in range(3)]
+    _, s = groundstation("out", [])
+    check_clean(s, "unicast discovery")
+    multicast, first = 7400 + 250 * DOMAIN, 7410 + 250 * DOMAIN
+    for i, p in enumerate(uavs):
+        ports = udp_ports(p.pid)
+        if multicast in ports:
+            fail(f"UAV {i} listens on the metatraffic multicast port {multicast}: {sorted(ports)}")
+        if not any(first <= q < first + 200 for q in ports):
+            fail(f"UAV {i} holds no metatraffic unicast port of domain {DOMAIN}: {sorted(ports)}")
+    print(f"3 secure UAVs and their ground station started at once and flew 25 steps; no "
+          f"socket on port {multicast} (metatraffic multicast of domain {DOMAIN})")
+
+
 def main():
     cases = {"lockstep": test_lockstep, "deploy_fly": test_deploy_fly,
-         "deploy_refused": test_deploy_refused, "idle_stop": test_idle_stop}
+         "deploy_refused": test_deploy_refused, "idle_stop": test_idle_stop,
+         "unicast_discovery": test_unicast_discovery}
     CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 
