@@ -14,10 +14,12 @@ t0=$SECONDS
 status=0
 ctest --output-on-failure -j"$(nproc)" --timeout 300 "$@" || status=$?
 if [ "$status" != 0 ] && [ -s Testing/Temporary/LastTestsFailed.log ]; then
-  # Known flake (docs/checks.md): in 3 of the last 6 full runs here one UAV of a DDS case
-  # was never discovered (cause not found) and the case failed; it passed every rerun
-  # alone. The failed tests run once more, one at a time, and the output above keeps the
-  # first failure. A test that fails again fails the suite.
+  # Known flake (docs/checks.md, "One UAV never discovered"): with DDS Security and
+  # multicast discovery, Fast DDS 2.9.1 sometimes never authenticates one of several
+  # participants started at once. The loopback profile now discovers by unicast only; the
+  # netns cases (multihost profile, multicast) can still meet it. The failed tests run once
+  # more, one at a time, and the output above keeps the first failure. A test that fails
+  # again fails the suite.
   swarm_log "rerunning the failed tests once, one at a time: $(cut -d: -f2 Testing/Temporary/LastTestsFailed.log | tr '\n' ' ')"
   status=0
   ctest --output-on-failure --rerun-failed --timeout 300 || status=$?
