@@ -39,11 +39,12 @@
           <address>127.0.0.1</address>
         </interfaceWhiteList>
         <!-- A port-less initial peer (the default profile's 127.0.0.1 below) means the
-             metatraffic ports of participant indices 0..99 of the domain: 100, the number
-             of port mutations Fast DDS tries (mutation_tries), so every participant that
-             can get a port on this host is reached; 7410 + 2 x 99 stays inside the domain's
-             250 ports. -->
-        <maxInitialPeersRange>100</maxInitialPeersRange>
+             metatraffic ports of participant indices 0..59 of the domain: 60 participants
+             per domain on this host (the first 60 to start; a later one still finds those,
+             and they find it). 60 is near the most that fits: Fast DDS refuses to create a
+             participant when a peer port would pass 65535, and domain 232's last port
+             is 7400 + 250 x 232 + 10 + 2 x 59 + 1 = 65529. -->
+        <maxInitialPeersRange>60</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -68,7 +69,7 @@
             </leaseAnnouncement>
           </discovery_config>
           <!-- Participant discovery by unicast only, to the initial peers (127.0.0.1, the
-               ports of participant indices 0..99, see maxInitialPeersRange): a metatraffic
+               ports of participant indices 0..59, see maxInitialPeersRange): a metatraffic
                unicast locator given here means Fast DDS opens no metatraffic multicast
                socket. With multicast, every announcement reached a participant twice, on
                its multicast and its unicast socket, each with its own receive thread, and
