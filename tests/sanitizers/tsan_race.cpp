@@ -8,10 +8,14 @@
 // it takes in a global that main polls until it sees the id:
 //   --mode race   a plain uint32_t, written by the listener thread and read by main with no
 //                 synchronisation: a real data race, which TSan must report (exit 66);
-//   --mode inversion  the id through std::atomic, but the listener locks mutex A then B and
-//                 main, after it saw the id, B then A: a lock-order inversion (a potential
-//                 deadlock), which TSan must report (exit 66) although the library's own
-//                 inversions are suppressed;
+//   --mode inversion  the id through std::atomic, but the listener locks mutex A then B (for
+//                 its first sample only) and main, after it saw the id, B then A: a lock-order
+//                 inversion (a potential deadlock), which TSan must report (exit 66) although
+//                 the library's own inversions are suppressed. The two nested sections never
+//                 overlap (the id is stored after the listener's, which never runs again), so
+//                 the program cannot really deadlock: the writer keeps publishing, and a
+//                 listener locking A then B for every sample once deadlocked with main under
+//                 load (the test's timeout, on a clean-clone CI run);
 //   --mode clean  the id through std::atomic, no nested locks: no report may appear (exit
 //                 0), so the suppressions leave both processes clean.
 // Exit status without TSan's: 0 seen, 1 not seen within --timeout, 2 usage or DDS error,
@@ -65,9 +69,10 @@ class RaceListener : public fdds::DataReaderListener {
       if (g_race) {
         g_racy_id = sample_.mission_id();  // the race: main reads this without a lock
       } else {
-        if (g_inversion) {
+        if (g_inversion && !inverted_) {
           std::lock_guard<std::mutex> a(g_a);
           std::lock_guard<std::mutex> b(g_b);  // A then B
+          inverted_ = true;
         }
         g_safe_id.store(sample_.mission_id());
       }
@@ -76,6 +81,7 @@ class RaceListener : public fdds::DataReaderListener {
 
  private:
   swarm::msg::Mission sample_;
+  bool inverted_ = false;  // the listener's nested section ran (on one Fast DDS thread)
 };
 
 int run_writer(const swarm::dds::Options& options) {
