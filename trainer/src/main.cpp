@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -122,15 +123,29 @@ void apply_target(const EvalArgs& a, const world::MissionParams& params, trainer
   pol.set_target_models(targets);
 }
 
-// --dump DIR: DIR/trajectories.csv with its header (null without --dump).
-std::FILE* open_dump(const std::string& dir) {
+// --dump DIR: DIR/trajectories.csv with its header (empty without --dump). close_dump()
+// reports a failed write (a full disk) instead of leaving the file cut short unsaid.
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using DumpFile = std::unique_ptr<std::FILE, FileCloser>;
+
+std::string dump_path(const std::string& dir) { return (std::filesystem::path(dir) / "trajectories.csv").string(); }
+
+DumpFile open_dump(const std::string& dir) {
   if (dir.empty()) return nullptr;
   std::filesystem::create_directories(dir);
-  const std::string path = (std::filesystem::path(dir) / "trajectories.csv").string();
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(path + ": cannot open for writing");
-  trainer::write_dump_header(f);
+  DumpFile f(std::fopen(dump_path(dir).c_str(), "w"));
+  if (!f) throw std::runtime_error(dump_path(dir) + ": cannot open for writing");
+  trainer::write_dump_header(f.get());
   return f;
+}
+
+void close_dump(DumpFile f, const std::string& dir) {
+  if (!f) return;
+  std::FILE* raw = f.release();
+  const bool failed = std::ferror(raw) != 0;
+  if (std::fclose(raw) != 0 || failed) throw std::runtime_error(dump_path(dir) + ": writing failed");
 }
 
 int cmd_eval(const EvalArgs& a) {
@@ -226,11 +241,11 @@ int cmd_eval(const EvalArgs& a) {
                                  std::to_string(params.num_uavs) + " and a step below " +
                                  std::to_string(params.episode_length));
     }
-    std::FILE* dump = open_dump(a.dump);
+    DumpFile dump = open_dump(a.dump);
     const trainer::ReconEvalSummary s = trainer::evaluate_recon(
         params, *recon, pol, static_cast<std::uint64_t>(a.seed), a.episodes, shield_params, mission.success,
-        lose_uav, lose_step, dump);
-    if (dump != nullptr) std::fclose(dump);
+        lose_uav, lose_step, dump.get());
+    close_dump(std::move(dump), a.dump);
     std::fputs(trainer::recon_table(s).c_str(), stdout);
     if (!a.json.empty()) {
       std::ofstream out(a.json);
@@ -239,13 +254,13 @@ int cmd_eval(const EvalArgs& a) {
     }
     return 0;
   }
-  std::FILE* dump = open_dump(a.dump);
   if (!a.lose.empty()) throw std::runtime_error("eval: --lose is for reconnaissance missions");
+  DumpFile dump = open_dump(a.dump);
   trainer::EvalSummary s =
-      trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump, shield_params,
+      trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump.get(), shield_params,
                         mission.success);
   s.target_models = a.target_models;
-  if (dump != nullptr) std::fclose(dump);
+  close_dump(std::move(dump), a.dump);
   std::fputs(trainer::summary_table(s).c_str(), stdout);
   if (!a.json.empty()) {
     std::ofstream out(a.json);

@@ -214,26 +214,25 @@ State reset(const MissionParams& p, Rng& rng) {
   s.v.assign(n, Vec2{});
   s.fixed.resize(f);
   const double sep2 = p.spawn_separation * p.spawn_separation;
+  // Without spawn_separation one draw per agent (MPE, the golden episodes' stream); with it
+  // an agent is drawn again until it is that far from every agent before it. validate()
+  // keeps the discs to 30 % of the square, well short of jamming, so a free place is hit
+  // within a few hundred draws; should 10,000 not do, the last draw stays.
   for (int i = 0; i < n; ++i) {
     Vec2& a = s.p[static_cast<std::size_t>(i)];
-    a.x = rng.uniform(-p.agent_spawn, p.agent_spawn);
-    a.y = rng.uniform(-p.agent_spawn, p.agent_spawn);
-    if (sep2 <= 0.0) continue;  // MPE: one draw per agent, the golden episodes' stream
-    // Redraw until this agent is spawn_separation from every agent before it. validate()
-    // keeps the discs to 30 % of the square, well short of jamming, so a free place is hit
-    // within a few hundred draws; should 10,000 not do, the last draw stays.
-    auto too_close = [&](const Vec2& q) {
+    auto too_close = [&] {
       for (int j = 0; j < i; ++j) {
-        const double dx = q.x - s.p[static_cast<std::size_t>(j)].x;
-        const double dy = q.y - s.p[static_cast<std::size_t>(j)].y;
+        const double dx = a.x - s.p[static_cast<std::size_t>(j)].x;
+        const double dy = a.y - s.p[static_cast<std::size_t>(j)].y;
         if (dx * dx + dy * dy < sep2) return true;
       }
       return false;
     };
-    for (int tries = 1; tries < 10000 && too_close(a); ++tries) {
+    int draws = 0;
+    do {
       a.x = rng.uniform(-p.agent_spawn, p.agent_spawn);
       a.y = rng.uniform(-p.agent_spawn, p.agent_spawn);
-    }
+    } while (sep2 > 0.0 && ++draws < 10000 && too_close());
   }
   const double r = p.mission == Mission::kNavigate ? p.landmark_spawn : p.obstacle_spawn;
   for (auto& l : s.fixed) {
