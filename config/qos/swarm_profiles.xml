@@ -192,12 +192,16 @@
         <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
-    <!-- Reader depth 4, not 1: samples from writers other than the mission's ground station
-         are taken and dropped (onboard_node.cpp), so a forger's samples cannot push the
-         real step out of a one-sample history before it is taken. -->
+    <!-- KEEP_ALL, at most 4 samples: samples from writers other than the mission's ground
+         station are taken and dropped (onboard_node.cpp). With KEEP_LAST a burst of a
+         forger's samples pushed the real step out of the history before it was taken (the
+         history is shared by every writer); with KEEP_ALL nothing in the history is ever
+         replaced: a sample that finds it full is refused, and the reliable writer sends it
+         again after its next heartbeat (50 ms), so a forger can delay the real step but never
+         remove it (trust_forged_gs). Every program taking from this reader takes all it holds. -->
     <data_reader profile_name="state_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>4</max_samples>
           <max_instances>1</max_instances>
@@ -233,12 +237,17 @@
         <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
-    <!-- Reader depth 4 per UAV: actions from a writer not bound to their uav_id are taken
-         and refused (gs_node.cpp); the depth keeps a forger from pushing the real UAV's
-         action out of the history before it is taken. -->
+    <!-- KEEP_ALL, at most 4 samples per UAV: actions from a writer not bound to their uav_id
+         are taken and refused (gs_node.cpp). With KEEP_LAST 4 a forger's burst of actions for
+         a UAV (it answers every step it sees, and after a wait for a core it answered four at
+         once) pushed the real UAV's action out of the instance before the ground station took
+         it, and that UAV was flown with its failsafe action for one step (trust_forged_uav
+         under ASan, 2 of 36 runs). With KEEP_ALL a sample is never replaced: one that finds
+         the instance full is refused and sent again by its reliable writer after the next
+         heartbeat (50 ms), so a forger can delay a real action but never remove it. -->
     <data_reader profile_name="action_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>512</max_samples>
           <max_instances>128</max_instances>
@@ -282,9 +291,16 @@
     </data_writer>
     <!-- Depth 4: missions from writers other than the ground station flying this UAV's
          mission are taken and ignored; they cannot push its abort out of the history. -->
+    <!-- KEEP_ALL, at most 4 samples, for the reason given at action_reader: a forger's
+         missions cannot replace the real ground station's start or abort before it is taken. -->
     <data_reader profile_name="mission_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -326,13 +342,16 @@
         </liveliness>
       </qos>
     </data_writer>
+    <!-- KEEP_ALL, at most 4 samples per UAV, for the reason given at action_reader: a
+         forger's status for a UAV can no longer replace that UAV's real status before the
+         ground station has taken it. -->
     <data_reader profile_name="status_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>128</max_samples>
+          <max_samples>512</max_samples>
           <max_instances>128</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>4</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -383,9 +402,16 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
+    <!-- KEEP_ALL, at most 4 samples: forged commands cannot replace an operator's abort
+         before the ground station has taken it (see action_reader). -->
     <data_reader profile_name="command_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <data_sharing><kind>OFF</kind></data_sharing>

@@ -7,6 +7,9 @@
 //   --forge gs: speaks as a second ground station: a START of another kind assigning every
 //     UAV (before and during the real mission), and, for each real step it sees, the
 //     next step's states with other positions plus an abort of the real mission.
+//   --burst N: each forged action or state is written N times at once, more than the
+//     receiver's history holds (4), the way a forger that waited for a core answers the
+//     steps it missed: none of them may push out the real sample (config/qos).
 // It prints what it sent ("forged ...") on stdout when it ends (--run-for, or SIGTERM).
 #include <CLI/CLI.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -54,7 +57,7 @@ swarm::link::MissionInfo other_kind_start(std::uint32_t id, int uavs) {
   return m;
 }
 
-void forge_uav(swarm::dds::Participant& p, int uav, Counts& n) {
+void forge_uav(swarm::dds::Participant& p, int uav, int burst, Counts& n) {
   auto* status_w = p.writer(TopicId::kAgentStatus, swarm::dds::kStatusWriterProfile);
   auto* action_w = p.writer(TopicId::kAction, swarm::dds::kActionWriterProfile);
   auto* command_w = p.writer(TopicId::kCommand, swarm::dds::kCommandWriterProfile);
@@ -95,8 +98,10 @@ void forge_uav(swarm::dds::Participant& p, int uav, Counts& n) {
       a.ay = -1.0f;
       swarm::msg::ActionCommand out;
       swarm::dds::to_msg(a, out);
-      action_w->write(&out);
-      ++n.actions;
+      for (int i = 0; i < burst; ++i) {
+        action_w->write(&out);
+        ++n.actions;
+      }
       if (!commanded && s.step() >= 3) {
         commanded = true;
         for (std::uint32_t id : {0u, s.mission_id() + 1}) {
@@ -113,7 +118,7 @@ void forge_uav(swarm::dds::Participant& p, int uav, Counts& n) {
   }
 }
 
-void forge_gs(swarm::dds::Participant& p, int uavs, Counts& n) {
+void forge_gs(swarm::dds::Participant& p, int uavs, int burst, Counts& n) {
   auto* mission_w = p.writer(TopicId::kMission, swarm::dds::kMissionWriterProfile);
   auto* state_w = p.writer(TopicId::kState, swarm::dds::kStateWriterProfile);
   auto* state_r = p.reader(TopicId::kState, swarm::dds::kStateReaderProfile);
@@ -162,8 +167,10 @@ void forge_gs(swarm::dds::Participant& p, int uavs, Counts& n) {
       swarm::msg::StepStates f = s;
       f.step(s.step() + 1);  // a step ahead, far away: answering it would derail the real one
       for (auto& u : f.uavs()) u.px(u.px() + 5.0);
-      state_w->write(&f);
-      ++n.states;
+      for (int i = 0; i < burst; ++i) {
+        state_w->write(&f);
+        ++n.states;
+      }
     }
   }
 }
@@ -173,12 +180,14 @@ void forge_gs(swarm::dds::Participant& p, int uavs, Counts& n) {
 int main(int argc, char** argv) {
   CLI::App app{"loopback_forge: forges samples on the swarm topics (test helper)"};
   std::string forge;
-  int uav = 0, uavs = 3;
+  int uav = 0, uavs = 3, burst = 1;
   double run_for = 60.0;  // s, upper bound on the helper's life
   swarm::dds::Options options;
   app.add_option("--forge", forge, "uav | gs")->required()->check(CLI::IsMember({"uav", "gs"}));
   app.add_option("--uav", uav, "UAV id to speak for (--forge uav)");
   app.add_option("--uavs", uavs, "UAVs the forged start assigns (--forge gs)");
+  app.add_option("--burst", burst, "copies of each forged action or state, written at once")
+      ->check(CLI::Range(1, 64));
   app.add_option("--domain", options.domain, "DDS domain id");
   app.add_option("--qos", options.qos_file, "QoS profile XML");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix");
@@ -198,9 +207,9 @@ int main(int argc, char** argv) {
       g_stop = true;
     });
     if (forge == "uav") {
-      forge_uav(p, uav, n);
+      forge_uav(p, uav, burst, n);
     } else {
-      forge_gs(p, uavs, n);
+      forge_gs(p, uavs, burst, n);
     }
     timer.join();
   } catch (const std::exception& e) {

@@ -28,6 +28,10 @@ CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
 TMP = CASE.tmp
 fail, dds_args, spawn, wait_for_line = CASE.fail, CASE.dds_args, CASE.spawn, CASE.wait_for_line
 text, summary = CASE.text, CASE.summary
+# Each forged action or state is written this many times at once: more than the receiving
+# history holds (4 per UAV), so a history that let one writer's samples replace another's
+# would lose real samples (config/qos/swarm_profiles.xml, action_reader and state_reader).
+BURST = 8
 
 
 def make_models():
@@ -121,8 +125,8 @@ def test_forged_uav():
     # Once the ground station says it waits only for uav 2, uavs 0 and 1 are active on its
     # mission, so bound: the forger comes second (the first to speak is bound).
     need_line("gs.log", "waiting for UAVs 2 on", 20, "uavs 0 and 1 did not become ready")
-    forger = spawn([str(BIN / "loopback_forge"), "--forge", "uav", "--uav", "0"] + dds_args(),
-                   "forge.log")
+    forger = spawn([str(BIN / "loopback_forge"), "--forge", "uav", "--uav", "0", "--burst",
+                    str(BURST)] + dds_args(), "forge.log")
     need_line("forge.log", "forged error status", 30, "the forger never saw uav 0")
     need_line("gs.log", "refused a status for uav 0 from participant", 10,
               "the forged status was not refused")
@@ -164,7 +168,8 @@ def test_forged_gs():
     # state writer before that writer matches it back, and under load the 200 steps this
     # used to fly could end inside that gap, so the forger saw no step to forge against.
     mf = mission_copy("navigate1000", 1000)
-    forger = spawn([str(BIN / "loopback_forge"), "--forge", "gs"] + dds_args(), "forge.log")
+    forger = spawn([str(BIN / "loopback_forge"), "--forge", "gs", "--burst", str(BURST)]
+                   + dds_args(), "forge.log")
     need_line("forge.log", "forged mission start 777", 20, "the forger did not start")
     uavs = [onboard(i, models) for i in range(2)]
     for i in range(2):

@@ -44,6 +44,11 @@ CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_netns_{NAME}_", keys=KEYS)
 TMP = CASE.tmp
 fail, dds_args = CASE.fail, CASE.dds_args
 ENV = dict(os.environ, SWARM_DDS_PARTICIPANT_PROFILE="swarm_participant_multihost")
+# The ground station's ready timeout, s. Secure discovery across the lossy veth is slow: at
+# 30% loss every UAV was ready after 12-63 s in 25 runs of realtime30 (2026-12-16, most
+# 15-35 s), and in 1 of 6 more runs, under a parallel build, one UAV was not seen within the
+# 90 s this used to be. What the cases check is the flight, not how fast discovery is.
+READY_TIMEOUT = 240
 
 
 def sh(args, ns=None, check=True, stdin=None):
@@ -151,7 +156,8 @@ def fly(label, mode, steps=25, during=None, action_timeout=None):
     gs = spawn(in_host(NS_GS, [str(BIN / "swarm-groundstation"), "--mission",
                                str(mission_file(steps, action_timeout)), "--seed", "7",
                                "--mode", mode,
-                               "--rate", "10", "--out", str(out), "--timeout", "90"]
+                               "--rate", "10", "--out", str(out), "--timeout",
+                               str(READY_TIMEOUT)]
                        + dds_args()), f"{label}_gs.log")
     if during:
         # The fault starts once the mission flies (the ground station says so).
@@ -161,7 +167,7 @@ def fly(label, mode, steps=25, during=None, action_timeout=None):
             time.sleep(0.02)
         threading.Thread(target=during, daemon=True).start()
     try:
-        gs.wait(timeout=150)
+        gs.wait(timeout=READY_TIMEOUT + 60)
     except subprocess.TimeoutExpired:
         fail(f"{label}: the ground station did not finish; log:\n"
              + (TMP / f"{label}_gs.log").read_text())
