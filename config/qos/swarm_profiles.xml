@@ -451,13 +451,16 @@
       </times>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
+    <!-- KEEP_ALL, at most 2 models per UAV, for the reason given at action_reader: a forged
+         model (refused by its signature on board) cannot replace the real one before the
+         onboard process has taken it. -->
     <data_reader profile_name="deploy_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>128</max_samples>
+          <max_samples>256</max_samples>
           <max_instances>128</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>2</max_samples_per_instance>
           <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>
