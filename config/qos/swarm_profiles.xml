@@ -198,7 +198,7 @@
          history is shared by every writer); with KEEP_ALL nothing in the history is ever
          replaced: a sample that finds it full is refused, and the reliable writer sends it
          again after its next heartbeat (50 ms), so a forger can delay the real step but never
-         remove it (trust_forged_gs). Every program taking from this reader takes all it holds. -->
+         remove it. Every program reading with this profile takes all it holds. -->
     <data_reader profile_name="state_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -239,10 +239,10 @@
     </data_writer>
     <!-- KEEP_ALL, at most 4 samples per UAV: actions from a writer not bound to their uav_id
          are taken and refused (gs_node.cpp). With KEEP_LAST 4 a forger's burst of actions for
-         a UAV (it answers every step it sees, and after a wait for a core it answered four at
-         once) pushed the real UAV's action out of the instance before the ground station took
-         it, and that UAV was flown with its failsafe action for one step (trust_forged_uav
-         under ASan, 2 of 36 runs). With KEEP_ALL a sample is never replaced: one that finds
+         a UAV (it answers every step it sees; after a wait for a core, several at once)
+         pushed the real UAV's action out of the instance before the ground station took it,
+         and that UAV was flown with its failsafe action for one step (trust_forged_uav under
+         ASan, 2 of 36 runs). With KEEP_ALL a sample is never replaced: one that finds
          the instance full is refused and sent again by its reliable writer after the next
          heartbeat (50 ms), so a forger can delay a real action but never remove it. -->
     <data_reader profile_name="action_reader">
