@@ -5,7 +5,7 @@ scripts/check.sh print this after a failed run, so the reason of every failure i
 of their output, where a CI log cut to its last lines still shows it (ctest prints each
 failure's output in the middle of the run, between the other tests).
 Usage: scripts/ctest_digest.py LAST_TEST_LOG [LINES]   (LINES of output per test, default 30)
-Exit status 0; 2 when the log cannot be read."""
+Exit status 0; 2 when the log cannot be read or on a usage error."""
 import re
 import sys
 
@@ -35,8 +35,15 @@ def digest(text, lines):
 
 
 def main():
+    if len(sys.argv) > 1 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        return 0
     if len(sys.argv) < 2:
         print(__doc__.strip(), file=sys.stderr)
+        return 2
+    if len(sys.argv) > 2 and not (sys.argv[2].isdigit() and int(sys.argv[2]) > 0):
+        print(f"ctest_digest.py: LINES must be a positive whole number, not '{sys.argv[2]}'",
+              file=sys.stderr)
         return 2
     lines = int(sys.argv[2]) if len(sys.argv) > 2 else 30
     try:
