@@ -106,8 +106,7 @@ run_ctest() {  # dir, then ctest options
     UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
     TSAN_OPTIONS="$TSAN_OPTIONS:log_path=$reports/tsan" \
     ctest --output-on-failure --no-tests=error -j"$JOBS" --timeout 300 "$@") || status=$?
-  # Each failure's reason again, at the end of the output (scripts/ctest_digest.py).
-  [ "$status" = 0 ] || python3 "$SWARM_ROOT/scripts/ctest_digest.py" "$dir/Testing/Temporary/LastTest.log" >&2 || true
+  [ "$status" = 0 ] || swarm_ctest_digest "$dir"
   local f n=0
   for f in "$reports"/*; do
     [ -e "$f" ] || continue

@@ -19,6 +19,12 @@ SWARM_PACKAGES=(
 
 swarm_log() { printf '[swarm] %s\n' "$*" >&2; }
 
+# After a failed ctest run in build folder DIR: each failed test's result and the end of its
+# output once more, at the end of the output (scripts/ctest_digest.py); never fails itself.
+swarm_ctest_digest() {
+  python3 "$SWARM_ROOT/scripts/ctest_digest.py" "$1/Testing/Temporary/LastTest.log" >&2 || true
+}
+
 # The options of the evaluation scripts (recon_eval.sh, shield_eval.sh): --episodes N and
 # --out DIR set `episodes` and `out` (the caller sets their defaults first); -h|--help
 # prints the script's header comment; any other option exits 2.

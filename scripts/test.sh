@@ -13,8 +13,7 @@ swarm_log "running the test suite"
 t0=$SECONDS
 status=0
 ctest --output-on-failure -j"$(nproc)" --timeout 300 "$@" || status=$?
-# Each failure's reason again, at the end of the output (scripts/ctest_digest.py).
-[ "$status" = 0 ] || python3 "$SWARM_ROOT/scripts/ctest_digest.py" Testing/Temporary/LastTest.log >&2 || true
+[ "$status" = 0 ] || swarm_ctest_digest .
 if [ "$status" != 0 ] && [ -s Testing/Temporary/LastTestsFailed.log ]; then
   # Known flake (docs/checks.md, "One UAV never discovered"): with DDS Security and
   # multicast discovery, Fast DDS 2.9.1 sometimes never authenticates one of several
@@ -25,7 +24,7 @@ if [ "$status" != 0 ] && [ -s Testing/Temporary/LastTestsFailed.log ]; then
   swarm_log "rerunning the failed tests once, one at a time: $(cut -d: -f2 Testing/Temporary/LastTestsFailed.log | tr '\n' ' ')"
   status=0
   ctest --output-on-failure --rerun-failed --timeout 300 || status=$?
-  [ "$status" = 0 ] || python3 "$SWARM_ROOT/scripts/ctest_digest.py" Testing/Temporary/LastTest.log >&2 || true
+  [ "$status" = 0 ] || swarm_ctest_digest .
 fi
 swarm_log "== build: $build_time s, tests: $((SECONDS - t0)) s"
 exit $status
