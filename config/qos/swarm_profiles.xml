@@ -232,6 +232,14 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
+        <!-- No heartbeat piggybacked on each action, as for the step states: the previous
+             action is still unacknowledged when the next is written (the ground station
+             acknowledges on heartbeats), so Fast DDS sent a heartbeat with every action and
+             the ground station answered each with an ACKNACK, one more datagram per UAV and
+             step (strace of one onboard at 30 UAVs, 100 Hz: 72 ACKNACKs a second received
+             with it, 18 without; docs/scale.md). The periodic heartbeat below repairs a lost
+             action within 50 ms, as before. -->
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>
       <times>
         <heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod>
