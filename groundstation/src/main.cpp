@@ -111,7 +111,7 @@ int parse_options(int argc, char** argv, Options& o) {
                  "start only when UAV i flies DIR/agent<i>.actor (its checksum goes into the "
                  "mission; overrides run.model_checksums; docs/deploy.md)")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--out", o.out_dir, "write trajectory.csv, summary.json, trajectory.svg here");
+  app.add_option("--out", o.out_dir, "write trajectory.csv, steps.csv, summary.json, trajectory.svg here");
   app.add_option("--domain", o.dds.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--timeout", o.timeout, "s to wait for every UAV to be ready (run.ready_timeout)")
       ->check(CLI::Range(0.1, 3600.0));
@@ -392,6 +392,7 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
     std::printf("flight_s=%.3f\nflight_cpu_s=%.3f\nloop_cpu_s=%.3f\ncpu_per_step_us=%.1f\n",
                 result.flight_s, result.flight_cpu_s, result.loop_cpu_s,
                 1e6 * result.flight_cpu_s / steps_flown);
+    std::printf("flight_start_monotonic_s=%.6f\n", result.flight_start_monotonic_s);
     std::printf("rejected_unauthorised=%llu\nrefused_foreign=%llu\nrefused_commands=%u\n",
                 static_cast<unsigned long long>(node.rejected_unauthorised()),
                 static_cast<unsigned long long>(result.foreign_statuses + result.foreign_actions),
@@ -412,6 +413,7 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
   if (!o.out_dir.empty()) {
     fs::create_directories(o.out_dir);
     sg::write_trajectory_csv((fs::path(o.out_dir) / "trajectory.csv").string(), run);
+    sg::write_steps_csv((fs::path(o.out_dir) / "steps.csv").string(), result);
     sg::write_summary_json((fs::path(o.out_dir) / "summary.json").string(), run, m.config, result,
                            recon);
     sg::write_trajectory_svg((fs::path(o.out_dir) / "trajectory.svg").string(), run, recon);
@@ -458,6 +460,12 @@ int main(int argc, char** argv) {
     o.dds.name = "swarm-groundstation";
     o.dds.discovery = swarm::dds::discovery_from_string(o.discovery);
     if (o.dds.identity.empty()) o.dds.identity = "groundstation";
+    // Declared before the node, so destroyed after it: the UAV processes are stopped only
+    // once this participant is gone. Debian's Fast DDS 2.9.1 aborted the ground station
+    // (an assertion in PDP::check_remote_participant_liveliness) in about 1 of 10 missions of
+    // 30 UAVs when all of them left at once while its participant still ran, and nothing
+    // after that point was written (docs/scale.md).
+    std::unique_ptr<sg::OnboardLauncher> launcher;
     sg::GsNode node(o.dds);
     const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.wake(); });
     sg::MissionRun run(mission.file.params, mission.config.seed, new_mission_id(),
@@ -509,8 +517,7 @@ int main(int argc, char** argv) {
     if (!o.require_models.empty()) require_models(o.require_models, run);
     Map map = start_live_map(o, mission.config, run, node);
     if (map.map && recon) map.map->set_recon(recon.get(), run);  // the area and footprints
-    const std::unique_ptr<sg::OnboardLauncher> launcher =
-        launch_onboard(o, mission.config, run);
+    launcher = launch_onboard(o, mission.config, run);
 
     std::fprintf(stderr,
                  "swarm-groundstation: mission %s (id %u), %d UAVs, %d steps, %s, seed %llu, "
@@ -524,7 +531,8 @@ int main(int argc, char** argv) {
     result.foreign_statuses = node.senders().refused_statuses();
     result.foreign_actions = node.senders().refused_actions();
     result.foreign_sources = node.senders().sources();
-    if (launcher) launcher->stop_all(std::chrono::milliseconds(3000));
+    // The outputs first, before anything is torn down; the launched UAVs stop after the
+    // node (above).
     report(o, mission, run, node, result, recon.get());
     linger_live_map(o, map, run, result, stop);
     if (!result.error.empty()) return 2;
