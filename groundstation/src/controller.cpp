@@ -95,10 +95,16 @@ class Loop {
                  result.ready_s);
     result.step_us.reserve(run_.steps());
     RunResult::Phases& ph = result.phases;
-    for (auto* v : {&ph.publish_us, &ph.advance_us, &ph.status_us, &ph.hooks_us, &ph.polls}) {
+    for (auto* v : {&ph.publish_us, &ph.advance_us, &ph.status_us, &ph.hooks_us, &ph.polls,
+                    &result.start_us}) {
       v->reserve(run_.steps());
     }
+    result.missed.reserve(run_.steps());
     const Clock::time_point flight_start = Clock::now();
+    // For lining steps.csv up with system traces (perf, bench/scripts/damon_bursts.py):
+    // steady_clock is CLOCK_MONOTONIC in libstdc++.
+    result.flight_start_monotonic_s =
+        std::chrono::duration<double>(flight_start.time_since_epoch()).count();
     const double cpu0 = cpu_seconds(RUSAGE_SELF);
     const double loop_cpu0 = cpu_seconds(RUSAGE_THREAD);
     const Clock::duration period = seconds(1.0 / config_.rate_hz);
@@ -156,8 +162,12 @@ class Loop {
       result.step_us.push_back(all_in ? step_us : -1.0);
       run_.note_step_us(all_in ? step_us : -1.0);
       ph.polls.push_back(polls);
+      result.start_us.push_back(
+          std::chrono::duration<double, std::micro>(sent - flight_start).count());
+      const std::uint32_t missed_before = run_.total_missed();
       Clock::time_point t = Clock::now();
       run_.advance();
+      result.missed.push_back(run_.total_missed() - missed_before);
       if (run_.take_reassignment()) publish_groups();
       ph.advance_us.push_back(us_since(t));
       t = Clock::now();

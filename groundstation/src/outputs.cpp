@@ -45,6 +45,32 @@ void write_trajectory_csv(const std::string& path, const MissionRun& run) {
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": write failed");
 }
 
+std::string steps_csv(const RunResult& result) {
+  std::string out = "step,start_us,publish_us,step_us,missed,polls\n";
+  const std::size_t n = result.start_us.size();
+  out.reserve(out.size() + n * 48);
+  char row[160];
+  for (std::size_t k = 0; k < n; ++k) {
+    const double step_us = k < result.step_us.size() ? result.step_us[k] : -1.0;
+    const auto at = [k](const std::vector<double>& v) { return k < v.size() ? v[k] : 0.0; };
+    char step_text[32] = "";
+    if (step_us >= 0.0) std::snprintf(step_text, sizeof step_text, "%.1f", step_us);
+    std::snprintf(row, sizeof row, "%zu,%.1f,%.1f,%s,%u,%.0f\n", k, result.start_us[k],
+                  at(result.phases.publish_us), step_text,
+                  k < result.missed.size() ? result.missed[k] : 0u, at(result.phases.polls));
+    out += row;
+  }
+  return out;
+}
+
+void write_steps_csv(const std::string& path, const RunResult& result) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  const std::string text = steps_csv(result);
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": write failed");
+}
+
 namespace {
 
 nlohmann::json points_json(const std::vector<world::Vec2>& v) {

@@ -11,6 +11,7 @@
 
 #include "alloc_counter.hpp"
 #include "swarm/groundstation/controller.hpp"
+#include "swarm/groundstation/outputs.hpp"
 
 namespace {
 
@@ -383,6 +384,38 @@ TEST(Controller, RealtimeCountsMissesOfASilentUav) {
   EXPECT_EQ(run.uavs()[2].flags.missed_deadlines, static_cast<std::uint32_t>(kSteps));
   EXPECT_EQ(run.uavs()[0].flags.missed_deadlines, 0u);
   EXPECT_EQ(run.total_missed(), static_cast<std::uint32_t>(kSteps));
+  // The per-step record (steps.csv): every step has its start, 1 UAV missed, and no step
+  // time (not every action came in).
+  ASSERT_EQ(r.start_us.size(), static_cast<std::size_t>(kSteps));
+  ASSERT_EQ(r.missed.size(), static_cast<std::size_t>(kSteps));
+  for (int k = 0; k < kSteps; ++k) {
+    EXPECT_EQ(r.missed[k], 1u) << "step " << k;
+    if (k > 0) {
+      EXPECT_GT(r.start_us[k], r.start_us[k - 1]) << "step " << k;
+    }
+  }
+  EXPECT_GT(r.start_us[kSteps - 1], 0.04e6 * (kSteps - 1)) << "steps 50 ms apart";
+  const std::string csv = gs::steps_csv(r);
+  EXPECT_EQ(csv.rfind("step,start_us,publish_us,step_us,missed,polls\n0,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), kSteps + 1) << csv;
+  EXPECT_NE(csv.find(",,1,"), std::string::npos) << "empty step_us, 1 missed: " << csv;
+}
+
+// Every answer in time: steps.csv has each step's time and no miss.
+TEST(Controller, StepsCsvHasTheTimeOfEveryAnsweredStep) {
+  constexpr int kSteps = 4;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 13, kSteps);
+  FakeLink fake(run.num_agents());
+  gs::RunConfig config;
+  config.mode = gs::Mode::kRealtime;
+  config.rate_hz = 20.0;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  ASSERT_EQ(r.missed.size(), static_cast<std::size_t>(kSteps));
+  for (std::uint32_t m : r.missed) EXPECT_EQ(m, 0u);
+  const std::string csv = gs::steps_csv(r);
+  EXPECT_EQ(csv.find(",,"), std::string::npos) << "a step without its time: " << csv;
+  EXPECT_NE(csv.find("\n3,"), std::string::npos) << csv;
 }
 
 // A flood: every poll brings far more actions (from an id no mission has) than the inbox

@@ -108,7 +108,12 @@ struct RunResult {
   struct Phases {
     std::vector<double> publish_us, advance_us, status_us, hooks_us, polls;
   } phases;
+  // Per step, for steps.csv: when its states went out (us since the first step's), and how
+  // many UAVs missed its deadline (flown with the failsafe action while alive).
+  std::vector<double> start_us;
+  std::vector<std::uint32_t> missed;
   double flight_s = 0.0;      // from the first step's states to the end of the last step
+  double flight_start_monotonic_s = 0.0;  // when the flight began (CLOCK_MONOTONIC, s)
   double flight_cpu_s = 0.0;  // CPU of the whole process (every thread) meanwhile
   double loop_cpu_s = 0.0;    // CPU of the mission loop's thread meanwhile
   double ready_s = -1.0;        // s from the mission's start to every UAV ready (-1: never)

@@ -24,6 +24,12 @@ StepTimes step_times(const std::vector<double>& step_us);
 std::string trajectory_csv(const MissionRun& run);
 // Throws std::runtime_error naming the file it cannot write.
 void write_trajectory_csv(const std::string& path, const MissionRun& run);
+// steps.csv's text, one row per step flown: step,start_us,publish_us,step_us,missed,polls
+// (start_us: when the step's states went out, since the first step's; step_us: states out ->
+// every action in, empty when some action was missing; missed: UAVs that missed the step's
+// deadline). It shows when a realtime mission's deadlines were missed (docs/scale.md).
+std::string steps_csv(const RunResult& result);
+void write_steps_csv(const std::string& path, const RunResult& result);
 // `recon` (reconnaissance missions, else null) adds planned_fraction, covered_fraction,
 // its course and the plans to summary.json, and the area and footprints to the SVG.
 void write_summary_json(const std::string& path, const MissionRun& run, const RunConfig& config,
