@@ -14,7 +14,10 @@ with CLOCK_MONOTONIC) and prints:
                     expected by chance
 Needs `perf` (Debian: linux-perf) and root (a system-wide trace). Without kdamond it still
 prints the bursts. Nothing of the project is changed.
-Usage: damon_bursts.py BIN_DIR N RATE_HZ UAVS_PER_PROCESS DOMAIN [STEPS]
+--stop-damon (a diagnosis, root): writes "off" to the first kdamond's sysfs state before the
+flight and "on" after it (also on an error), so the same mission is flown without DAMON. The
+restarted kdamond starts with few regions: for a minute or two it costs less than before.
+Usage: damon_bursts.py [--stop-damon] BIN_DIR N RATE_HZ UAVS_PER_PROCESS DOMAIN [STEPS]
   e.g. damon_bursts.py build/bin 30 100 1 150"""
 import csv
 import os
@@ -63,8 +66,8 @@ def kdamond_runs(data):
     return runs
 
 
-def windows(runs, gap=0.005):
-    """Runs less than `gap` s apart merged: (start, end, cpu_s)."""
+def windows(runs, gap=0.05):
+    """Runs less than `gap` s apart merged (one sampling pass): (start, end, cpu_s)."""
     out = []
     for a, b in runs:
         if out and a - out[-1][1] < gap:
@@ -75,7 +78,15 @@ def windows(runs, gap=0.005):
     return out
 
 
+DAMON_STATE = pathlib.Path("/sys/kernel/mm/damon/admin/kdamonds/0/state")
+
+
 def main():
+    stop_damon = "--stop-damon" in sys.argv[1:]
+    if stop_damon:
+        sys.argv.remove("--stop-damon")
+        if not DAMON_STATE.exists() or DAMON_STATE.read_text().strip() != "on":
+            usage(f"--stop-damon: {DAMON_STATE} is not 'on'")
     if len(sys.argv) < 6 or sys.argv[1] in ("-h", "--help"):
         usage("needs BIN_DIR N RATE_HZ UAVS_PER_PROCESS DOMAIN")
     bindir = pathlib.Path(sys.argv[1])
@@ -115,12 +126,20 @@ def main():
                              "-o", str(data)],
                             stdout=subprocess.DEVNULL, stderr=open(tmp / "perf.log", "w"))
     time.sleep(1.0)
+    if stop_damon:
+        DAMON_STATE.write_text("off\n")
+        print(f"damon: stopped for this flight ({DAMON_STATE} off)")
     out_dir = tmp / "out"
-    gs = subprocess.run([str(bindir / "swarm-groundstation"), "--mission", str(mission),
-                         "--launch-onboard", "--models", str(models), "--domain", str(domain),
-                         "--qos", str(root / "config/qos/swarm_profiles.xml"),
-                         "--uavs-per-process", str(per), "--out", str(out_dir)],
-                        capture_output=True, text=True)
+    try:
+        gs = subprocess.run([str(bindir / "swarm-groundstation"), "--mission", str(mission),
+                             "--launch-onboard", "--models", str(models), "--domain", str(domain),
+                             "--qos", str(root / "config/qos/swarm_profiles.xml"),
+                             "--uavs-per-process", str(per), "--out", str(out_dir)],
+                            capture_output=True, text=True)
+    finally:
+        if stop_damon:
+            DAMON_STATE.write_text("on\n")
+            print(f"damon: started again ({DAMON_STATE} {DAMON_STATE.read_text().strip()})")
     perf.send_signal(2)  # SIGINT: perf writes its file and exits
     perf.wait(timeout=30)
     kv = dict(line.split("=", 1) for line in gs.stdout.splitlines() if "=" in line)
@@ -161,10 +180,15 @@ def main():
               f"{max(cpu) if cpu else float('nan'):.1f}")
         lo, hi = -0.005, 0.040
         hit = sum(1 for b in burst_t if any(lo <= b - x[0] <= hi for x in w))
-        period = statistics.median(wg) if wg else float("nan")
-        chance = min(1.0, (hi - lo) / period) if wg else float("nan")
+        # By chance: the share of the flight's 1 ms instants that lie within lo..hi after
+        # the start of some kdamond run.
+        near = set()
+        for x in w:
+            near.update(range(int((x[0] + lo - t0) * 1e3), int((x[0] + hi - t0) * 1e3) + 1))
+        span = int((t_end - t0) * 1e3)
+        chance = sum(1 for ms in near if 0 <= ms < span) / span if span > 0 else float("nan")
         print(f"coincide={hit} of {len(groups)} bursts began within {1e3 * lo:.0f}..+{1e3 * hi:.0f} ms "
-              f"of a kdamond run (by chance: {100 * chance:.0f} %)")
+              f"of a kdamond run (by chance: {100 * chance:.0f} % of the flight is that near one)")
     else:
         print("kdamond: not running here (no DAMON): nothing to line up")
     shutil.rmtree(tmp, ignore_errors=True)
