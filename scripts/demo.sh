@@ -87,3 +87,4 @@ swarm_log "  $out/summary.json    verdict, collisions, shield, metrics, per-UAV 
 swarm_log "  $out/groundstation.txt  the ground station's report"
 swarm_log "  $out/trajectory.csv  episode,step,uav,x,y,vx,vy,ax,ay (ax, ay: normalised action)"
 swarm_log "  $out/trajectory.svg  the arena and each UAV's path"
+swarm_log "  $out/steps.csv       per step: when it began, its step time, UAVs that missed its deadline"

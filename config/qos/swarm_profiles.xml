@@ -237,7 +237,7 @@
              acknowledges on heartbeats), so Fast DDS sent a heartbeat with every action and
              the ground station answered each with an ACKNACK, one more datagram per UAV and
              step (strace of one onboard at 30 UAVs, 100 Hz: 72 ACKNACKs a second received
-             with it, 18 without; docs/scale.md). The periodic heartbeat below repairs a lost
+             with it, 17 without; docs/scale.md). The periodic heartbeat below repairs a lost
              action within 50 ms, as before. -->
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>

@@ -37,12 +37,20 @@ std::string trajectory_csv(const MissionRun& run) {
   return out;
 }
 
-void write_trajectory_csv(const std::string& path, const MissionRun& run) {
+namespace {
+
+// Writes `text` to `path`; throws std::runtime_error naming the file it cannot write.
+void write_text_file(const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  const std::string text = trajectory_csv(run);
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace
+
+void write_trajectory_csv(const std::string& path, const MissionRun& run) {
+  write_text_file(path, trajectory_csv(run));
 }
 
 std::string steps_csv(const RunResult& result) {
@@ -64,11 +72,7 @@ std::string steps_csv(const RunResult& result) {
 }
 
 void write_steps_csv(const std::string& path, const RunResult& result) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  const std::string text = steps_csv(result);
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": write failed");
+  write_text_file(path, steps_csv(result));
 }
 
 namespace {
