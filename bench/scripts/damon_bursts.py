@@ -189,6 +189,9 @@ def main():
         chance = sum(1 for ms in near if 0 <= ms < span) / span if span > 0 else float("nan")
         print(f"coincide={hit} of {len(groups)} bursts began within {1e3 * lo:.0f}..+{1e3 * hi:.0f} ms "
               f"of a kdamond run (by chance: {100 * chance:.0f} % of the flight is that near one)")
+    elif kdamond_pids():
+        print(f"error: perf wrote no trace (root? {tmp / 'perf.log'}): nothing to line up")
+        return 1
     else:
         print("kdamond: not running here (no DAMON): nothing to line up")
     shutil.rmtree(tmp, ignore_errors=True)
