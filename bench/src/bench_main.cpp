@@ -14,7 +14,7 @@
 //  realtime10_missed  missed deadlines at 100 Hz, 10 UAVs, 1000 steps
 // --scale instead (docs/scale.md): realtime missions of N = 10, 30, 50 UAVs at 100 and 10 Hz
 // and 100 UAVs at 10 Hz (several per onboard process), one onboard process per UAV unless
-// --uavs-per-process says otherwise:
+// --uavs-per-process says otherwise (--rt-priority P: all of them under SCHED_FIFO):
 //  scaleN_RATEhz_missed, _step_median_us, _step_p99_us, _ready_s, _load1 (load average
 //               before the run); where the time goes: _cpu_s (every process of the run,
 //               start-up included), _gs_cpu_per_step_us (the ground station's CPU per step
@@ -182,6 +182,7 @@ struct Launch {
   double rate_hz = 100.0;
   int uavs_per_process = 1;
   bool discovery_server = false;
+  int rt_priority = 0;  // swarm-groundstation --rt-priority (and so its UAVs); 0: not given
 };
 
 std::map<std::string, std::string> mission(const fs::path& tmp, int n, const std::string& mode,
@@ -203,6 +204,7 @@ std::map<std::string, std::string> mission(const fs::path& tmp, int n, const std
     args.insert(args.end(), {"--uavs-per-process", std::to_string(launch.uavs_per_process)});
   }
   if (launch.discovery_server) args.insert(args.end(), {"--discovery", "server"});
+  if (launch.rt_priority > 0) args.insert(args.end(), {"--rt-priority", std::to_string(launch.rt_priority)});
   const std::string out = run_capture(args, &rc);
   return key_values(out);
 }
@@ -251,8 +253,10 @@ std::string machine() {
 }
 
 // --scale: the realtime missions of docs/scale.md, one key=value line per figure.
-int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, int per_process) {
-  std::printf("machine=%s\nload1_start=%.2f\n", machine().c_str(), load1());
+int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, int per_process,
+          int rt_priority) {
+  std::printf("machine=%s\nload1_start=%.2f\nrt_priority=%d\n", machine().c_str(), load1(),
+              rt_priority);
   std::fflush(stdout);
   int domain = options.domain;
   struct Case {
@@ -272,6 +276,7 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
     Launch launch;
     launch.rate_hz = c.rate;
     launch.uavs_per_process = c.per_process;
+    launch.rt_priority = rt_priority;
     const double cpu0 = children_cpu_s();
     auto r = mission(tmp, c.n, "realtime", steps, domain++, options.qos_file, "", launch);
     const double cpu = children_cpu_s() - cpu0;
@@ -296,6 +301,7 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
       Launch launch;
       launch.uavs_per_process = per_process;
       launch.discovery_server = server;
+      launch.rt_priority = rt_priority;
       auto r = mission(tmp, n, "lockstep", 10, domain++, options.qos_file, "", launch);
       std::printf("ready%d_%s_s=%s\n", n, server ? "server" : "simple",
                   r["ready_s"].empty() ? "error" : r["ready_s"].c_str());
@@ -411,13 +417,19 @@ int main(int argc, char** argv) {
   app.add_flag("--echo", is_echo, "internal: run as the echo process");
   bool scale_run = false;
   int per_process = 1;
-  app.add_flag("--scale", scale_run,
+  CLI::Option* scale_flag = app.add_flag("--scale", scale_run,
                "instead: realtime missions of 10, 30, 50 and 100 UAVs and the ready times with "
                "simple discovery and the Discovery Server (docs/scale.md; about 15 min, uses "
                "domains D..D+13)");
   app.add_option("--uavs-per-process", per_process,
                  "--scale: UAVs per swarm-onboard process (the 100-UAV case: at least 10)")
       ->check(CLI::Range(1, 128));
+  int rt_priority = 0;
+  app.add_option("--rt-priority", rt_priority,
+                 "--scale: fly every mission with swarm-groundstation --rt-priority P (SCHED_FIFO "
+                 "for the ground station and its UAVs; needs root or CAP_SYS_NICE)")
+      ->check(CLI::Range(1, 99))
+      ->needs(scale_flag);
   SWARM_CLI_PARSE(app, argc, argv);
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
@@ -432,7 +444,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "swarm-bench: --scale uses domains D..D+12: give --domain <= 219\n");
         return 2;
       }
-      const int rc = scale(tmp, options, steps, per_process);
+      const int rc = scale(tmp, options, steps, per_process, rt_priority);
       fs::remove_all(tmp);
       return rc;
     }

@@ -31,6 +31,7 @@
 #include "swarm/groundstation/outputs.hpp"
 #include "swarm/groundstation/recon.hpp"
 #include "swarm/groundstation/run_config.hpp"
+#include "swarm/process/realtime.hpp"
 #include "swarm/process/signals.hpp"
 #include "swarm/plan/recon_config.hpp"
 #include "swarm/policy/actor.hpp"
@@ -48,6 +49,7 @@ struct Options {
   std::string mission_file, models_dir, out_dir, mode, shield_mode, http, require_models;
   std::string discovery = "simple";
   int uavs_per_process = 1;
+  int rt_priority = 0;  // 0: the default scheduling; else SCHED_FIFO at this priority
   std::string target = "own";  // roundup: own (UAV processes fly the targets) | flee
   std::int64_t seed = -1;
   double rate = 0.0, timeout = 0.0, linger = -1.0;
@@ -107,6 +109,10 @@ int parse_options(int argc, char** argv, Options& o) {
                  "simple | server: simple discovery, or be the Fast DDS Discovery Server "
                  "(127.0.0.1 only; --launch-onboard's UAVs are its clients; docs/runtime.md)")
       ->check(CLI::IsMember({"simple", "server"}));
+  app.add_option("--rt-priority", o.rt_priority,
+                 "run under SCHED_FIFO at this priority (1-99; needs root or CAP_SYS_NICE), "
+                 "and so do --launch-onboard's UAVs (docs/runtime.md)")
+      ->check(CLI::Range(swarm::process::kMinRtPriority, swarm::process::kMaxRtPriority));
   app.add_option("--require-models", o.require_models,
                  "start only when UAV i flies DIR/agent<i>.actor (its checksum goes into the "
                  "mission; overrides run.model_checksums; docs/deploy.md)")
@@ -258,6 +264,7 @@ std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::
   }
   if (!o.dds.keystore.empty()) common.insert(common.end(), {"--security", o.dds.keystore});
   if (o.dds.insecure) common.push_back("--insecure");
+  if (o.rt_priority > 0) common.insert(common.end(), {"--rt-priority", std::to_string(o.rt_priority)});
   auto launcher = std::make_unique<sg::OnboardLauncher>(
       sg::OnboardLauncher::beside_self("swarm-onboard"), common);
   // UAVs 0..K-1 in the first process, K..2K-1 in the next, ...
@@ -449,6 +456,19 @@ void linger_live_map(const Options& o, Map& m, const sg::MissionRun& run,
 int main(int argc, char** argv) {
   Options o;
   if (const int rc = parse_options(argc, argv, o); rc >= 0) return rc;
+  // Before any thread exists, so that every thread (DDS's too) and every launched UAV
+  // inherits it.
+  if (o.rt_priority > 0) {
+    try {
+      swarm::process::set_realtime_priority(o.rt_priority);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "swarm-groundstation: error: %s\n", e.what());
+      std::printf("outcome=error\n");
+      return 2;
+    }
+    std::fprintf(stderr, "swarm-groundstation: scheduling: %s\n",
+                 swarm::process::scheduling_of_this_thread().c_str());
+  }
 
   // One shutdown path: a signal sets the stop request (read by the mission loop) and
   // wakes the node once it is attached; the attachment ends before the node goes.

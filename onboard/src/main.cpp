@@ -18,6 +18,7 @@
 #include "swarm/onboard/onboard_node.hpp"
 #include "swarm/onboard/uav_list.hpp"
 #include "swarm/policy/actor.hpp"
+#include "swarm/process/realtime.hpp"
 #include "swarm/process/signals.hpp"
 
 namespace fs = std::filesystem;
@@ -121,6 +122,11 @@ int main(int argc, char** argv) {
                  "directory where deployed models are stored (agent<ID>.actor); a model "
                  "stored there is flown instead of --model when the process starts")
       ->check(CLI::ExistingDirectory);
+  int rt_priority = 0;
+  app.add_option("--rt-priority", rt_priority,
+                 "run under SCHED_FIFO at this priority (1-99; needs root or CAP_SYS_NICE; "
+                 "docs/runtime.md)")
+      ->check(CLI::Range(swarm::process::kMinRtPriority, swarm::process::kMaxRtPriority));
   std::vector<std::string> failures;
   app.add_option("--inject-failure", failures,
                  "ID@STEP: fault injection for tests: UAV ID fails when it is due to answer "
@@ -155,6 +161,17 @@ int main(int argc, char** argv) {
   });
   SWARM_CLI_PARSE(app, argc, argv);
   const std::string label = swarm::onboard::format_uav_list(ids);
+  // Before any thread exists, so that every thread (DDS's too) inherits it.
+  if (rt_priority > 0) {
+    try {
+      swarm::process::set_realtime_priority(rt_priority);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "swarm-onboard[%s]: error: %s\n", label.c_str(), e.what());
+      return 2;
+    }
+    std::fprintf(stderr, "swarm-onboard[%s]: scheduling: %s\n", label.c_str(),
+                 swarm::process::scheduling_of_this_thread().c_str());
+  }
 
   // One shutdown path: a signal sets the stop request, which stops the nodes once they are
   // attached; the attachment ends before the nodes are destroyed.

@@ -36,8 +36,8 @@ add_test(NAME loopback_no_shm
 set_tests_properties(loopback_no_shm PROPERTIES TIMEOUT 90 LABELS dds FAIL_REGULAR_EXPRESSION "FAIL ")
 
 # Scale of the runtime (tests/dds/scale_test.py): limits, several UAVs per process, one
-# UAV's failure, the Discovery Server; small missions.
-foreach(name too_large packed uav_failure discovery_server ctl_discovery_server)
+# UAV's failure, the Discovery Server, SCHED_FIFO (--rt-priority); small missions.
+foreach(name too_large packed uav_failure discovery_server ctl_discovery_server rt_priority)
   add_test(NAME scale_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scale_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

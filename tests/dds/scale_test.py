@@ -3,20 +3,23 @@
 large for the limits is refused before anything starts; 12 UAVs flown by 3 onboard
 processes (--uavs-per-process 4) equal the offline rollout; one UAV of a process failing
 leaves the others flying; the Fast DDS Discovery Server (the ground station serves, the UAVs
-are its clients) flies a mission, and swarm-ctl as one more client shows and aborts it.
+are its clients) flies a mission, and swarm-ctl as one more client shows and aborts it;
+--rt-priority runs the ground station and every thread of its UAVs under SCHED_FIFO.
 Domains: SWARM_TEST_DOMAIN_BASE + 228 + offset (mod 233): past the slots of
-loopback_test.py (base + 0..227), one per case. Usage: scale_test.py BIN_DIR SOURCE_DIR NAME
+loopback_test.py (base + 0..227), one per case (rt_priority shares too_large's, which
+creates no participant; the topic prefixes differ). Usage: scale_test.py BIN_DIR SOURCE_DIR NAME
 """
 import os
 import pathlib
 import subprocess
 import sys
+import time
 
 from case_runner import Case, domain_base, random_models  # noqa: E402
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 OFFSETS = {"too_large": 0, "packed": 1, "uav_failure": 2, "discovery_server": 3,
-           "ctl_discovery_server": 4}
+           "ctl_discovery_server": 4, "rt_priority": 0}
 DOMAIN = (domain_base() + 228 + OFFSETS[NAME]) % 233
 PREFIX = f"scale_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_scale_{NAME}_")
@@ -167,10 +170,80 @@ def test_ctl_discovery_server():
     print(f"swarm-ctl (client) saw the mission and aborted it at step {s['steps']}")
 
 
+def fifo_permitted():
+    """Whether this user may put a process under SCHED_FIFO (root in CI)."""
+    probe = subprocess.run([sys.executable, "-c", "import os; os.sched_setscheduler(0, "
+                            "os.SCHED_FIFO, os.sched_param(1))"], capture_output=True)
+    return probe.returncode == 0
+
+
+def thread_policies(pid):
+    """(policy, rt_priority) of every thread of `pid`, from /proc/PID/task/*/stat (fields 41
+    and 40); {} once it is gone."""
+    out = {}
+    try:
+        for tid in os.listdir(f"/proc/{pid}/task"):
+            fields = open(f"/proc/{pid}/task/{tid}/stat").read().rsplit(")", 1)[1].split()
+            out[int(tid)] = (int(fields[38]), int(fields[37]))
+    except (OSError, IndexError, ValueError):
+        return {}
+    return out
+
+
+def children_of(pid):
+    try:
+        return [int(c) for c in open(f"/proc/{pid}/task/{pid}/children").read().split()]
+    except OSError:
+        return []
+
+
+def test_rt_priority():
+    """--rt-priority 5: where SCHED_FIFO is permitted, the ground station and its 4 UAVs (2
+    processes) say so and every one of their threads, DDS's included, runs under SCHED_FIFO
+    (policy 1) at priority 5 while the mission flies, and every UAV flies every step; where
+    it is not, the ground station refuses with the reason and starts nothing."""
+    mission, models = navigate(4, 60, "  mode: realtime\n  rate_hz: 20\n")
+    extra = ["--launch-onboard", "--models", str(models), "--uavs-per-process", "2",
+             "--rt-priority", "5", "--timeout", "30"]
+    if not fifo_permitted():
+        rc, log = groundstation(mission, extra, 30)
+        if rc != 2 or "--rt-priority 5: sched_setscheduler(SCHED_FIFO): Operation not " \
+                      "permitted" not in log or "swarm-onboard[" in log:
+            fail(f"not refused with the reason (status {rc}):\n{log}")
+        print("SCHED_FIFO not permitted here: refused with the reason, nothing started")
+        return
+    gs = CASE.spawn([str(BIN / "swarm-groundstation"), "--mission", str(mission), "--out",
+                     str(TMP / "out")] + extra + dds_args(), "gs.log")
+    seen = {}
+    while gs.poll() is None and len(seen) < 3:
+        if "every UAV ready" in CASE.text("gs.log"):
+            kids = children_of(gs.pid)
+            for pid in [gs.pid] + kids:
+                seen.setdefault(pid, thread_policies(pid))
+            if len(kids) < 2:
+                fail(f"{len(kids)} onboard processes under the ground station, expected 2")
+        time.sleep(0.2)
+    rc = CASE.finish(gs, 60)
+    log = CASE.text("gs.log")
+    if rc not in (0, 1):
+        fail(f"exit status {rc}:\n{log}")
+    for who in ["swarm-groundstation", "swarm-onboard[0-1]", "swarm-onboard[2-3]"]:
+        if f"{who}: scheduling: SCHED_FIFO priority 5" not in log:
+            fail(f"no 'SCHED_FIFO priority 5' from {who}:\n{log}")
+    if len(seen) < 3 or not all(seen.values()):
+        fail(f"the threads of 3 processes not read while flying: {seen}")
+    other = {pid: t for pid, t in seen.items() if any(p != (1, 5) for p in t.values())}
+    if other:
+        fail(f"threads not under SCHED_FIFO priority 5: {other}")
+    all_flown(summary(), 4, 60)
+    print(f"{sum(len(t) for t in seen.values())} threads in 3 processes, all SCHED_FIFO 5; "
+          "4 UAVs flew 60 steps")
+
+
 def main():
     cases = {"too_large": test_too_large, "packed": test_packed, "uav_failure": test_uav_failure,
              "discovery_server": test_discovery_server,
-             "ctl_discovery_server": test_ctl_discovery_server}
+             "ctl_discovery_server": test_ctl_discovery_server, "rt_priority": test_rt_priority}
     CASE.run(f"scale_{NAME} (domain {DOMAIN})", cases[NAME])
 
 
