@@ -4,8 +4,9 @@ of the ground station and of its onboard processes from "every UAV ready" to the
 from /proc/PID/stat (docs/scale.md, "Where the time goes"). Prints one line: the mission's
 missed deadlines and step times, the ground station's phases (its own key=value output), the
 CPU seconds and shares of one core, and the load average.
-Usage: scale_cpu.py BIN_DIR QOS_XML MODELS_DIR N RATE_HZ UAVS_PER_PROCESS DOMAIN [STEPS]
-MODELS_DIR holds agent<i>.actor for i < N (swarm-model random, as swarm-bench makes them)."""
+Usage: scale_cpu.py BIN_DIR QOS_XML MODELS_DIR N RATE_HZ UAVS_PER_PROCESS DOMAIN [STEPS [RT]]
+MODELS_DIR holds agent<i>.actor for i < N (swarm-model random, as swarm-bench makes them).
+RT > 0 flies with swarm-groundstation --rt-priority RT (SCHED_FIFO; 0 or none: not)."""
 import os
 import pathlib
 import subprocess
@@ -16,6 +17,7 @@ import time
 BIN, QOS, MODELS = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3]
 N, RATE, PER, DOMAIN = int(sys.argv[4]), float(sys.argv[5]), int(sys.argv[6]), int(sys.argv[7])
 STEPS = int(sys.argv[8]) if len(sys.argv) > 8 else 1000
+RT = int(sys.argv[9]) if len(sys.argv) > 9 else 0
 TMP = pathlib.Path(tempfile.mkdtemp(prefix="swarm_scale_cpu_"))
 TICK = os.sysconf("SC_CLK_TCK")
 
@@ -49,7 +51,7 @@ def main():
     log = TMP / "gs.log"
     args = [str(BIN / "swarm-groundstation"), "--mission", str(mission), "--launch-onboard",
             "--models", MODELS, "--domain", str(DOMAIN), "--qos", QOS,
-            "--uavs-per-process", str(PER)]
+            "--uavs-per-process", str(PER)] + (["--rt-priority", str(RT)] if RT > 0 else [])
     with open(log, "w") as err:
         p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=err, text=True)
         first, last, t_ready = {}, {}, None
@@ -74,7 +76,7 @@ def main():
     keys = ["missed_deadlines", "step_median_us", "step_p99_us", "ready_s",
             "phase_publish_us_median", "phase_advance_us_median", "phase_status_us_median",
             "phase_hooks_us_median", "polls_per_step_median", "loop_cpu_s", "flight_cpu_s"]
-    print(f"n={N} rate={RATE:g} per_process={PER} " +
+    print(f"n={N} rate={RATE:g} per_process={PER} rt_priority={RT} " +
           " ".join(f"{k}={kv.get(k)}" for k in keys) +
           f" wall_s={wall:.1f} gs_cpu_s={gs:.2f} ({100 * gs / wall:.0f}% of a core)"
           f" onboard_cpu_s={onboard:.2f} ({100 * onboard / wall:.0f}%)"
