@@ -10,6 +10,7 @@
 #   the source commit printed is the build's.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+. "$root/bench/scripts/common.sh"
 build="${1:-$root/build}"
 n="${2:-30}"
 runs="${3:-20}"
@@ -19,11 +20,8 @@ bin="$build/bin"
 [ -x "$bin/swarm-groundstation" ] || { echo "end_abort.sh: no $bin/swarm-groundstation (build first)" >&2; exit 2; }
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-mkdir -p "$tmp/models"
-for i in $(seq 0 $((n - 1))); do
-  "$bin/swarm-model" random --out "$tmp/models/agent$i.actor" --mission navigate --role uav \
-    --agent "$i" --agents "$n" --obs $((4 + 2 * n + 4 * (n - 1))) --seed $((i + 1)) >/dev/null
-done
+# N random-weight navigate actors, as swarm-bench makes them.
+random_navigate_models "$bin" "$tmp/models" "$n"
 cat > "$tmp/mission.yaml" <<EOF
 mission: navigate
 world:

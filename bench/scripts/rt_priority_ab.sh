@@ -8,6 +8,7 @@
 # (default build, 5 rounds, priority 10, domains 170..; about 13 s per run).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+. "$root/bench/scripts/common.sh"
 build="${1:-$root/build}"
 rounds="${2:-5}"
 prio="${3:-10}"
@@ -19,11 +20,7 @@ trap 'rm -rf "$tmp"' EXIT
 qos="$root/config/qos/swarm_profiles.xml"
 
 # 30 random-weight navigate actors, as swarm-bench makes them.
-mkdir -p "$tmp/models"
-for i in $(seq 0 29); do
-  "$bin/swarm-model" random --out "$tmp/models/agent$i.actor" --mission navigate --role uav \
-    --agent "$i" --agents 30 --obs $((4 + 2 * 30 + 4 * 29)) --seed $((i + 1)) >/dev/null
-done
+random_navigate_models "$bin" "$tmp/models" 30
 
 echo "$(date -u) rt_priority_ab.sh, main at $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?'), priority $prio"
 echo "machine=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1), $(nproc) cores, kernel $(uname -r)"

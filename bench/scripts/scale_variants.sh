@@ -11,6 +11,7 @@
 # with the load.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+. "$root/bench/scripts/common.sh"
 build="${1:-$root/build}"
 rounds="${2:-2}"
 bin="$build/bin"
@@ -20,11 +21,7 @@ trap 'rm -rf "$tmp"' EXIT
 qos="$root/config/qos/swarm_profiles.xml"
 
 # 30 random-weight navigate actors, as swarm-bench makes them.
-mkdir -p "$tmp/models"
-for i in $(seq 0 29); do
-  "$bin/swarm-model" random --out "$tmp/models/agent$i.actor" --mission navigate --role uav \
-    --agent "$i" --agents 30 --obs $((4 + 2 * 30 + 4 * 29)) --seed $((i + 1)) >/dev/null
-done
+random_navigate_models "$bin" "$tmp/models" 30
 
 python3 - "$qos" "$tmp" <<'EOF'
 import pathlib, sys
