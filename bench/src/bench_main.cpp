@@ -24,6 +24,7 @@
 //               simple discovery and with the ground station as Discovery Server
 // Models are random-weight actors made with swarm-model; everything runs on loopback.
 #include "swarm/cli/parse.hpp"
+#include "swarm/process/realtime.hpp"
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fcntl.h>
@@ -428,7 +429,7 @@ int main(int argc, char** argv) {
   app.add_option("--rt-priority", rt_priority,
                  "--scale: fly every mission with swarm-groundstation --rt-priority P (SCHED_FIFO "
                  "for the ground station and its UAVs; needs root or CAP_SYS_NICE)")
-      ->check(CLI::Range(1, 99))
+      ->check(CLI::Range(swarm::process::kMinRtPriority, swarm::process::kMaxRtPriority))
       ->needs(scale_flag);
   SWARM_CLI_PARSE(app, argc, argv);
   try {

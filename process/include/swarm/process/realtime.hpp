@@ -1,7 +1,9 @@
 // Real-time scheduling for the programs that fly (swarm-onboard, swarm-groundstation):
 // `--rt-priority P` runs the whole process under SCHED_FIFO at priority P, as a flight
 // computer runs its control loop, so that ordinary work on the machine (builds, logging,
-// kernel threads of the normal class) waits while a step is being computed. No DDS.
+// kernel threads of the normal class) waits while a step is being computed. A kernel that
+// does not preempt kernel code (CONFIG_PREEMPT_NONE) still finishes a kernel thread's pass
+// first (docs/scale.md, "Real-time priority"). No DDS.
 #pragma once
 
 #include <string>
