@@ -31,6 +31,7 @@
 #include <sys/resource.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/utsname.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -253,11 +254,32 @@ std::string machine() {
   return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
 }
 
+// The kernel, and how many of the kernel's DAMON monitors run: their passes cost the
+// missions of one process per UAV deadlines on some VMs (docs/scale.md, "Missed deadlines
+// in bursts"). "absent" without DAMON's sysfs interface.
+std::string kernel_and_damon() {
+  utsname u{};
+  const std::string kernel = uname(&u) == 0 ? u.release : "?";
+  const fs::path dir = "/sys/kernel/mm/damon/admin/kdamonds";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "kernel=" + kernel + "\ndamon=absent";
+  int on = 0, all = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    std::ifstream in(e.path() / "state");
+    std::string state;
+    if (!(in >> state)) continue;  // nr_kdamonds is a file, not a monitor
+    ++all;
+    on += state == "on" ? 1 : 0;
+  }
+  return "kernel=" + kernel + "\ndamon=" + std::to_string(on) + " of " + std::to_string(all) +
+         " kdamonds on";
+}
+
 // --scale: the realtime missions of docs/scale.md, one key=value line per figure.
 int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, int per_process,
           int rt_priority) {
-  std::printf("machine=%s\nload1_start=%.2f\nrt_priority=%d\n", machine().c_str(), load1(),
-              rt_priority);
+  std::printf("machine=%s\n%s\nload1_start=%.2f\nrt_priority=%d\n", machine().c_str(),
+              kernel_and_damon().c_str(), load1(), rt_priority);
   std::fflush(stdout);
   int domain = options.domain;
   struct Case {
