@@ -28,7 +28,7 @@ declare -A total=([0]=0 ["$prio"]=0)
 for r in $(seq 1 "$rounds"); do
   for p in 0 "$prio"; do
     uptime
-    line="$(python3 "$root/bench/scripts/scale_cpu.py" "$bin" "$qos" "$tmp/models" 30 100 1 "$domain" 1000 "$p" | tail -n 1)"
+    line="$(python3 "$root/bench/scripts/scale_cpu.py" "$bin" "$qos" "$tmp/models" 30 100 1 "$domain" 1000 "$p" | tail -n 1 || true)"
     echo "$line"
     missed="$(sed -n 's/.* missed_deadlines=\([0-9]*\) .*/\1/p' <<<"$line")"
     [ -n "$missed" ] || { echo "rt_priority_ab.sh: run failed: $line" >&2; exit 1; }

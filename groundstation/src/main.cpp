@@ -458,16 +458,9 @@ int main(int argc, char** argv) {
   if (const int rc = parse_options(argc, argv, o); rc >= 0) return rc;
   // Before any thread exists, so that every thread (DDS's too) and every launched UAV
   // inherits it.
-  if (o.rt_priority > 0) {
-    try {
-      swarm::process::set_realtime_priority(o.rt_priority);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "swarm-groundstation: error: %s\n", e.what());
-      std::printf("outcome=error\n");
-      return 2;
-    }
-    std::fprintf(stderr, "swarm-groundstation: scheduling: %s\n",
-                 swarm::process::scheduling_of_this_thread().c_str());
+  if (!swarm::process::apply_rt_priority_option(o.rt_priority, "swarm-groundstation")) {
+    std::printf("outcome=error\n");
+    return 2;
   }
 
   // One shutdown path: a signal sets the stop request (read by the mission loop) and

@@ -162,16 +162,7 @@ int main(int argc, char** argv) {
   SWARM_CLI_PARSE(app, argc, argv);
   const std::string label = swarm::onboard::format_uav_list(ids);
   // Before any thread exists, so that every thread (DDS's too) inherits it.
-  if (rt_priority > 0) {
-    try {
-      swarm::process::set_realtime_priority(rt_priority);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "swarm-onboard[%s]: error: %s\n", label.c_str(), e.what());
-      return 2;
-    }
-    std::fprintf(stderr, "swarm-onboard[%s]: scheduling: %s\n", label.c_str(),
-                 swarm::process::scheduling_of_this_thread().c_str());
-  }
+  if (!swarm::process::apply_rt_priority_option(rt_priority, "swarm-onboard[" + label + "]")) return 2;
 
   // One shutdown path: a signal sets the stop request, which stops the nodes once they are
   // attached; the attachment ends before the nodes are destroyed.

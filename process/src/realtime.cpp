@@ -3,6 +3,7 @@
 #include <sched.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -26,6 +27,18 @@ void set_realtime_priority(int priority) {
     }
     throw std::runtime_error(what + ": sched_setscheduler(SCHED_FIFO): " + why);
   }
+}
+
+bool apply_rt_priority_option(int priority, const std::string& who) {
+  if (priority <= 0) return true;
+  try {
+    set_realtime_priority(priority);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", who.c_str(), e.what());
+    return false;
+  }
+  std::fprintf(stderr, "%s: scheduling: %s\n", who.c_str(), scheduling_of_this_thread().c_str());
+  return true;
 }
 
 std::string scheduling_of_this_thread() {

@@ -21,6 +21,11 @@ inline constexpr int kMaxRtPriority = 99;
 // permitted: needs root, CAP_SYS_NICE or an RLIMIT_RTPRIO of at least `priority`).
 void set_realtime_priority(int priority);
 
+// What main() of a flying program does with `--rt-priority P` (P > 0; nothing for 0):
+// set_realtime_priority(P), then print "<who>: scheduling: SCHED_FIFO priority P" as read
+// back to stderr; on failure print "<who>: error: <reason>" there and return false.
+bool apply_rt_priority_option(int priority, const std::string& who);
+
 // How the calling thread is scheduled, as read back from the kernel: "SCHED_FIFO priority
 // 10", "SCHED_OTHER", ...
 std::string scheduling_of_this_thread();
