@@ -276,8 +276,11 @@ void validate_actor(const Actor& actor, const std::string& what) {
   if (m.mission != "navigate" && m.mission != "roundup") {
     fail(what, "unknown mission '" + m.mission + "' (expected navigate or roundup)");
   }
-  if (m.role != "uav" && m.role != "pursuer" && m.role != "target") {
-    fail(what, "unknown role '" + m.role + "' (expected uav, pursuer or target)");
+  if (m.role != "uav" && m.role != "pursuer" && m.role != "target" && m.role != kSharedRole) {
+    fail(what, "unknown role '" + m.role + "' (expected uav, pursuer, target or shared)");
+  }
+  if (m.role == kSharedRole && m.mission != "navigate") {
+    fail(what, "role shared is for mission navigate, not " + m.mission);
   }
   if (m.num_agents < 1 || m.agent_index < 0 || m.agent_index >= m.num_agents) {
     fail(what, "agent index " + std::to_string(m.agent_index) +

@@ -323,6 +323,10 @@ std::string model_path(const std::string& dir, int agent) {
   return (std::filesystem::path(dir) / ("agent" + std::to_string(agent) + ".actor")).string();
 }
 
+std::string shared_model_path(const std::string& dir) {
+  return (std::filesystem::path(dir) / kSharedModelFile).string();
+}
+
 std::vector<std::uint8_t> read_model_file(const std::string& path) {
   try {
     const std::string bytes = world::read_file(path);

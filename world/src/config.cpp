@@ -297,6 +297,25 @@ MissionParams parse_world(MapReader& w, Mission mission) {
   return p;
 }
 
+Observation parse_observation(MapReader& r) {
+  Observation o;
+  const std::string kind = r.get_choice("kind", "full", {"full", "local"});
+  if (kind == "local") {
+    o.kind = ObservationKind::kLocal;
+    if (!r.has("landmarks")) r.fail("landmarks", "missing: kind: local needs neighbours, landmarks and range");
+    if (!r.has("range")) r.fail("range", "missing: kind: local needs neighbours, landmarks and range");
+    o.neighbours = r.get_int("neighbours", 0, 0, kMaxLocalSlots);
+    o.landmarks = r.get_int("landmarks", 0, 1, kMaxLocalSlots);
+    o.range = r.get_double("range", 0.0, 1e-6, 1000.0);
+  } else {
+    for (const char* key : {"neighbours", "landmarks", "range"}) {
+      if (r.has(key)) r.fail(key, "only for kind: local");
+    }
+  }
+  r.finish();
+  return o;
+}
+
 SuccessRule parse_success(MapReader& r) {
   SuccessRule s;
   s.max_collisions = r.get_int("max_collisions", s.max_collisions, 0, 1000000000);
@@ -330,6 +349,15 @@ MissionFile parse_mission(const YAML::Node& root, const std::string& path) {
   MapReader world = top.child("world");
   out.path = path;
   out.params = parse_world(world, mission);
+  if (top.has("observation")) {
+    MapReader obs = top.child("observation");
+    out.params.observation = parse_observation(obs);
+    try {
+      validate(out.params);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(path + ": " + e.what());
+    }
+  }
   MapReader success = top.child("success");
   out.success = parse_success(success);
   out.shield = top.raw("shield");
@@ -383,6 +411,10 @@ std::string mission_yaml(const MissionParams& p, const std::string& comment) {
      << "\n  episode_length: " << p.episode_length << "\n  reward: " << to_string(p.reward)
      << "\n  reward_margin: " << num(p.reward_margin) << "\n";
   if (p.reward_margin_ramp) os << "  reward_margin_ramp: true\n";  // absent in older model files
+  if (p.observation.kind == ObservationKind::kLocal) {  // absent for MPE's full observation
+    os << "observation: {kind: local, neighbours: " << p.observation.neighbours
+       << ", landmarks: " << p.observation.landmarks << ", range: " << num(p.observation.range) << "}\n";
+  }
   return os.str();
 }
 

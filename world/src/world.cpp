@@ -6,6 +6,7 @@
 #include "swarm/world/limits.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -164,6 +165,17 @@ void validate(const MissionParams& p) {
              p.num_uavs <= kMaxNavGroupUavs &&
              p.num_landmarks == p.num_uavs),
         "group_size", "0, or in navigate in [1, 8] with uavs = landmarks = group_size x groups and at most 12 UAVs");
+  const Observation& o = p.observation;
+  if (o.kind == ObservationKind::kLocal) {
+    check(p.mission == Mission::kNavigate && p.group_size == 0, "observation",
+          "full (kind: local is for navigate without groups)");
+    check(o.neighbours >= 0 && o.neighbours <= kMaxLocalSlots, "observation.neighbours", "in [0, 16]");
+    check(o.landmarks >= 1 && o.landmarks <= kMaxLocalSlots, "observation.landmarks", "in [1, 16]");
+    check(std::isfinite(o.range) && o.range > 0 && o.range <= 1000.0, "observation.range", "in (0, 1000] m");
+  } else {
+    check(o.neighbours == 0 && o.landmarks == 0 && o.range == 0.0, "observation",
+          "kind: local to give neighbours, landmarks or range");
+  }
   check(episode_record_bytes(p.episode_length, num_agents(p)) <= kMaxEpisodeBytes,
         "episode_length", "such that (episode_length + 1) x agents x 64 bytes fits in 1 GiB");
 }
@@ -182,7 +194,17 @@ const AgentKind& kind_of(const MissionParams& p, int agent) {
   return role_of(p, agent) == Role::kTarget ? p.target : p.uav;
 }
 
+std::string to_string(const Observation& o) {
+  if (o.kind == ObservationKind::kFull) return "full";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "local neighbours=%d landmarks=%d range=%.17g", o.neighbours, o.landmarks, o.range);
+  return buf;
+}
+
 int obs_dim(const MissionParams& p, int agent) {
+  if (p.observation.kind == ObservationKind::kLocal) {
+    return 4 + kLocalNeighbourSlot * p.observation.neighbours + kLocalLandmarkSlot * p.observation.landmarks;
+  }
   const int n = num_agents(p);
   const int base = 4 + 2 * num_fixed(p) + 2 * (n - 1);
   if (p.mission == Mission::kNavigate) return base + 2 * (n - 1);  // + comm of others
@@ -192,6 +214,10 @@ int obs_dim(const MissionParams& p, int agent) {
 }
 
 std::string obs_layout(const MissionParams& p, int agent) {
+  if (p.observation.kind == ObservationKind::kLocal) {
+    return "v2,p2,neighbours" + std::to_string(p.observation.neighbours) + "x5,landmarks" +
+           std::to_string(p.observation.landmarks) + "x3";
+  }
   const int n = num_agents(p);
   const int f = num_fixed(p);
   std::string s = "v2,p2,";
@@ -316,7 +342,71 @@ int step(const MissionParams& p, State& s, const Vec2* u) {
   return repaired;
 }
 
+namespace {
+
+// The `count` nearest of `n` candidates to `own` (skipping index `skip`) within range2 (a
+// squared distance), sorted by (distance, index) into idx; returns how many were found.
+// Insertion into a list of at most kMaxLocalSlots: no allocation, O(n x count).
+int nearest(const Vec2* pos, int n, int skip, Vec2 own, double range2, int count, int* idx) {
+  double d2[kMaxLocalSlots];
+  int found = 0;
+  for (int j = 0; j < n; ++j) {
+    if (j == skip) continue;
+    const double dx = pos[j].x - own.x;
+    const double dy = pos[j].y - own.y;
+    const double d = dx * dx + dy * dy;
+    if (!(d <= range2)) continue;
+    if (found == count && d >= d2[count - 1]) continue;  // ties keep the lower index
+    int k = found < count ? found++ : count - 1;
+    while (k > 0 && d2[k - 1] > d) {
+      d2[k] = d2[k - 1];
+      idx[k] = idx[k - 1];
+      --k;
+    }
+    d2[k] = d;
+    idx[k] = j;
+  }
+  return found;
+}
+
+void observe_local(const MissionParams& p, int agent, const AgentsView& view, float* out) {
+  const Observation& o = p.observation;
+  const Vec2 own = view.p[agent];
+  const Vec2 own_v = view.v[agent];
+  out = put(out, own_v);
+  out = put(out, own);
+  const double range2 = o.range * o.range;
+  int idx[kMaxLocalSlots];
+  const int nn = o.neighbours > 0 ? nearest(view.p, p.num_uavs, agent, own, range2, o.neighbours, idx) : 0;
+  for (int k = 0; k < o.neighbours; ++k) {
+    if (k < nn) {
+      *out++ = 1.0f;
+      out = put(out, view.p[idx[k]] - own);
+      out = put(out, view.v[idx[k]] - own_v);
+    } else {
+      std::fill(out, out + kLocalNeighbourSlot, 0.0f);
+      out += kLocalNeighbourSlot;
+    }
+  }
+  const int nl = o.landmarks > 0 ? nearest(view.fixed, p.num_landmarks, -1, own, range2, o.landmarks, idx) : 0;
+  for (int k = 0; k < o.landmarks; ++k) {
+    if (k < nl) {
+      *out++ = 1.0f;
+      out = put(out, view.fixed[idx[k]] - own);
+    } else {
+      std::fill(out, out + kLocalLandmarkSlot, 0.0f);
+      out += kLocalLandmarkSlot;
+    }
+  }
+}
+
+}  // namespace
+
 void observe(const MissionParams& p, int agent, const AgentsView& view, float* out) {
+  if (p.observation.kind == ObservationKind::kLocal) {
+    observe_local(p, agent, view, out);
+    return;
+  }
   const int n = num_agents(p);
   const int f = num_fixed(p);
   const Vec2 own = view.p[agent];

@@ -121,6 +121,15 @@ void validate_actor(const Actor& actor, const std::string& what);
 
 // Where a run keeps agent i's model: DIR/agent<i>.actor.
 std::string model_path(const std::string& dir, int agent);
+
+// One actor shared by every UAV of a navigate mission (issue 19): role "shared", trained
+// on the local observation (world::Observation, stored in mission_config), so it flies any
+// number of UAVs that observation fits; agent_index is 0 and num_agents the swarm size of
+// the last stage it was trained at. Kept as DIR/shared.actor.
+constexpr const char* kSharedRole = "shared";
+constexpr const char* kSharedModelFile = "shared.actor";
+inline bool is_shared(const ActorMeta& m) { return m.role == kSharedRole; }
+std::string shared_model_path(const std::string& dir);
 // A model file's bytes; throws ModelError "PATH: cannot open: <reason>" or "PATH: read error".
 std::vector<std::uint8_t> read_model_file(const std::string& path);
 // Throws ModelError naming the file and what is wrong (magic, version, truncation,

@@ -73,6 +73,10 @@ MissionParams parse_world(MapReader& world, Mission mission);
 // `count: avoidable` applies the limits to the collisions beyond the spawn floor
 // (world::spawn_floor: the steps that pairs overlapping at reset must still overlap,
 // whatever anyone does); `count: all` (the default) to every collision.
+// The top-level `observation:` section (world::Observation): `kind: full` (the default) or
+// `kind: local` with `neighbours`, `landmarks` and `range`.
+Observation parse_observation(MapReader& observation);
+
 struct SuccessRule {
   int max_collisions = 0;         // UAV-UAV overlapping pairs summed over steps
   int max_obstacle_contacts = 0;  // roundup: (pursuer, obstacle) overlapping pairs, summed

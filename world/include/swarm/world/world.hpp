@@ -35,6 +35,33 @@ struct AgentKind {
   double max_speed = 0.0;
 };
 
+// What each UAV observes (docs/world.md "Local observation"). kFull: MPE's observation of
+// every other agent and every landmark (spec section 6), whose size grows with N. kLocal: a
+// fixed-size observation that any swarm size fits: own velocity and position, then the
+// `neighbours` nearest other UAVs (slot: present, relative position, relative velocity) and
+// the `landmarks` nearest landmarks (slot: present, relative position), each sorted by
+// distance (ties: lower index first); a slot with nobody within `range` m is all zeros.
+// Navigate without groups only. Mission file: `observation: {kind: local, neighbours: k,
+// landmarks: m, range: r}` at the top level; absent = full (the golden episodes, every
+// model trained before it).
+enum class ObservationKind { kFull, kLocal };
+struct Observation {
+  ObservationKind kind = ObservationKind::kFull;
+  int neighbours = 0;  // k, local only
+  int landmarks = 0;   // m, local only
+  double range = 0.0;  // m, local only
+  bool operator==(const Observation& o) const {
+    return kind == o.kind && neighbours == o.neighbours && landmarks == o.landmarks && range == o.range;
+  }
+  bool operator!=(const Observation& o) const { return !(*this == o); }
+};
+// Slots of each kind a local observation may have.
+constexpr int kMaxLocalSlots = 16;
+constexpr int kLocalNeighbourSlot = 5;  // present, dx, dy, dvx, dvy
+constexpr int kLocalLandmarkSlot = 3;   // present, dx, dy
+// "full", or "local k=4 m=4 range=2" (messages and model summaries).
+std::string to_string(const Observation& o);
+
 // Every parameter of a mission. Defaults are the standard MPE values (spec section 1, 2).
 struct MissionParams {
   Mission mission = Mission::kNavigate;
@@ -75,6 +102,8 @@ struct MissionParams {
   // one target each (num_uavs = g x num_targets), each observing only its own group
   // (observe_group, swarm/world/groups.hpp), so a g-pursuer actor flies any k.
   int group_size = 0;
+  // What each agent observes (above).
+  Observation observation;
 };
 
 // Roundup pursuers get these parameters when a mission file does not say otherwise.
@@ -88,7 +117,8 @@ Role role_of(const MissionParams& p, int agent);
 const AgentKind& kind_of(const MissionParams& p, int agent);
 int obs_dim(const MissionParams& p, int agent);  // spec section 6
 // The same layout in words, as a model file records it: "v2,p2,rel_landmarks6,rel_others4,
-// comm4" (navigate N=3); roundup "v2,p2,rel_obstacles<2F>,rel_others<2(N-1)>[,v_targets<2k>]".
+// comm4" (navigate N=3); roundup "v2,p2,rel_obstacles<2F>,rel_others<2(N-1)>[,v_targets<2k>]";
+// local "v2,p2,neighbours<k>x5,landmarks<m>x3" (the same for every N).
 std::string obs_layout(const MissionParams& p, int agent);
 constexpr int kActDim = 2;
 
