@@ -11,6 +11,8 @@ add_library(swarm_trainer
   src/bench.cpp
   src/oracle.cpp
   src/recon_eval.cpp
+  src/shared_learner.cpp
+  src/shared_train.cpp
 )
 add_library(swarm::trainer ALIAS swarm_trainer)
 target_include_directories(swarm_trainer PUBLIC

@@ -8,7 +8,8 @@ add_executable(trainer_tests
   test_training_run.cpp
   test_cli.cpp
   test_eval.cpp
-  test_eval_navgroups.cpp)
+  test_eval_navgroups.cpp
+  test_shared.cpp)
 target_link_libraries(trainer_tests PRIVATE swarm::trainer swarm::warnings GTest::gtest_main
   nlohmann_json::nlohmann_json)
 # test_cli.cpp runs the real program.

@@ -1,7 +1,7 @@
 # Unit tests of the world library, and the conformance replay of every golden episode.
 add_executable(world_tests test_world.cpp test_config.cpp test_alloc_reward.cpp test_config_strict.cpp
   test_limits.cpp test_episode.cpp test_spawn_floor.cpp test_groups.cpp test_groups_navigate.cpp
-  test_spawn_separation.cpp)
+  test_spawn_separation.cpp test_local_obs.cpp)
 target_link_libraries(world_tests PRIVATE swarm::world swarm::warnings GTest::gtest_main)
 target_compile_definitions(world_tests PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(world_tests)

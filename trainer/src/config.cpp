@@ -82,25 +82,7 @@ MemoryEstimate estimate_memory(const TrainConfig& c) {
   return m;
 }
 
-TrainConfig load_train_config(const std::string& path) {
-  TrainConfig c;
-  c.config_path = path;
-  c.config_text = world::read_config_text(path);
-  YAML::Node root = world::load_yaml_file(path);
-  world::MapReader top(root, path);
-  const std::string mission_rel = top.get_string("mission", "");
-  if (mission_rel.empty()) top.fail("mission", "missing (path of a mission file, relative to this file)");
-  std::filesystem::path mp(mission_rel);
-  if (mp.is_relative()) mp = std::filesystem::path(path).parent_path() / mp;
-  c.mission_path = mp.lexically_normal().string();
-  if (!std::filesystem::is_regular_file(c.mission_path)) {
-    top.fail("mission", "no mission file at " + c.mission_path + " (the path is relative to this file)");
-  }
-  world::MissionFile mission = world::load_mission_file(c.mission_path);
-  c.mission_text = world::read_config_text(c.mission_path);
-  c.params = mission.params;
-
-  world::MapReader t = top.child("train");
+void read_train_keys(world::MapReader& t, TrainConfig& c, const world::MissionFile& mission) {
   c.algorithm = algorithm_from_string(
       t.get_choice("algorithm", "maddpg", {"maddpg", "improved", "ddpg"}));
   const bool improved = c.algorithm == Algorithm::kImproved;
@@ -150,6 +132,28 @@ TrainConfig load_train_config(const std::string& path) {
   const long long default_warmup =
       std::min(100000000LL, static_cast<long long>(c.batch_size) * c.params.episode_length);
   c.warmup = t.get_int("warmup", static_cast<int>(default_warmup), 1, 100000000);
+}
+
+TrainConfig load_train_config(const std::string& path) {
+  TrainConfig c;
+  c.config_path = path;
+  c.config_text = world::read_config_text(path);
+  YAML::Node root = world::load_yaml_file(path);
+  world::MapReader top(root, path);
+  const std::string mission_rel = top.get_string("mission", "");
+  if (mission_rel.empty()) top.fail("mission", "missing (path of a mission file, relative to this file)");
+  std::filesystem::path mp(mission_rel);
+  if (mp.is_relative()) mp = std::filesystem::path(path).parent_path() / mp;
+  c.mission_path = mp.lexically_normal().string();
+  if (!std::filesystem::is_regular_file(c.mission_path)) {
+    top.fail("mission", "no mission file at " + c.mission_path + " (the path is relative to this file)");
+  }
+  world::MissionFile mission = world::load_mission_file(c.mission_path);
+  c.mission_text = world::read_config_text(c.mission_path);
+  c.params = mission.params;
+
+  world::MapReader t = top.child("train");
+  read_train_keys(t, c, mission);
   t.finish();
   top.finish();
   const MemoryEstimate mem = estimate_memory(c);

@@ -20,6 +20,7 @@
 #include "swarm/plan/recon_config.hpp"
 #include "swarm/trainer/recon_eval.hpp"
 #include "swarm/trainer/rollout.hpp"
+#include "swarm/trainer/shared.hpp"
 #include "swarm/trainer/train.hpp"
 #include "swarm/world/config.hpp"
 
@@ -37,9 +38,66 @@ struct TrainArgs {
   int episodes = 0;
   std::string out;
   int threads = 0;
+  std::string resume;
+  int stop_after = 0;
 };
 
+// A staged config (`stages:`): the shared actor's curriculum (trainer/shared.hpp).
+int cmd_train_shared(const TrainArgs& a) {
+  trainer::SharedConfig c = trainer::load_shared_config(a.config);
+  if (a.episodes > 0) {
+    throw std::runtime_error("--episodes: " + a.config + " is a staged config; set each stage's episodes in it");
+  }
+  if (a.seed >= 0) {
+    c.train.seed = static_cast<std::uint64_t>(a.seed);
+    c.train.config_text += "\n# swarm-trainer train command-line overrides: seed=" + std::to_string(a.seed) + "\n";
+  }
+  trainer::SharedTrainOptions o;
+  o.out_dir = !a.resume.empty() ? a.resume
+                                : (a.out.empty() ? "runs/" + std::filesystem::path(a.config).stem().string() : a.out);
+  if (!a.resume.empty() && !a.out.empty() && a.out != a.resume) {
+    throw std::runtime_error("--resume " + a.resume + " continues that directory; --out " + a.out + " differs");
+  }
+  o.resume = !a.resume.empty();
+  o.stop_after = a.stop_after;
+  o.git_commit = SWARM_GIT_COMMIT;
+  std::string plan;
+  for (const trainer::SharedStage& s : c.stages) {
+    plan += (plan.empty() ? "" : ", ") + std::to_string(world::num_agents(s.params)) + " UAVs x " +
+            std::to_string(s.episodes);
+  }
+  std::fprintf(stderr, "%s a shared actor (%s, %s): %zu stages (%s episodes), seed %llu, output %s\n",
+               o.resume ? "resuming" : "training", trainer::to_string(c.train.algorithm),
+               world::to_string(c.stages[0].params.observation).c_str(), c.stages.size(), plan.c_str(),
+               static_cast<unsigned long long>(c.train.seed), o.out_dir.c_str());
+  const trainer::SharedTrainResult r = trainer::train_shared(c, o);
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  if (r.stopped) {
+    std::fprintf(stderr, "checkpoint: %s/checkpoint.bin (episode %d; training time so far %.1f s)\n", o.out_dir.c_str(),
+                 r.episodes, r.wall_s);
+    return 0;
+  }
+  std::string stages;
+  for (std::size_t k = 0; k < r.stage_wall_s.size(); ++k) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%.1f", k ? ", " : "", r.stage_wall_s[k]);
+    stages += buf;
+  }
+  std::fprintf(stderr,
+               "done: %d episodes, %lld learning rounds, training time %.1f s = %.1f min (stages: %s s), peak RSS %.0f MiB; "
+               "actor: %s\n",
+               r.episodes, r.learning_rounds, r.wall_s, r.wall_s / 60.0, stages.c_str(), ru.ru_maxrss / 1024.0,
+               policy::shared_model_path(o.out_dir).c_str());
+  return 0;
+}
+
 int cmd_train(const TrainArgs& a) {
+  if (!a.resume.empty() && a.config.empty()) throw std::runtime_error("--resume: give the run's --config too");
+  if (trainer::is_staged_config(a.config)) return cmd_train_shared(a);
+  if (!a.resume.empty() || a.stop_after > 0) {
+    throw std::runtime_error("--resume and --stop-after are for staged configs (stages:); " + a.config + " has none");
+  }
   trainer::TrainConfig c = trainer::load_train_config(a.config);
   // Overrides are appended to the config text stored in the model files, so a model
   // says exactly how it was trained.
@@ -159,7 +217,31 @@ int cmd_eval(const EvalArgs& a) {
     params = mission.params;
     have_params = true;
   }
-  if (!a.models.empty()) {
+  const bool shared = !a.models.empty() && std::filesystem::exists(policy::shared_model_path(a.models));
+  if (shared) {
+    // One actor for every UAV (issue 19): flown at the mission's N when its observation fits.
+    const std::string path = policy::shared_model_path(a.models);
+    if (std::filesystem::exists(policy::model_path(a.models, 0))) {
+      throw std::runtime_error(a.models + ": holds both shared.actor and agent0.actor; keep one kind of model per folder");
+    }
+    const policy::Actor actor = policy::load_actor(path);
+    if (!policy::is_shared(actor.meta)) throw std::runtime_error(path + ": role " + actor.meta.role + ", not shared");
+    const world::MissionFile trained = trainer::mission_from_meta(actor.meta, path);
+    if (!have_params) {
+      mission = trained;
+      params = mission.params;
+      have_params = true;
+    }
+    if (params.mission != world::Mission::kNavigate || params.group_size > 0) {
+      throw std::runtime_error(path + ": a shared actor flies navigate missions without groups");
+    }
+    if (params.observation != trained.params.observation) {
+      throw std::runtime_error(path + ": trained on the observation " + world::to_string(trained.params.observation) +
+                               ", but " + (a.mission.empty() ? std::string("the mission") : a.mission) + " gives " +
+                               world::to_string(params.observation));
+    }
+    actors.assign(static_cast<std::size_t>(params.num_uavs), actor);
+  } else if (!a.models.empty()) {
     // agent0.actor, agent1.actor, ... until the first missing one.
     for (int i = 0; std::filesystem::exists(policy::model_path(a.models, i)); ++i)
       actors.push_back(policy::load_actor(policy::model_path(a.models, i)));
@@ -206,6 +288,8 @@ int cmd_eval(const EvalArgs& a) {
         throw std::runtime_error(policy::model_path(a.models, i) + ": obs_dim " + std::to_string(actors[i].meta.obs_dim) +
                                  " but its group observation has " + std::to_string(dim));
     }
+  } else if (kind == trainer::PolicyKind::kActor && shared) {
+    // Checked above: every UAV flies the shared actor.
   } else if (kind == trainer::PolicyKind::kActor) {
     // Navigate flies one actor per UAV trained for the same N: models for another N are
     // refused, naming both counts (issue 11 part 3).
@@ -283,10 +367,18 @@ int main(int argc, char** argv) {
   train->add_option("--episodes", ta.episodes, "episodes (overrides train.episodes)")->check(CLI::Range(1, 100000000));
   train->add_option("--out", ta.out, "output directory (default runs/<config name>)");
   train->add_option("--threads", ta.threads, "learner threads (overrides train.threads)")->check(CLI::Range(1, 64));
+  train->add_option("--resume", ta.resume,
+                    "staged config: continue the run in DIR from its checkpoint.bin (the same result as an "
+                    "uninterrupted run)")
+      ->check(CLI::ExistingDirectory);
+  train->add_option("--stop-after", ta.stop_after,
+                    "staged config: write a checkpoint and stop after this many episodes in all (SIGINT and "
+                    "SIGTERM stop the same way)")
+      ->check(CLI::Range(1, 100000000));
 
   EvalArgs ea;
   CLI::App* eval = app.add_subcommand("eval", "evaluate deterministic actors (or a reference policy)");
-  eval->add_option("--models", ea.models, "directory with agent<i>.actor files");
+  eval->add_option("--models", ea.models, "directory with agent<i>.actor files, or one shared.actor that every UAV flies");
   eval->add_option("--mission", ea.mission, "mission file (default: the one stored in the models)");
   eval->add_option("--episodes", ea.episodes, "episodes")->check(CLI::Range(1, 100000000));
   eval->add_option("--seed", ea.seed, "seed: episode e resets with Rng((seed << 32) + e)")->check(CLI::Range(0LL, 4294967295LL));

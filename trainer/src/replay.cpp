@@ -48,6 +48,15 @@ void ReplayBuffer::sample(world::Rng& rng, Eigen::MatrixXf& batch) const {
   }
 }
 
+void ReplayBuffer::restore(int size, int next, const float* columns) {
+  if (size < 0 || size > capacity_ || next < 0 || next >= capacity_ || (size < capacity_ && next != size % capacity_)) {
+    throw std::invalid_argument("ReplayBuffer: restored size or position out of range");
+  }
+  std::copy(columns, columns + static_cast<std::size_t>(size) * static_cast<std::size_t>(rows()), data_.data());
+  size_ = size;
+  next_ = next;
+}
+
 void ReplayBuffer::gather(const std::int64_t* index, int n, Eigen::MatrixXf& batch) const {
   for (int j = 0; j < n; ++j) {
     if (index[j] < 0 || index[j] >= size_) throw std::out_of_range("ReplayBuffer: index out of range");

@@ -84,5 +84,8 @@ constexpr std::uint64_t kMaxTrainingBytes = std::uint64_t{4} << 30;  // 4 GiB
 
 // Loads and validates a config file. Throws world::ConfigError.
 TrainConfig load_train_config(const std::string& path);
+// The keys of a config's `train:` map into c (c.params: the mission's world, to which the
+// reward and episode_length keys are applied; c.config_path, c.mission_path set).
+void read_train_keys(world::MapReader& train, TrainConfig& c, const world::MissionFile& mission);
 
 }  // namespace swarm::trainer

@@ -16,6 +16,20 @@ class Adam {
   void step(Eigen::VectorXf& params, const Eigen::VectorXf& grad);
   int steps() const { return t_; }
   double lr() const { return lr_; }
+  // The moments and step count, for checkpoints (lr and betas come from the config).
+  struct Snapshot {
+    Eigen::VectorXf m, v;
+    double pow1 = 1.0, pow2 = 1.0;
+    int t = 0;
+  };
+  Snapshot snapshot() const { return {m_, v_, pow1_, pow2_, t_}; }
+  void restore(const Snapshot& s) {
+    m_ = s.m;
+    v_ = s.v;
+    pow1_ = s.pow1;
+    pow2_ = s.pow2;
+    t_ = s.t;
+  }
 
  private:
   Eigen::VectorXf m_, v_;

@@ -31,6 +31,11 @@ class ReplayBuffer {
   int act_row() const { return obs_total_; }
   int rew_row() const { return obs_total_ + num_agents_ * act_dim_; }
   int next_obs_row() const { return rew_row() + num_agents_; }
+  // The stored columns and ring position, for checkpoints: restore() refuses a buffer of
+  // another shape.
+  int next() const { return next_; }
+  const Eigen::MatrixXf& data() const { return data_; }
+  void restore(int size, int next, const float* columns);  // size columns of rows() floats
 
  private:
   Eigen::MatrixXf data_;  // rows() x capacity, filled lazily (pages touched as written)

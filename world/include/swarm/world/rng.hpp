@@ -48,6 +48,19 @@ class Rng {
   }
   double normal();  // standard normal, defined in rng.cpp
 
+  // The whole generator state, so a checkpoint can continue a stream exactly.
+  struct Snapshot {
+    std::uint64_t s[4];
+    bool has_spare;
+    double spare;
+  };
+  Snapshot snapshot() const { return {{s_[0], s_[1], s_[2], s_[3]}, has_spare_, spare_}; }
+  void restore(const Snapshot& x) {
+    for (int i = 0; i < 4; ++i) s_[i] = x.s[i];
+    has_spare_ = x.has_spare;
+    spare_ = x.spare;
+  }
+
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
