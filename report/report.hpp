@@ -14,7 +14,7 @@
 namespace swarm::report {
 
 struct Options {
-  std::filesystem::path runs, out, experiments, experiment_configs, notes;
+  std::filesystem::path runs, out, experiments, experiment_configs, notes, scaling;
   std::filesystem::path configs = "config/train";  // <mission>_<variant>.yaml of each run
   std::vector<std::string> variants;  // <mission>_<variant>[:SEEDS], e.g. navigate_alloc, navigate6_improved:1
   std::vector<int> seeds;
@@ -41,6 +41,7 @@ class Report {
   void safety_table();
   void claims();
   void experiments();
+  void scaling();
   void notes();
   void record(const std::string& name, double value, int prec);
   std::string cell(const Across& a, int prec, bool ci = false) const;

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
 
 #include "report.hpp"
+#include "swarm/plot/svg.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -260,6 +262,77 @@ void Report::experiments() {
 }
 
 // The notes: Markdown whose figures are {{name}} references to the figures above.
+// The shared actor at every N (scripts/scaling.sh; issue 19): N<n>_<policy>.json for the
+// shared actor with and without the shield, the per-N actors where trained, the oracle,
+// no-op and random, all on the same held-out episodes; gain = (R - R_noop) / (R_oracle - R_noop).
+void Report::scaling() {
+  if (opt_.scaling.empty()) return;
+  const fs::path dir = opt_.scaling;
+  auto load = [&](const std::string& name) -> std::optional<json> {
+    const fs::path p = dir / (name + ".json");
+    if (!fs::exists(p)) return std::nullopt;
+    return read_json(p);
+  };
+  const int ns[] = {3, 6, 12, 30, 100};
+  md_ << "## Scaling: one shared actor for any swarm size\n\n"
+      << "One actor flies every UAV on the local observation (its 5 nearest UAVs and 6 nearest landmarks within 3 m), "
+         "trained over the curriculum of `config/train/navigate_shared.yaml`; N = 100 is evaluation only. Every policy "
+         "of a row group flies the same held-out episodes (seed 100000). Gain = (R - R_noop) / (R_oracle - R_noop); "
+         "occupied: landmarks occupied at the last step / N; collisions: avoidable UAV-UAV collisions (beyond the "
+         "spawn floor) per UAV per episode. Per-N actors: the MPE-observation actors of models/navigate and "
+         "models/navigate6 on the same worlds. Made by `scripts/scaling.sh`.\n\n"
+      << "| N | policy | R | gain | occupied / N | collisions / UAV | shield interventions / UAV |\n"
+         "|---|---|---|---|---|---|---|\n";
+  std::vector<plot::Series> curves;
+  plot::Series gain_off{"shared actor, shield off", {}, {}, {}, {}}, gain_on{"shared actor, shield on", {}, {}, {}, {}};
+  for (int n : ns) {
+    const std::string tag = "N" + std::to_string(n);
+    const auto oracle = load(tag + "_oracle"), noop = load(tag + "_noop");
+    if (!oracle || !noop) continue;
+    const double r_or = eval_value(*oracle, "R").value_or(NAN), r_no = eval_value(*noop, "R").value_or(NAN);
+    const std::pair<const char*, const char*> rows[] = {{"shared", "shared actor"}, {"shared_shield", "shared actor + shield"},
+                                                        {"per_n", "per-N actors"}, {"per_n_shield", "per-N actors + shield"},
+                                                        {"oracle", "oracle"}, {"noop", "no-op"}, {"random", "random"}};
+    for (const auto& [key, name] : rows) {
+      const auto e = load(tag + "_" + key);
+      if (!e) continue;
+      const double R = eval_value(*e, "R").value_or(NAN);
+      const double gain = (R - r_no) / (r_or - r_no);
+      const double occ = eval_value(*e, "landmarks_occupied").value_or(NAN) / n;
+      const double coll = eval_value(*e, "collisions_beyond_floor").value_or(NAN) / n;
+      const double shield = eval_value(*e, "shield_interventions").value_or(NAN) / n;
+      const std::string base = "scaling." + tag + "." + key;
+      record(base + ".R", R, 1);
+      record(base + ".gain", gain, 3);
+      record(base + ".occupied", occ, 3);
+      record(base + ".collisions", coll, 4);
+      md_ << "| " << n << " | " << name << " | " << figures_[base + ".R"] << " | " << figures_[base + ".gain"] << " | "
+          << figures_[base + ".occupied"] << " | " << figures_[base + ".collisions"] << " | ";
+      record(base + ".shield", shield, 3);
+      md_ << figures_[base + ".shield"] << " |\n";
+      if (std::string(key) == "shared") gain_off.x.push_back(n), gain_off.mean.push_back(gain);
+      if (std::string(key) == "shared_shield") gain_on.x.push_back(n), gain_on.mean.push_back(gain);
+    }
+  }
+  for (plot::Series* s : {&gain_off, &gain_on}) {
+    s->lo = s->mean;
+    s->hi = s->mean;
+  }
+  // Training time, from the run's log (the trainer's last line).
+  std::ifstream log(dir / "train" / "train.log");
+  std::string line, done;
+  while (std::getline(log, line)) {
+    if (line.rfind("done:", 0) == 0) done = line;
+  }
+  if (!done.empty()) md_ << "\nTraining (`train/train.log`): " << done.substr(6) << "\n";
+  if (!gain_off.x.empty()) {
+    plot::write_line_plot_svg((opt_.out / "results" / "scaling_gain.svg").string(),
+                              "shared actor: gain over no-op towards the oracle", "UAVs (N)", "gain", {gain_off, gain_on});
+    md_ << "\n![gain against N](results/scaling_gain.svg)\n";
+  }
+  md_ << "\n";
+}
+
 void Report::notes() {
   if (opt_.notes.empty()) return;
   std::ifstream in(opt_.notes);
@@ -293,6 +366,7 @@ void Report::write() {
   safety_table();
   claims();
   experiments();
+  scaling();
   notes();
   md_ << "\n## Figures the notes may quote\n\n<details><summary>" << figures_.size()
       << " names</summary>\n\n";

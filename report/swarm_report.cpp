@@ -23,7 +23,7 @@ std::vector<std::string> words(const std::string& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"swarm-report: docs/results.md and plots from the runs of scripts/reproduce.sh"};
-  std::string runs, out, experiments, experiment_configs, notes, configs = "config/train";
+  std::string runs, out, experiments, experiment_configs, notes, scaling, configs = "config/train";
   std::string variants =
       "navigate_maddpg navigate_improved navigate_alloc navigate_alloc30 roundup_maddpg roundup_improved "
       "navigate6_maddpg:1 navigate6_improved:1 navigate6_alloc:1";
@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   app.add_option("--experiments", experiments, "folder of their results from scripts/experiments.sh")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--scaling", scaling,
+                 "folder of scripts/scaling.sh: the shared actor's evaluations at every N (a Scaling section)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--notes", notes, "Markdown appended to results.md; {{name}} quotes a figure of the report")
       ->check(CLI::ExistingFile);
   SWARM_CLI_PARSE(app, argc, argv);
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
     o.configs = configs;
     o.allow_missing = allow_missing;
     o.notes = notes;
+    o.scaling = scaling;
     o.variants = words(variants);
     for (const auto& s : words(seeds)) {
       std::size_t used = 0;

@@ -11,6 +11,7 @@
 #include "swarm/trainer/config.hpp"
 #include "swarm/trainer/learner.hpp"
 #include "swarm/trainer/replay.hpp"
+#include "swarm/trainer/shared.hpp"
 #include "swarm/trainer/train.hpp"
 #include "swarm/world/world.hpp"
 
@@ -86,6 +87,32 @@ double round_ms(int hidden, int threads, int rounds, bool shared) {
   return seconds_since(t0) * 1e3 / rounds;
 }
 
+// Milliseconds per learning round of the shared actor (shared.hpp) at N agents: one critic
+// and one actor step on ceil(1024 / N) joint transitions (about 1024 single-UAV samples),
+// with the networks of config/train/navigate_shared.yaml (actor 2x64, critic head 2x128,
+// embedding 64, the 47-float local observation), from a buffer of 1000 distinct random
+// transitions.
+double shared_round_ms(int n, int rounds) {
+  TrainConfig c;
+  c.algorithm = Algorithm::kImproved;
+  c.actor_hidden = {64, 64};
+  c.critic_hidden = {128, 128};
+  const int d = 4 + 5 * 5 + 3 * 6;
+  SharedLearner learner(c, d, 64, 7);
+  learner.set_agents(n);
+  ReplayBuffer buffer(1000, n, n * d, world::kActDim);
+  world::Rng rng(3);
+  std::vector<float> col(static_cast<std::size_t>(learner.batch_rows()));
+  for (int k = 0; k < buffer.capacity(); ++k) {
+    for (float& x : col) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+    buffer.add(col.data(), col.data() + n * d, col.data() + n * (d + 2), col.data() + n * (d + 3));
+  }
+  learner.update(buffer);  // warm caches
+  const auto t0 = Clock::now();
+  for (int k = 0; k < rounds; ++k) learner.update(buffer);
+  return seconds_since(t0) * 1e3 / rounds;
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
@@ -118,6 +145,10 @@ int run_bench(const BenchOptions& o) {
       std::printf("  learning round, 3 agents, batch 1024, 2x%d, %s: %.2f ms\n", h == 0 ? 64 : 128,
                   sh == 1 ? "shared minibatch  " : "minibatch per agent", ms[h][sh]);
     }
+  }
+  for (int n : {3, 6, 30, 100}) {
+    std::printf("  learning round, shared actor 2x64 and pooled critic 2x128 (embed 64), N = %d, ~1024 samples: %.2f ms\n",
+                n, shared_round_ms(n, o.rounds));
   }
   // openai settings: 60,000 episodes x 25 steps; a round every 100 steps after the
   // 25,600-transition warm-up.
