@@ -121,6 +121,11 @@ void to_msg(const link::MissionInfo& in, msg::Mission& out) {
   out.shield_contacts(in.shield_contacts);
   out.shield_crowd(in.shield_crowd);
   out.group_size(static_cast<std::uint16_t>(in.group_size));
+  const bool local = in.observation.kind == world::ObservationKind::kLocal;
+  out.observation_kind(local ? std::uint8_t{1} : std::uint8_t{0});
+  out.observation_neighbours(static_cast<std::uint16_t>(in.observation.neighbours));
+  out.observation_landmarks(static_cast<std::uint16_t>(in.observation.landmarks));
+  out.observation_range(in.observation.range);
 }
 
 void from_msg(const msg::Mission& in, link::MissionInfo& out) {
@@ -153,6 +158,11 @@ void from_msg(const msg::Mission& in, link::MissionInfo& out) {
   out.shield_contacts = in.shield_contacts();
   out.shield_crowd = in.shield_crowd();
   out.group_size = in.group_size();  // checked by link::check
+  // Any octet arrives: the kind's raw value is kept for link::check to refuse.
+  out.observation.kind = raw_enum<world::ObservationKind>(in.observation_kind());
+  out.observation.neighbours = in.observation_neighbours();
+  out.observation.landmarks = in.observation_landmarks();
+  out.observation.range = in.observation_range();
 }
 
 void to_msg(const link::AgentStatusMsg& in, msg::AgentStatus& out) {

@@ -81,6 +81,7 @@ link::MissionInfo MissionRun::mission_info(link::Command command, double state_t
   m.shield_contacts = shield_.contacts;
   m.shield_crowd = shield_.crowd;
   m.group_size = params_.group_size;
+  m.observation = params_.observation;  // from the mission file's observation: section
   if (params_.group_size > 0) {
     const bool navigate = world::navigate_groups(params_);  // target: the matched landmark
     for (int i = 0; i < params_.num_uavs; ++i) {

@@ -50,6 +50,7 @@ world::MissionParams params_of(const MissionInfo& m) {
   }
   p.dt = m.dt;
   p.episode_length = m.step_limit;
+  p.observation = m.observation;
   return p;
 }
 

@@ -44,6 +44,7 @@ constexpr int kKinds = 2;
 constexpr int kRoles = 3;
 constexpr int kLifecycles = 5;
 constexpr int kOutcomes = 5;
+constexpr int kObservationKinds = 2;
 
 template <typename E>
 bool known(E e, int count) {
@@ -189,6 +190,27 @@ void check_assignments(const MissionInfo& m, int agents, Refusal& r) {
   }
 }
 
+// The ranges of world::validate and of a mission file's observation: section.
+void check_observation(const MissionInfo& m, Refusal& r) {
+  const world::Observation& o = m.observation;
+  if (!known(o.kind, kObservationKinds)) {
+    r.set("observation_kind: unknown value %d (0 = full, 1 = local)", static_cast<int>(o.kind));
+  } else if (o.kind == world::ObservationKind::kFull) {
+    if (o.neighbours != 0 || o.landmarks != 0 || o.range != 0.0) {
+      r.set("observation full: neighbours %d, landmarks %d, range %g must be 0", o.neighbours, o.landmarks,
+            o.range);
+    }
+  } else if (m.kind != world::Mission::kNavigate || m.group_size != 0) {
+    r.set("observation local: only for navigate without groups");
+  } else if (o.neighbours < 0 || o.neighbours > world::kMaxLocalSlots) {
+    r.set("observation_neighbours %d: must be in [0, %d]", o.neighbours, world::kMaxLocalSlots);
+  } else if (o.landmarks < 1 || o.landmarks > world::kMaxLocalSlots) {
+    r.set("observation_landmarks %d: must be in [1, %d]", o.landmarks, world::kMaxLocalSlots);
+  } else if (!in(o.range, 0.0, 1000.0) || o.range == 0.0) {
+    r.set("observation_range %g: must be finite, in (0, 1000] m", o.range);
+  }
+}
+
 }  // namespace
 
 Refusal check(const MissionInfo& m) {
@@ -249,6 +271,8 @@ Refusal check(const MissionInfo& m) {
           "at most %d UAVs",
           m.group_size, world::kMaxGroupSize, world::kMaxNavGroupUavs);
   }
+  if (!r.ok()) return r;
+  check_observation(m, r);
   if (!r.ok()) return r;
   // Navigate needs a landmark; roundup may fly without obstacles.
   check_places(m.fixed, navigate ? 1 : 0, r);

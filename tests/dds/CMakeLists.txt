@@ -10,6 +10,11 @@ target_link_libraries(loopback_fault_gs PRIVATE swarm::dds CLI11::CLI11 swarm::w
 add_executable(loopback_forge forge.cpp)
 target_link_libraries(loopback_forge PRIVATE swarm::dds CLI11::CLI11 swarm::warnings)
 
+# The generated <-> plain conversions through a serialized sample (no participant).
+add_executable(convert_tests test_convert.cpp)
+target_link_libraries(convert_tests PRIVATE swarm::dds swarm::warnings GTest::gtest_main)
+gtest_discover_tests(convert_tests TEST_PREFIX "unit_")
+
 # Who may say what without DDS Security, ground station lost, UAV restarted (trust_test.py).
 foreach(name forged_uav forged_gs gs_lost gs_paused_ready gs_paused_flying rejoin_realtime
     rejoin_lockstep)

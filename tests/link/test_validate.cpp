@@ -412,3 +412,47 @@ TEST(Validate, NavigateGroupsAreConsistent) {
   missing.uavs[2].target = -1;
   EXPECT_FALSE(link::check(missing).ok());
 }
+
+// What each UAV observes (issue 19): full (all zeros) or local within world::validate's ranges.
+TEST(Validate, MissionObservationInRange) {
+  link::MissionInfo m = navigate();
+  m.observation.kind = world::ObservationKind::kLocal;
+  m.observation.neighbours = 5;
+  m.observation.landmarks = 6;
+  m.observation.range = 3.0;
+  EXPECT_TRUE(link::check(m).ok()) << link::check(m).what();
+  EXPECT_EQ(link::params_of(m).observation, m.observation);
+  EXPECT_EQ(link::params_of(navigate()).observation, world::Observation{});
+  const link::MissionInfo local = m;
+
+  for (int kind : {2, 255, -1}) {
+    m = local;
+    m.observation.kind = static_cast<world::ObservationKind>(kind);
+    expect_refused(m, "observation_kind");
+  }
+  m = navigate();
+  m.observation.neighbours = 1;
+  expect_refused(m, "observation full");
+  m = navigate();
+  m.observation.range = kNaN;
+  expect_refused(m, "observation full");
+  for (int k : {-1, 17, 65535}) {
+    m = local;
+    m.observation.neighbours = k;
+    expect_refused(m, "observation_neighbours");
+  }
+  for (int l : {0, -1, 17}) {
+    m = local;
+    m.observation.landmarks = l;
+    expect_refused(m, "observation_landmarks");
+  }
+  for (double r : {0.0, -1.0, kNaN, kInf, 1000.5}) {
+    m = local;
+    m.observation.range = r;
+    expect_refused(m, "observation_range");
+  }
+  // Navigate without groups only.
+  link::MissionInfo r = roundup();
+  r.observation = local.observation;
+  expect_refused(r, "observation local: only for navigate without groups");
+}

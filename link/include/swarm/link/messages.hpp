@@ -54,6 +54,7 @@ struct MissionInfo {
   bool shield_contacts = false; // the shield predicts contact forces (shield::Params::contacts)
   bool shield_crowd = false;    // shield::Params::crowd
   int group_size = 0;           // pursuers (navigate: UAVs) per group (0 = no groups; Mission.idl)
+  world::Observation observation;  // what each UAV observes (Mission.idl observation_*)
 };
 
 // One UAV's state (UavState.idl).
@@ -125,7 +126,7 @@ struct MissionStatusMsg {
 };
 
 // World parameters an onboard process needs for observe(): the standard ones of the
-// mission kind with the counts from the mission message.
+// mission kind with the counts and the observation from the mission message.
 world::MissionParams params_of(const MissionInfo& m);
 // The groups a mission in groups assigns (world/groups.hpp), from its assignments (a mission
 // that passed link::check). Throws std::invalid_argument when they are inconsistent.
