@@ -8,8 +8,8 @@ add_library(swarm::policy ALIAS swarm_policy)
 target_include_directories(swarm_policy PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(swarm_policy
-  PUBLIC Eigen3::Eigen
-  PRIVATE swarm::world swarm::warnings)
+  PUBLIC Eigen3::Eigen swarm::world  # model_set.hpp speaks of world::Observation
+  PRIVATE swarm::warnings)
 
 # swarm-model: inspect, verify and make model files.
 add_executable(swarm_model tools/swarm_model_main.cpp)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "swarm/policy/model_set.hpp"
 #include "swarm/world/rng.hpp"
 
 namespace swarm::policy {
@@ -282,6 +283,8 @@ void validate_actor(const Actor& actor, const std::string& what) {
   if (m.role == kSharedRole && m.mission != "navigate") {
     fail(what, "role shared is for mission navigate, not " + m.mission);
   }
+  // Its mission_config says which observation it was trained on; obs_dim must be its size.
+  if (m.role == kSharedRole) (void)shared_observation(m, what);
   if (m.num_agents < 1 || m.agent_index < 0 || m.agent_index >= m.num_agents) {
     fail(what, "agent index " + std::to_string(m.agent_index) +
                    " not in [0, num_agents=" + std::to_string(m.num_agents) + ")");

@@ -1,10 +1,74 @@
 #include "swarm/policy/model_set.hpp"
 
+#include <exception>
 #include <filesystem>
 
+#include <yaml-cpp/yaml.h>
+
 #include "swarm/policy/actor.hpp"
+#include "swarm/world/config.hpp"
 
 namespace swarm::policy {
+
+std::string shared_model_in(const std::string& dir) {
+  const std::string shared = shared_model_path(dir);
+  if (!std::filesystem::exists(shared)) return "";
+  if (std::filesystem::exists(model_path(dir, 0))) {
+    throw ModelError(dir + ": holds both " + kSharedModelFile +
+                     " and agent0.actor: keep the shared actor or the per-UAV actors, not both");
+  }
+  return shared;
+}
+
+world::Observation shared_observation(const ActorMeta& meta, const std::string& what) {
+  world::MissionParams p;
+  try {
+    p = world::parse_mission(YAML::Load(meta.mission_config), what + ": mission_config").params;
+  } catch (const std::exception& e) {
+    // A world::ConfigError names the text already; a YAML error does not.
+    const std::string text = e.what();
+    throw ModelError(text.rfind(what, 0) == 0 ? text : what + ": mission_config: " + text);
+  }
+  const std::string shared = std::string("a ") + kSharedRole + " actor";
+  if (p.mission != world::Mission::kNavigate || p.group_size != 0) {
+    throw ModelError(what + ": " + shared + " flies navigate without groups, its mission_config does not");
+  }
+  if (p.observation.kind != world::ObservationKind::kLocal) {
+    throw ModelError(what + ": " + shared + " is trained on the local observation, its mission_config "
+                     "observes " + world::to_string(p.observation));
+  }
+  if (meta.obs_dim != world::obs_dim(p, 0) || meta.obs_layout != world::obs_layout(p, 0)) {
+    throw ModelError(what + ": obs_dim " + std::to_string(meta.obs_dim) + " (" + meta.obs_layout + "), its " +
+                     "mission_config's observation (" + world::to_string(p.observation) + ") has " +
+                     std::to_string(world::obs_dim(p, 0)) + " (" + world::obs_layout(p, 0) + ")");
+  }
+  return p.observation;
+}
+
+std::string shared_refusal(const world::Observation& trained, const world::MissionParams& p,
+                           const std::string& mission) {
+  if (p.mission != world::Mission::kNavigate) {
+    return std::string("a ") + kSharedRole + " actor flies navigate, " + mission + " is " + world::to_string(p.mission);
+  }
+  if (p.group_size != 0) {
+    return std::string("a ") + kSharedRole + " actor flies navigate without groups, " + mission +
+           " flies groups of " + std::to_string(p.group_size);
+  }
+  if (trained != p.observation) {
+    return "trained observing " + world::to_string(trained) + ", but " + mission + " observes " +
+           world::to_string(p.observation) + ": use a shared actor trained on " + mission + "'s observation";
+  }
+  return "";
+}
+
+void require_shared_fit(const std::string& file, const world::MissionParams& p, const std::string& mission) {
+  const Actor actor = load_actor(file);
+  if (!is_shared(actor.meta)) {
+    throw ModelError(file + ": role " + actor.meta.role + ", not " + kSharedRole);
+  }
+  const std::string why = shared_refusal(shared_observation(actor.meta, file), p, mission);
+  if (!why.empty()) throw ModelError(file + ": " + why);
+}
 
 std::vector<std::string> model_files(const std::string& dir) {
   std::vector<std::string> files;

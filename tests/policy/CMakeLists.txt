@@ -6,6 +6,7 @@ add_executable(policy_tests
   test_model_examples.cpp
   test_actor_runner.cpp
   test_model_set.cpp
+  test_shared_model.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/test_alloc_counter.cpp)
 target_include_directories(policy_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
