@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "swarm/policy/model_set.hpp"
+
 namespace swarm::onboard {
 
 Agent::Agent(int uav_id, const std::string& model_path)
@@ -14,6 +16,7 @@ Agent::Agent(int uav_id, const std::vector<std::uint8_t>& bytes, const std::stri
   actor_ = policy::decode_actor(bytes, what);
   checksum_ = policy::actor_checksum(bytes);
   runner_ = std::make_unique<policy::ActorRunner>(actor_);
+  if (policy::is_shared(actor_.meta)) trained_observation_ = policy::shared_observation(actor_.meta, what);
   if (runner_->act_dim() != world::kActDim) {
     throw policy::ModelError(what + ": act_dim " + std::to_string(runner_->act_dim()) +
                              ", expected 2");
@@ -31,6 +34,10 @@ std::string Agent::fits_like(const Agent& other) const {
   if (runner_->obs_dim() != other.runner_->obs_dim()) {
     return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", this UAV needs " +
            std::to_string(other.runner_->obs_dim());
+  }
+  if (policy::is_shared(actor_.meta) && trained_observation_ != other.trained_observation_) {
+    return "model trained observing " + world::to_string(trained_observation_) + ", this UAV's observes " +
+           world::to_string(other.trained_observation_);
   }
   return "";
 }
@@ -71,7 +78,17 @@ std::string Agent::fit(const link::MissionInfo& m) const {
     return "model is for mission " + actor_.meta.mission + ", mission is " +
            world::to_string(m.kind);
   }
-  if (actor_.meta.role != world::to_string(mine->role)) {
+  const bool shared = policy::is_shared(actor_.meta);
+  if (shared) {
+    // Any UAV of a navigate mission without groups, of any N, observing as it was trained.
+    if (mine->role != world::Role::kUav) {
+      return "model role " + actor_.meta.role + " flies role uav, mission assigns role " +
+             world::to_string(mine->role);
+    }
+    const std::string why =
+        policy::shared_refusal(trained_observation_, params, "mission " + std::to_string(m.mission_id));
+    if (!why.empty()) return "shared model " + why;
+  } else if (actor_.meta.role != world::to_string(mine->role)) {
     return "model role " + actor_.meta.role + ", mission assigns role " +
            world::to_string(mine->role);
   }
@@ -80,7 +97,7 @@ std::string Agent::fit(const link::MissionInfo& m) const {
     return "model trained for " + std::to_string(actor_.meta.num_agents) + " UAVs, mission flies groups of " +
            std::to_string(params.group_size) + " UAVs";
   }
-  if (m.kind == world::Mission::kNavigate && params.group_size == 0 &&
+  if (!shared && m.kind == world::Mission::kNavigate && params.group_size == 0 &&
       actor_.meta.num_agents != world::num_agents(params)) {
     return "model trained for " + std::to_string(actor_.meta.num_agents) + " UAVs, mission has " +
            std::to_string(world::num_agents(params)) + " UAVs";

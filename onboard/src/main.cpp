@@ -18,6 +18,7 @@
 #include "swarm/onboard/onboard_node.hpp"
 #include "swarm/onboard/uav_list.hpp"
 #include "swarm/policy/actor.hpp"
+#include "swarm/policy/model_set.hpp"
 #include "swarm/process/realtime.hpp"
 #include "swarm/process/signals.hpp"
 
@@ -34,14 +35,30 @@ struct Uav {
 };
 
 // The model file of each UAV: one --model per UAV (in the order of their ids), or one
-// directory holding agent<i>.actor for every hosted UAV i (or one file for one UAV).
+// directory holding agent<i>.actor for every hosted UAV i, or shared.actor for them all (or
+// one file for one UAV, or one shared actor for them all).
 std::vector<std::string> model_files(const std::vector<std::string>& given,
                                      const std::vector<int>& ids) {
   std::error_code ec;
   if (given.size() == 1 && fs::is_directory(given[0], ec)) {
+    std::string shared;
+    try {
+      shared = swarm::policy::shared_model_in(given[0]);
+    } catch (const swarm::policy::ModelError& e) {
+      throw CLI::ValidationError("--model", e.what());
+    }
     std::vector<std::string> out;
-    for (int id : ids) out.push_back(swarm::policy::model_path(given[0], id));
+    for (int id : ids) out.push_back(shared.empty() ? swarm::policy::model_path(given[0], id) : shared);
     return out;
+  }
+  if (given.size() == 1 && ids.size() > 1) {
+    // One file for several UAVs: only a shared actor flies more than one UAV.
+    try {
+      const swarm::policy::Actor actor = swarm::policy::load_actor(given[0]);
+      if (swarm::policy::is_shared(actor.meta)) return std::vector<std::string>(ids.size(), given[0]);
+    } catch (const swarm::policy::ModelError& e) {
+      throw CLI::ValidationError("--model", e.what());
+    }
   }
   if (given.size() != ids.size()) {
     throw CLI::ValidationError("--model", std::to_string(given.size()) + " model(s) for " +
@@ -100,7 +117,8 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--model", models,
                  "model file (agent<i>.actor) of each UAV, in the order of the ids, or one "
-                 "directory holding agent<i>.actor for every UAV")
+                 "directory holding agent<i>.actor for every UAV; a shared actor (shared.actor, "
+                 "given as its file or its directory) flies every UAV")
       ->required();
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");

@@ -4,6 +4,7 @@
 add_executable(onboard_gs_tests
   ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp
   test_agent.cpp
+  test_shared_agent.cpp
   test_mission_run.cpp
   test_controller.cpp
   test_run_config.cpp

@@ -39,10 +39,12 @@ class Agent {
   // Allocates the state buffers (configure phase).
   std::string accept(const link::MissionInfo& m);
   // "" when the model fits mission `m` (assigned, kind, role, obs dims; not the checksum),
-  // else why. Changes nothing.
+  // else why. Changes nothing. A per-UAV actor fits a navigate mission of the N it was
+  // trained for; a shared actor (policy::is_shared) one of any N without groups that
+  // observes what it was trained on (the refusal names both observations).
   std::string fit(const link::MissionInfo& m) const;
   // "" when this model can replace `other` for a UAV without a mission (same mission kind,
-  // role and obs dims), else why.
+  // role and obs dims; shared actors: the same observation), else why.
   std::string fits_like(const Agent& other) const;
   // "" when `m` requires no model checksum of this UAV or this model's, else why.
   std::string checksum_refusal(const link::MissionInfo& m) const;
@@ -79,6 +81,7 @@ class Agent {
   policy::Actor actor_;
   std::unique_ptr<policy::ActorRunner> runner_;
   std::string checksum_;
+  world::Observation trained_observation_;  // a shared actor's (policy::shared_observation)
 
   bool has_mission_ = false;
   link::MissionInfo mission_;
