@@ -100,7 +100,8 @@ int parse_options(int argc, char** argv, Options& o) {
                  "them with the scripted fleeing rule of swarm-trainer eval --target flee)")
       ->check(CLI::IsMember({"own", "flee"}));
   app.add_flag("--launch-onboard", o.launch, "start one swarm-onboard per UAV as a child");
-  app.add_option("--models", o.models_dir, "model directory (agent<i>.actor) for --launch-onboard");
+  app.add_option("--models", o.models_dir,
+                 "model directory (agent<i>.actor, or shared.actor for every UAV) for --launch-onboard");
   app.add_option("--uavs-per-process", o.uavs_per_process,
                  "--launch-onboard: K UAVs per swarm-onboard process (swarm-onboard --uav "
                  "0-9; for large simulations; default 1, the deployment's layout)")
@@ -114,8 +115,8 @@ int parse_options(int argc, char** argv, Options& o) {
                  "and so do --launch-onboard's UAVs (docs/runtime.md)")
       ->check(CLI::Range(swarm::process::kMinRtPriority, swarm::process::kMaxRtPriority));
   app.add_option("--require-models", o.require_models,
-                 "start only when UAV i flies DIR/agent<i>.actor (its checksum goes into the "
-                 "mission; overrides run.model_checksums; docs/deploy.md)")
+                 "start only when UAV i flies DIR/agent<i>.actor, or every UAV DIR/shared.actor "
+                 "(its checksum goes into the mission; overrides run.model_checksums; docs/deploy.md)")
       ->check(CLI::ExistingDirectory);
   app.add_option("--out", o.out_dir, "write trajectory.csv, steps.csv, summary.json, trajectory.svg here");
   app.add_option("--domain", o.dds.domain, "DDS domain id")->check(CLI::Range(0, 232));
@@ -164,7 +165,14 @@ Mission build_mission(const Options& o) {
   }
   if (o.rate > 0.0) config.rate_hz = o.rate;
   if (o.timeout > 0.0) config.ready_timeout = o.timeout;
-  if (!o.require_models.empty()) {
+  // A shared actor (DIR/shared.actor, issue 19) flies every UAV of a navigate mission that
+  // observes what it was trained on, whatever N: refused before anything starts otherwise.
+  const std::string require_shared =
+      o.require_models.empty() ? "" : swarm::policy::shared_model_in(o.require_models);
+  if (!require_shared.empty()) {
+    swarm::policy::require_shared_fit(require_shared, m.file.params, o.mission_file);
+    config.model_checksums.clear();  // every UAV's is the shared file's (require_models)
+  } else if (!o.require_models.empty()) {
     // Navigate: models for another UAV count are refused before the mission starts (issue 11 part 3).
     if (m.file.params.mission == swarm::world::Mission::kNavigate) {
       swarm::policy::require_agent_count(o.require_models, swarm::policy::model_files(o.require_models),
@@ -193,7 +201,11 @@ Mission build_mission(const Options& o) {
   }
   // Navigate flies one actor per UAV trained for the same N: the children's models fit this
   // mission's UAV count, or nothing starts.
-  if (o.launch && m.file.params.mission == swarm::world::Mission::kNavigate) {
+  const std::string launch_shared =
+      o.launch && config.models.empty() ? swarm::policy::shared_model_in(o.models_dir) : "";
+  if (!launch_shared.empty()) {
+    swarm::policy::require_shared_fit(launch_shared, m.file.params, o.mission_file);
+  } else if (o.launch && m.file.params.mission == swarm::world::Mission::kNavigate) {
     std::vector<std::string> files;
     if (config.models.empty()) {
       files = swarm::policy::model_files(o.models_dir);
@@ -267,6 +279,8 @@ std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::
   if (o.rt_priority > 0) common.insert(common.end(), {"--rt-priority", std::to_string(o.rt_priority)});
   auto launcher = std::make_unique<sg::OnboardLauncher>(
       sg::OnboardLauncher::beside_self("swarm-onboard"), common);
+  // DIR/shared.actor flies every UAV (build_mission checked that it fits the mission).
+  const std::string shared = config.models.empty() ? swarm::policy::shared_model_in(o.models_dir) : "";
   // UAVs 0..K-1 in the first process, K..2K-1 in the next, ...
   for (int first = 0; first < n; first += o.uavs_per_process) {
     std::vector<int> ids;
@@ -274,7 +288,8 @@ std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::
     for (int i = first; i < std::min(n, first + o.uavs_per_process); ++i) {
       if (run.uavs()[static_cast<std::size_t>(i)].scripted) continue;  // --target flee
       ids.push_back(i);
-      models.push_back(config.models.empty()
+      models.push_back(!shared.empty() ? shared
+                       : config.models.empty()
                            ? swarm::policy::model_path(o.models_dir, run.model_index(i))
                            : (fs::path(o.models_dir) / config.models[i]).string());
     }
@@ -288,13 +303,17 @@ std::unique_ptr<sg::OnboardLauncher> launch_onboard(const Options& o, const sg::
 }
 
 // --require-models DIR: each UAV must fly the file --launch-onboard gives it, DIR/agent<i>.actor,
-// in groups the actor of its slot (MissionRun::model_index: agent<slot>, targets the last);
-// scripted targets (--target flee) fly none.
+// in groups the actor of its slot (MissionRun::model_index: agent<slot>, targets the last),
+// or DIR/shared.actor for every UAV; scripted targets (--target flee) fly none.
 void require_models(const std::string& dir, sg::MissionRun& run) {
+  const std::string shared = swarm::policy::shared_model_in(dir);
+  const std::string shared_sum =
+      shared.empty() ? "" : swarm::policy::actor_checksum(swarm::policy::read_model_file(shared));
   for (int i = 0; i < run.num_agents(); ++i) {
     if (run.uavs()[static_cast<std::size_t>(i)].scripted) continue;
-    run.require_checksum(i, swarm::policy::actor_checksum(swarm::policy::read_model_file(
-                                swarm::policy::model_path(dir, run.model_index(i)))));
+    run.require_checksum(i, !shared.empty() ? shared_sum
+                                            : swarm::policy::actor_checksum(swarm::policy::read_model_file(
+                                                  swarm::policy::model_path(dir, run.model_index(i)))));
   }
 }
 
