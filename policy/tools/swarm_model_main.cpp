@@ -9,6 +9,7 @@
 
 #include "swarm/cli/parse.hpp"
 #include "swarm/policy/actor.hpp"
+#include "swarm/world/config.hpp"
 
 namespace {
 
@@ -65,11 +66,35 @@ struct RandomArgs {
   std::string out;
   std::string hidden = "64,64";
   std::uint64_t seed = 1;
+  bool shared = false;  // --mission is then a mission file
   swarm::policy::ActorMeta meta;
 };
 
+// --shared: the meta of a shared actor (issue 19) for the mission file a.meta.mission, which
+// must observe locally: trained, as it were, at its N, with its text as mission_config.
+void shared_meta(RandomArgs& a) {
+  namespace sw = swarm::world;
+  const std::string file = a.meta.mission;
+  const sw::MissionFile mission = sw::load_mission_file(file);
+  const sw::MissionParams& p = mission.params;
+  if (p.mission != sw::Mission::kNavigate || p.group_size != 0 ||
+      p.observation.kind != sw::ObservationKind::kLocal) {
+    throw swarm::policy::ModelError(file + ": observation " + sw::to_string(p.observation) +
+                                    ": a shared actor flies navigate without groups on a local observation "
+                                    "(observation: {kind: local, ...})");
+  }
+  a.meta.mission = "navigate";
+  a.meta.role = swarm::policy::kSharedRole;
+  a.meta.agent_index = 0;
+  a.meta.num_agents = p.num_uavs;
+  a.meta.obs_dim = sw::obs_dim(p, 0);
+  a.meta.obs_layout = sw::obs_layout(p, 0);
+  a.meta.mission_config = sw::mission_yaml(p, "swarm-model random --shared --mission " + file);
+}
+
 int random_model(RandomArgs a) {
   using namespace swarm::policy;
+  if (a.shared) shared_meta(a);
   a.meta.algorithm = "random";
   a.meta.git_commit = "unknown";
   std::vector<int> hidden;
@@ -124,16 +149,33 @@ int main(int argc, char** argv) {
   RandomArgs ra;
   CLI::App* random_cmd = app.add_subcommand("random", "write a randomly initialised actor (for tests)");
   random_cmd->add_option("--out", ra.out, "model file to write")->required();
-  random_cmd->add_option("--mission", ra.meta.mission, "navigate | roundup")
-      ->required()->check(CLI::IsMember({"navigate", "roundup"}));
-  random_cmd->add_option("--role", ra.meta.role, "uav | pursuer | target")
-      ->required()->check(CLI::IsMember({"uav", "pursuer", "target"}));
-  random_cmd->add_option("--agent", ra.meta.agent_index, "agent index in [0, agents)")
-      ->required()->check(CLI::Range(0, 127));
-  random_cmd->add_option("--agents", ra.meta.num_agents, "agents in the mission")
-      ->required()->check(CLI::Range(1, 128));
-  random_cmd->add_option("--obs", ra.meta.obs_dim, "observation size, floats")
-      ->required()->check(CLI::Range(1, 100000));
+  random_cmd->add_option("--mission", ra.meta.mission, "navigate | roundup; with --shared a mission file")
+      ->required();
+  random_cmd->add_flag("--shared", ra.shared,
+                       "a shared actor (shared.actor) for the mission file --mission, whose "
+                       "observation: is local; --role, --agent, --agents and --obs come from it");
+  // Required without --shared, refused with it (random_cmd's callback).
+  CLI::Option* per_uav[] = {
+      random_cmd->add_option("--role", ra.meta.role, "uav | pursuer | target")
+          ->check(CLI::IsMember({"uav", "pursuer", "target"})),
+      random_cmd->add_option("--agent", ra.meta.agent_index, "agent index in [0, agents)")
+          ->check(CLI::Range(0, 127)),
+      random_cmd->add_option("--agents", ra.meta.num_agents, "agents in the mission")
+          ->check(CLI::Range(1, 128)),
+      random_cmd->add_option("--obs", ra.meta.obs_dim, "observation size, floats")
+          ->check(CLI::Range(1, 100000))};
+  random_cmd->callback([&ra, &per_uav] {
+    for (CLI::Option* opt : per_uav) {
+      if (ra.shared && opt->count() > 0) {
+        throw CLI::ValidationError(opt->get_name(), "comes from the mission file with --shared");
+      }
+      if (!ra.shared && opt->count() == 0) throw CLI::RequiredError(opt->get_name());
+    }
+    if (!ra.shared && ra.meta.mission != "navigate" && ra.meta.mission != "roundup") {
+      throw CLI::ValidationError("--mission", "'" + ra.meta.mission + "': navigate or roundup (a mission "
+                                              "file needs --shared)");
+    }
+  });
   random_cmd->add_option("--hidden", ra.hidden, "hidden layer widths, comma-separated")
       ->capture_default_str();
   random_cmd->add_option("--seed", ra.seed, "weight seed")->capture_default_str();
@@ -146,6 +188,9 @@ int main(int argc, char** argv) {
   } catch (const swarm::policy::ModelError& e) {
     std::cerr << "swarm-model: " << e.what() << "\n";
     return 1;
+  } catch (const swarm::world::ConfigError& e) {  // --shared: the mission file
+    std::cerr << "swarm-model: " << e.what() << "\n";
+    return 2;
   }
   return 0;
 }
