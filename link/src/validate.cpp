@@ -333,8 +333,9 @@ Refusal check(const AgentStatusMsg& s) {
     r.set("inference_us %g: must be finite, in [0, 1e9]", s.inference_us);
   } else if (s.model_checksum.size() > 32 || !hex_or_empty(s.model_checksum)) {
     r.set("model_checksum: not a hex checksum");
-  } else if (!s.role.empty() && s.role != "uav" && s.role != "pursuer" && s.role != "target") {
-    r.set("role: not uav, pursuer or target");
+  } else if (!s.role.empty() && s.role != "uav" && s.role != "pursuer" && s.role != "target" &&
+             s.role != "shared") {  // shared: one actor for every UAV (policy::kSharedRole)
+    r.set("role: not uav, pursuer, target or shared");
   } else if (s.detail.size() > 200 || !printable(s.detail)) {
     r.set("detail: longer than 200 or has control characters");
   }

@@ -283,6 +283,9 @@ TEST(Validate, AgentStatusFields) {
   s.role = "admiral";
   expect_refused(s, "role");
   s = status();
+  s.role = "shared";  // a shared actor (issue 19) flies this UAV
+  EXPECT_TRUE(link::check(s).ok()) << link::check(s).what();
+  s = status();
   s.detail = "line\x1b[2J";
   expect_refused(s, "detail");
 }
