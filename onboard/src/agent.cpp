@@ -86,7 +86,7 @@ std::string Agent::fit(const link::MissionInfo& m) const {
              world::to_string(mine->role);
     }
     const std::string why =
-        policy::shared_refusal(trained_observation_, params, "mission " + std::to_string(m.mission_id));
+        policy::shared_refusal(trained_observation_, params, "the mission");
     if (!why.empty()) return "shared model " + why;
   } else if (actor_.meta.role != world::to_string(mine->role)) {
     return "model role " + actor_.meta.role + ", mission assigns role " +

@@ -56,7 +56,7 @@ std::string shared_refusal(const world::Observation& trained, const world::Missi
   }
   if (trained != p.observation) {
     return "trained observing " + world::to_string(trained) + ", but " + mission + " observes " +
-           world::to_string(p.observation) + ": use a shared actor trained on " + mission + "'s observation";
+           world::to_string(p.observation);
   }
   return "";
 }
@@ -67,7 +67,7 @@ void require_shared_fit(const std::string& file, const world::MissionParams& p, 
     throw ModelError(file + ": role " + actor.meta.role + ", not " + kSharedRole);
   }
   const std::string why = shared_refusal(shared_observation(actor.meta, file), p, mission);
-  if (!why.empty()) throw ModelError(file + ": " + why);
+  if (!why.empty()) throw ModelError(file + ": " + why + ": use a shared actor trained on its observation");
 }
 
 std::vector<std::string> model_files(const std::string& dir) {

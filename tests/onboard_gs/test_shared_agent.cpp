@@ -135,7 +135,7 @@ TEST(OnboardSharedAgent, AnotherObservationIsRefusedNamingBoth) {
     world::Rng rng(1);
     const std::string why = agent.accept(mission_of(p, world::reset(p, rng)));
     EXPECT_NE(why.find("trained observing " + world::to_string(trained)), std::string::npos) << why;
-    EXPECT_NE(why.find("mission 9 observes " + world::to_string(o)), std::string::npos) << why;
+    EXPECT_NE(why.find("but the mission observes " + world::to_string(o)), std::string::npos) << why;
   }
   EXPECT_FALSE(agent.has_mission());
 }

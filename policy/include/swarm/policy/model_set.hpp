@@ -31,7 +31,7 @@ world::Observation shared_observation(const ActorMeta& meta, const std::string& 
 std::string shared_refusal(const world::Observation& trained, const world::MissionParams& p,
                            const std::string& mission);
 
-// Throws ModelError "FILE: <shared_refusal>" unless the shared actor `file` flies `p`.
+// Throws ModelError "FILE: <shared_refusal>: use ..." unless the shared actor `file` flies `p`.
 void require_shared_fit(const std::string& file, const world::MissionParams& p, const std::string& mission);
 
 // DIR/agent0.actor, DIR/agent1.actor, ... up to the first missing index.
