@@ -34,6 +34,16 @@ foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_ac
     FAIL_REGULAR_EXPRESSION "FAIL ")
 endforeach()
 
+# One shared actor for any swarm size (tests/dds/shared_test.py, issue 19): lockstep equals
+# swarm-trainer eval at N = 3 and 12; another observation refused naming both.
+foreach(name navigate3 navigate12 refused)
+  add_test(NAME shared_${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/shared_test.py
+            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
+  set_tests_properties(shared_${name} PROPERTIES TIMEOUT 180 LABELS dds
+    FAIL_REGULAR_EXPRESSION "FAIL ")
+endforeach()
+
 # Nothing of Fast DDS in /dev/shm while a mission flies (no shared-memory transport, no data
 # sharing): a private mount namespace with an empty tmpfs there (root, as CI).
 add_test(NAME loopback_no_shm
