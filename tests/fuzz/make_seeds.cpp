@@ -61,6 +61,15 @@ void model_seeds(const fs::path& dir) {
   tag.obs_dim = 14;
   tag.obs_layout = "";
   write(dir / "roundup_target_4.actor", encode_actor(make_actor(tag, {4}, 2)));
+  // A shared actor (issue 19): its mission_config's observation: section gives its obs_dim.
+  ActorMeta shared = nav;
+  shared.role = "shared";
+  shared.agent_index = 0;
+  shared.obs_dim = 4 + 5 * 2 + 3 * 2;
+  shared.obs_layout = "v2,p2,neighbours2x5,landmarks2x3";
+  shared.mission_config = "mission: navigate\nworld:\n  uavs: 3\n"
+                          "observation: {kind: local, neighbours: 2, landmarks: 2, range: 1.5}\n";
+  write(dir / "navigate_shared_4.actor", encode_actor(make_actor(shared, {4}, 3)));
 }
 
 void dds_seeds(const fs::path& dir) {
@@ -116,6 +125,17 @@ void dds_seeds(const fs::path& dir) {
   msg::Mission g;
   to_msg(grouped, g);
   write_sample<msg::MissionPubSubType>(dir / "mission_navgroups", 2, g);
+  // Navigate on the local observation (issue 19): 5 neighbours, 6 landmarks within 3 m.
+  link::MissionInfo local = grouped;
+  local.group_size = 0;
+  for (link::Assignment& a : local.uavs) a.group = a.target = -1;
+  local.observation.kind = swarm::world::ObservationKind::kLocal;
+  local.observation.neighbours = 5;
+  local.observation.landmarks = 6;
+  local.observation.range = 3.0;
+  msg::Mission lo;
+  to_msg(local, lo);
+  write_sample<msg::MissionPubSubType>(dir / "mission_local", 2, lo);
   link::MissionInfo replace;
   replace.command = link::Command::kReplace;
   replace.mission_id = 7;
