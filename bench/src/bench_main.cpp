@@ -22,6 +22,8 @@
 //               _publish_us (median: build and write a step's states)
 //  readyN_simple_s, readyN_server_s  start to every UAV ready (the first step can go) with
 //               simple discovery and with the ground station as Discovery Server
+// --shared DIR: the realtime missions are navigate30.yaml (100 and 10 Hz) and navigate100.yaml
+// (10 Hz) flown by DIR/shared.actor, with _occupied (landmarks occupied / N at the last step).
 // Models are random-weight actors made with swarm-model; everything runs on loopback.
 #include "swarm/cli/parse.hpp"
 #include "swarm/process/realtime.hpp"
@@ -185,17 +187,39 @@ struct Launch {
   int uavs_per_process = 1;
   bool discovery_server = false;
   int rt_priority = 0;  // swarm-groundstation --rt-priority (and so its UAVs); 0: not given
+  // --shared DIR: DIR/shared.actor flies every UAV of the shipped config/missions/navigate<N>.yaml
+  // (its world and local observation; its run: section replaced) instead of N random actors.
+  std::string shared_models;
 };
+
+// The shipped mission file config/missions/NAME.yaml (found relative to build/bin) without its
+// run: section and the comment above it.
+std::string shipped_mission_without_run(const std::string& name) {
+  const fs::path file = (fs::path(exe_dir()) / ".." / ".." / "config" / "missions" / (name + ".yaml"))
+                            .lexically_normal();
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open (swarm-bench --shared flies it)");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  s = s.substr(0, s.find("\nrun:"));
+  const std::size_t comment = s.rfind("\n# `run:`");
+  return (comment == std::string::npos ? s : s.substr(0, comment)) + "\n";
+}
 
 std::map<std::string, std::string> mission(const fs::path& tmp, int n, const std::string& mode,
                                            int steps, int domain, const std::string& qos,
                                            const std::string& keystore = "",
                                            const Launch& launch = {}) {
-  const fs::path models = tmp / ("models" + std::to_string(n));
-  if (!fs::exists(models / ("agent" + std::to_string(n - 1) + ".actor"))) make_models(models, n);
-  const fs::path yaml = tmp / ("mission" + std::to_string(n) + mode + ".yaml");
-  std::ofstream(yaml) << "mission: navigate\nworld:\n  uavs: " << n << "\n  landmarks: " << n
-                      << "\nrun:\n  mode: " << mode << "\n  rate_hz: " << launch.rate_hz
+  const bool shared = !launch.shared_models.empty();
+  const fs::path models = shared ? fs::path(launch.shared_models) : tmp / ("models" + std::to_string(n));
+  if (!shared && !fs::exists(models / ("agent" + std::to_string(n - 1) + ".actor"))) make_models(models, n);
+  const fs::path yaml = tmp / ("mission" + std::to_string(n) + mode + (shared ? "_shared" : "") + ".yaml");
+  fs::create_directories(tmp);
+  std::ofstream(yaml) << (shared ? shipped_mission_without_run("navigate" + std::to_string(n))
+                                 : "mission: navigate\nworld:\n  uavs: " + std::to_string(n) +
+                                       "\n  landmarks: " + std::to_string(n) + "\n")
+                      << "run:\n  mode: " << mode << "\n  rate_hz: " << launch.rate_hz
                       << "\n  steps: " << steps << "\n  ready_timeout: 120\n";
   int rc = 0;
   std::vector<std::string> args = {exe_dir() + "/swarm-groundstation", "--mission", yaml.string(),
@@ -277,7 +301,7 @@ std::string kernel_and_damon() {
 
 // --scale: the realtime missions of docs/scale.md, one key=value line per figure.
 int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, int per_process,
-          int rt_priority) {
+          int rt_priority, const std::string& shared) {
   std::printf("machine=%s\n%s\nload1_start=%.2f\nrt_priority=%d\n", machine().c_str(),
               kernel_and_damon().c_str(), load1(), rt_priority);
   std::fflush(stdout);
@@ -288,7 +312,8 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
     int per_process;
   };
   std::vector<Case> cases;
-  for (int n : {10, 30, 50}) {
+  // --shared: navigate30.yaml and navigate100.yaml, whose landmarks a trained actor may cover.
+  for (int n : shared.empty() ? std::vector<int>{10, 30, 50} : std::vector<int>{30}) {
     for (double rate : {100.0, 10.0}) cases.push_back({n, rate, per_process});
   }
   cases.push_back({100, 10.0, std::max(per_process, 10)});
@@ -300,6 +325,7 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
     launch.rate_hz = c.rate;
     launch.uavs_per_process = c.per_process;
     launch.rt_priority = rt_priority;
+    launch.shared_models = shared;
     const double cpu0 = children_cpu_s();
     auto r = mission(tmp, c.n, "realtime", steps, domain++, options.qos_file, "", launch);
     const double cpu = children_cpu_s() - cpu0;
@@ -313,6 +339,10 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
                 "%s_publish_us=%s\n",
                 key.c_str(), cpu, key.c_str(), r["cpu_per_step_us"].c_str(), key.c_str(),
                 r["loop_cpu_s"].c_str(), key.c_str(), r["phase_publish_us_median"].c_str());
+    if (!shared.empty() && !r["landmarks_occupied"].empty()) {
+      // Landmarks occupied at the last step (summary.json's metrics.landmarks_occupied) / N.
+      std::printf("%s_occupied=%.3f\n", key.c_str(), std::stod(r["landmarks_occupied"]) / c.n);
+    }
     if (r["outcome"] == "error" || r["outcome"].empty()) {
       std::printf("%s_error=%s\n", key.c_str(), r["error"].empty() ? "no result" : r["error"].c_str());
     }
@@ -453,6 +483,13 @@ int main(int argc, char** argv) {
                  "for the ground station and its UAVs; needs root or CAP_SYS_NICE)")
       ->check(CLI::Range(swarm::process::kMinRtPriority, swarm::process::kMaxRtPriority))
       ->needs(scale_flag);
+  std::string shared;
+  app.add_option("--shared", shared,
+                 "--scale: the realtime missions are config/missions/navigate30.yaml and "
+                 "navigate100.yaml flown by DIR/shared.actor (a shared actor of their observation), "
+                 "with scaleN_RATEhz_occupied (landmarks occupied / N at the last step)")
+      ->check(CLI::ExistingDirectory)
+      ->needs(scale_flag);
   SWARM_CLI_PARSE(app, argc, argv);
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
@@ -467,7 +504,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "swarm-bench: --scale uses domains D..D+12: give --domain <= 219\n");
         return 2;
       }
-      const int rc = scale(tmp, options, steps, per_process, rt_priority);
+      const int rc = scale(tmp, options, steps, per_process, rt_priority, shared);
       fs::remove_all(tmp);
       return rc;
     }
