@@ -10,6 +10,11 @@ target_link_libraries(loopback_fault_gs PRIVATE swarm::dds CLI11::CLI11 swarm::w
 add_executable(loopback_forge forge.cpp)
 target_link_libraries(loopback_forge PRIVATE swarm::dds CLI11::CLI11 swarm::warnings)
 
+# The generated <-> plain conversions through a serialized sample (no participant).
+add_executable(convert_tests test_convert.cpp)
+target_link_libraries(convert_tests PRIVATE swarm::dds swarm::warnings GTest::gtest_main)
+gtest_discover_tests(convert_tests TEST_PREFIX "unit_")
+
 # Who may say what without DDS Security, ground station lost, UAV restarted (trust_test.py).
 foreach(name forged_uav forged_gs gs_lost gs_paused_ready gs_paused_flying rejoin_realtime
     rejoin_lockstep)
@@ -26,6 +31,16 @@ foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_ac
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/loopback_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
   set_tests_properties(loopback_${name} PROPERTIES TIMEOUT 90 LABELS dds
+    FAIL_REGULAR_EXPRESSION "FAIL ")
+endforeach()
+
+# One shared actor for any swarm size (tests/dds/shared_test.py, issue 19): lockstep equals
+# swarm-trainer eval at N = 3 and 12; another observation refused naming both.
+foreach(name navigate3 navigate12 refused)
+  add_test(NAME shared_${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/shared_test.py
+            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})
+  set_tests_properties(shared_${name} PROPERTIES TIMEOUT 180 LABELS dds
     FAIL_REGULAR_EXPRESSION "FAIL ")
 endforeach()
 
