@@ -201,6 +201,8 @@ fi
 experiments=(--experiment-configs config/train/experiments)
 [ -d docs/results/experiments ] && experiments+=(--experiments docs/results/experiments)
 [ "$no_train" = 1 ] && experiments+=(--allow-missing)
+# The shared actor's scaling section (scripts/scaling.sh), when its evaluations are there.
+[ -d docs/results/scaling ] && experiments+=(--scaling docs/results/scaling)
 "$bin/swarm-report" --runs "$runs" --out "$report_dir" --variants "$variants" --seeds "$seeds" \
   "${experiments[@]}" --notes docs/results-notes.md
 swarm_log "report: $report_dir/results.md"

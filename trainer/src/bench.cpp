@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
 
+#include "swarm/policy/actor.hpp"
 #include "swarm/trainer/config.hpp"
 #include "swarm/trainer/learner.hpp"
 #include "swarm/trainer/replay.hpp"
@@ -113,6 +115,42 @@ double shared_round_ms(int n, int rounds) {
   return seconds_since(t0) * 1e3 / rounds;
 }
 
+// Microseconds per UAV of what each UAV's step computes to act: the local observation (the
+// nearest-neighbour search over N UAVs and N landmarks) and the shared actor's forward pass
+// (2x64, as shipped), over `states` random states of a navigate world of N UAVs.
+double shared_inference_us(int n, int states) {
+  world::MissionParams p = world::default_params(world::Mission::kNavigate);
+  p.num_uavs = p.num_landmarks = n;
+  p.agent_spawn = p.landmark_spawn = std::sqrt(n / 3.0);
+  p.observation = {world::ObservationKind::kLocal, 5, 6, 3.0};
+  policy::ActorMeta meta;
+  meta.mission = "navigate";
+  meta.role = policy::kSharedRole;
+  meta.num_agents = n;
+  meta.obs_dim = world::obs_dim(p, 0);
+  meta.obs_layout = world::obs_layout(p, 0);
+  meta.mission_config = world::mission_yaml(p, "bench");
+  const policy::Actor actor = policy::make_actor(meta, {64, 64}, 5);
+  policy::ActorRunner runner(actor);
+  world::Rng rng(11);
+  std::vector<float> obs(static_cast<std::size_t>(meta.obs_dim));
+  float u[2];
+  double sink = 0.0, total = 0.0;
+  for (int k = 0; k < states; ++k) {
+    const world::State s = world::reset(p, rng);
+    const world::AgentsView view{s.p.data(), s.v.data(), s.fixed.data()};
+    const auto t0 = Clock::now();
+    for (int i = 0; i < n; ++i) {
+      world::observe(p, i, view, obs.data());
+      runner.run(obs.data(), u);
+      sink += u[0];
+    }
+    total += seconds_since(t0);
+  }
+  if (sink == 1.2345) std::puts("");  // keeps the loop from being optimised away
+  return total * 1e6 / (static_cast<double>(states) * n);
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
@@ -145,6 +183,10 @@ int run_bench(const BenchOptions& o) {
       std::printf("  learning round, 3 agents, batch 1024, 2x%d, %s: %.2f ms\n", h == 0 ? 64 : 128,
                   sh == 1 ? "shared minibatch  " : "minibatch per agent", ms[h][sh]);
     }
+  }
+  for (int n : {3, 30, 100}) {
+    std::printf("  inference per UAV, shared actor 2x64 with its local observation (nearest-neighbour search), N = %d: %.2f us\n",
+                n, shared_inference_us(n, 2000));
   }
   for (int n : {3, 6, 30, 100}) {
     std::printf("  learning round, shared actor 2x64 and pooled critic 2x128 (embed 64), N = %d, ~1024 samples: %.2f ms\n",
