@@ -100,8 +100,55 @@ HttpAddress parse_http_address(const std::string& text) {
   return a;
 }
 
+namespace {
+
+// A decimal number of 1 to `max_digits` digits, at most `max`: no sign, no spaces.
+bool decimal(const std::string& s, std::size_t max_digits, long max) {
+  if (s.empty() || s.size() > max_digits) return false;
+  for (const char c : s) {
+    if (c < '0' || c > '9') return false;
+  }
+  return std::strtol(s.c_str(), nullptr, 10) <= max;
+}
+
+// Dotted-quad IPv4 (four decimal octets 0-255) whose first octet is 127.
+bool loopback_ipv4(const std::string& host) {
+  int parts = 0;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = host.find('.', start);
+    const std::string octet = host.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (!decimal(octet, 3, 255)) return false;
+    if (parts == 0 && octet != "127") return false;
+    ++parts;
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts == 4;
+}
+
+}  // namespace
+
 bool is_loopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+  return host == "localhost" || host == "::1" || loopback_ipv4(host);
+}
+
+bool is_loopback_host_header(const std::string& value) {
+  std::string host = value;
+  if (!host.empty() && host.front() == '[') {
+    // [IPv6] or [IPv6]:port; only ::1 is a loopback name here.
+    const std::size_t close = host.find(']');
+    if (close == std::string::npos) return false;
+    const std::string rest = host.substr(close + 1);
+    if (!rest.empty() && (rest.front() != ':' || !decimal(rest.substr(1), 5, 65535))) return false;
+    return host.substr(1, close - 1) == "::1";
+  }
+  const std::size_t colon = host.find(':');
+  if (colon != std::string::npos) {
+    if (!decimal(host.substr(colon + 1), 5, 65535)) return false;
+    host = host.substr(0, colon);
+  }
+  return host == "localhost" || loopback_ipv4(host);
 }
 
 struct MapServer::Impl {
@@ -118,10 +165,9 @@ struct MapServer::Impl {
     // With a loopback address, only requests naming it (no DNS rebinding from a web page).
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       if (!is_loopback(address.host)) return httplib::Server::HandlerResponse::Unhandled;
-      std::string host = req.get_header_value("Host");
-      host = host.substr(0, host.rfind(':'));
-      if (host.size() > 2 && host.front() == '[') host = host.substr(1, host.size() - 2);
-      if (is_loopback(host)) return httplib::Server::HandlerResponse::Unhandled;
+      if (is_loopback_host_header(req.get_header_value("Host"))) {
+        return httplib::Server::HandlerResponse::Unhandled;
+      }
       res.status = 421;
       res.set_content("the live map answers only to a loopback Host\n", "text/plain");
       return httplib::Server::HandlerResponse::Handled;

@@ -17,3 +17,8 @@ target_link_libraries(onboard_gs_tests PRIVATE
   nlohmann_json::nlohmann_json swarm::warnings GTest::gtest_main)
 target_include_directories(onboard_gs_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 gtest_discover_tests(onboard_gs_tests TEST_PREFIX "unit_")
+
+# The live map's Host check (groundstation/src/map_server.cpp), apart: it links cpp-httplib.
+add_executable(gs_map_tests test_map_server.cpp)
+target_link_libraries(gs_map_tests PRIVATE swarm::gs_map swarm::warnings GTest::gtest_main)
+gtest_discover_tests(gs_map_tests TEST_PREFIX "unit_")

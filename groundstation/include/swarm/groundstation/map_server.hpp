@@ -17,8 +17,12 @@ struct HttpAddress {
 };
 // "HOST:PORT" or ":PORT"/"PORT" (host 127.0.0.1); throws std::invalid_argument naming the text.
 HttpAddress parse_http_address(const std::string& text);
-// 127.0.0.0/8, ::1 or localhost.
+// A dotted IPv4 address in 127.0.0.0/8 (four decimal octets), ::1 or localhost.
 bool is_loopback(const std::string& host);
+// An HTTP Host header naming this host: a dotted IPv4 in 127.0.0.0/8, "localhost" or
+// "[::1]", each with an optional ":PORT". Anything else ("127.evil.example", "[::1]x",
+// "localhost.") is not, so a DNS-rebinding page cannot reach the loopback map.
+bool is_loopback_host_header(const std::string& value);
 
 class MapServer {
  public:
