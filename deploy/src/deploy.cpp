@@ -120,13 +120,22 @@ Signature sign(const SecretKey& key, int uav_id, const std::string& checksum,
   return sig;
 }
 
+std::string checksum_format_refusal(const std::string& checksum) {
+  constexpr std::size_t kDigits = 16;  // FNV-1a 64 in hex
+  bool hex = checksum.size() == kDigits;
+  for (const char c : checksum) hex = hex && ((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'));
+  if (hex) return "";
+  return "model_checksum is not 16 lower-case hex digits (" + std::to_string(checksum.size()) +
+         " characters)";
+}
+
 std::string check(const PublicKey& key, int uav_id, const std::string& checksum,
                   const std::vector<std::uint8_t>& data, const Signature& signature) {
   if (sodium_init() < 0) return "libsodium failed to initialise";
   if (data.size() > kMaxModelBytes) {
     return "model of " + std::to_string(data.size()) + " bytes is over the bound";
   }
-  if (checksum.size() > 32) return "checksum field longer than 32 characters";
+  if (std::string why = checksum_format_refusal(checksum); !why.empty()) return why;
   if (uav_id < 0 || uav_id > 0xffff) return "uav id out of range";
   const std::vector<std::uint8_t> m = message(uav_id, checksum, data);
   if (crypto_sign_verify_detached(signature.data(), m.data(), m.size(), key.data()) != 0) {

@@ -22,7 +22,11 @@ std::string ModelInbox::store_path() const {
 ModelInbox::Verdict ModelInbox::offer(const std::string& checksum,
                                       const std::vector<std::uint8_t>& data,
                                       const deploy::Signature& signature, const Agent& current) {
-  const std::string what = "deploy of " + checksum.substr(0, 32);
+  // Validated first: the note goes into status details and logs, the checksum is untrusted.
+  if (std::string why = deploy::checksum_format_refusal(checksum); !why.empty()) {
+    return Verdict{Result::kRefused, "deploy refused: " + why};
+  }
+  const std::string what = "deploy of " + checksum;
   const auto refused = [&what](const std::string& why) {
     return Verdict{Result::kRefused, what + " refused: " + why};
   };

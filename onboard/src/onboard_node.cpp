@@ -477,8 +477,8 @@ void OnboardNode::handle_deploys() {
       std::fprintf(stderr, "swarm-onboard[%d]: %s; keeping model %s\n", uav_id_, v.note.c_str(),
                    agent_->checksum().c_str());
     } else if (v.result == ModelInbox::Result::kStaged) {
-      std::fprintf(stderr, "swarm-onboard[%d]: model %s verified and stored in %s\n", uav_id_,
-                   deploy_sample_.model_checksum().c_str(), inbox_.store_path().c_str());
+      std::fprintf(stderr, "swarm-onboard[%d]: %s: verified and stored in %s\n", uav_id_,
+                   v.note.c_str(), inbox_.store_path().c_str());
     }
     // Switched only between missions: at once without one (or after its last step), else
     // staged until the next mission starts.

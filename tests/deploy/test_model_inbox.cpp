@@ -98,4 +98,29 @@ TEST_F(ModelInbox_, BadModelsAreRefusedAndNothingIsStored) {
   EXPECT_EQ(fs::directory_iterator(dir / "store"), fs::directory_iterator{}) << "a file was left";
 }
 
+// The declared checksum arrives over DDS unchecked: anything but 16 lower-case hex digits
+// is refused first, and the reason never quotes it (it goes into status details and logs,
+// where the ground station refuses control bytes).
+TEST_F(ModelInbox_, MalformedChecksumIsRefusedWithoutQuotingIt) {
+  ModelInbox inbox = enabled_inbox();
+  const auto data = model("navigate/agent0.actor");
+  const std::string sum = swarm::policy::actor_checksum(data);
+  for (const std::string bad :
+       {std::string("\x1b[2Jabcdef0123456"), sum.substr(0, 15), sum + "0",
+        std::string(16, 'A'), std::string("0123456789abcde\n"), std::string(),
+        std::string(32, 'f')}) {
+    const auto v = inbox.offer(bad, data, sd::sign(key, 0, bad, data), current);
+    EXPECT_EQ(v.result, ModelInbox::Result::kRefused);
+    EXPECT_EQ(v.note.rfind("deploy refused: model_checksum is not 16 lower-case hex digits (", 0),
+              0u)
+        << v.note;
+    for (const char c : v.note) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "control byte in " << v.note;
+    if (!bad.empty()) EXPECT_EQ(v.note.find(bad), std::string::npos) << v.note;
+  }
+  EXPECT_FALSE(inbox.has_staged());
+  EXPECT_NE(sd::check(sd::PublicKey{}, 0, "ABCDEF0123456789", data, sd::Signature{})
+                .find("16 lower-case hex digits"),
+            std::string::npos);
+}
+
 }  // namespace

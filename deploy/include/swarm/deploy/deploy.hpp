@@ -49,6 +49,11 @@ Signature sign(const SecretKey& key, int uav_id, const std::string& checksum,
 std::string check(const PublicKey& key, int uav_id, const std::string& checksum,
                   const std::vector<std::uint8_t>& data, const Signature& signature);
 
+// "" when `checksum` has the form of policy::actor_checksum (exactly 16 lower-case hex
+// digits), else the reason, which never quotes the string: a received checksum is untrusted
+// and may carry control bytes meant for a log or a status detail.
+std::string checksum_format_refusal(const std::string& checksum);
+
 // Writes `data` to `path` atomically: a temporary file beside it, fsync, rename over
 // `path`, fsync of the directory. A crash leaves the old file or the new one, never a mix.
 // Throws DeployError naming the file.
