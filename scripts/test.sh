@@ -14,17 +14,25 @@ t0=$SECONDS
 status=0
 ctest --output-on-failure -j"$(nproc)" --timeout 300 "$@" || status=$?
 [ "$status" = 0 ] || swarm_ctest_digest .
+flakes_file="$SWARM_ROOT/tests/known_flakes.txt"
 if [ "$status" != 0 ] && [ -s Testing/Temporary/LastTestsFailed.log ]; then
-  # Known flake (docs/checks.md, "One UAV never discovered"): with DDS Security and
-  # multicast discovery, Fast DDS 2.9.1 sometimes never authenticates one of several
-  # participants started at once. The loopback profile now discovers by unicast only; the
-  # netns cases (multihost profile, multicast) can still meet it. The failed tests run once
-  # more, one at a time, and the output above keeps the first failure. A test that fails
-  # again fails the suite.
-  swarm_log "rerunning the failed tests once, one at a time: $(cut -d: -f2 Testing/Temporary/LastTestsFailed.log | tr '\n' ' ')"
-  status=0
-  ctest --output-on-failure --rerun-failed --timeout 300 || status=$?
-  [ "$status" = 0 ] || swarm_ctest_digest .
+  # Only the tests of tests/known_flakes.txt (each with its reason and evidence) run once
+  # more, one at a time; any other failure fails the suite, so an intermittent failure of
+  # our own code is never retried into a pass. The output above keeps the first failure.
+  failed=$(cut -d: -f2- Testing/Temporary/LastTestsFailed.log)
+  # shellcheck disable=SC2086
+  split=$(python3 "$SWARM_ROOT/scripts/known_flakes.py" "$flakes_file" $failed) || exit 2
+  flaky=$(printf '%s\n' "$split" | sed -n 's/^flaky//p')
+  others=$(printf '%s\n' "$split" | sed -n 's/^others//p')
+  if [ -n "${others// /}" ]; then
+    swarm_log "failed, not known flakes (tests/known_flakes.txt), not rerun:$others"
+  else
+    swarm_log "rerunning the failed known flakes (tests/known_flakes.txt) once, one at a time:$flaky"
+    status=0
+    # shellcheck disable=SC2086
+    ctest --output-on-failure --timeout 300 -R "^($(echo $flaky | tr ' ' '|'))\$" || status=$?
+    [ "$status" = 0 ] || swarm_ctest_digest .
+  fi
 fi
 swarm_log "== build: $build_time s, tests: $((SECONDS - t0)) s"
 exit $status

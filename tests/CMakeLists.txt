@@ -18,6 +18,12 @@ add_subdirectory(dds)
 # Multi-host missions in network namespaces: not in the sanitizer builds (time budget).
 if(SWARM_SANITIZE STREQUAL "")
   add_subdirectory(netns)
+  # scripts/test.sh reruns only the known flakes of tests/known_flakes.txt.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME unit_known_flakes
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_known_flakes.py
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(unit_known_flakes PROPERTIES TIMEOUT 30 FAIL_REGULAR_EXPRESSION "FAIL ")
 endif()
 add_subdirectory(onboard_gs)
 # The proof that tests/sanitizers/tsan.supp does not hide our own races.
