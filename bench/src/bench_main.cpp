@@ -424,7 +424,7 @@ std::string deploy3(const fs::path& tmp, int domain, const std::string& qos,
   }
   std::vector<std::string> a = {ctl};
   a.insert(a.end(), dds.begin(), dds.end());
-  a.insert(a.end(), {"--timeout", "20", "deploy", "--models", shipped.lexically_normal().string(),
+  a.insert(a.end(), {"--timeout", "20", "deploy", "--version", "1", "--models", shipped.lexically_normal().string(),
                      "--key", key + ".key"});
   const auto kv = key_values(run_capture(a, &rc));
   for (pid_t pid : uavs) kill(pid, SIGTERM);

@@ -459,16 +459,22 @@
       </times>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
-    <!-- KEEP_ALL, at most 2 models per UAV, for the reason given at action_reader: a forged
-         model (refused by its signature on board) cannot replace the real one before the
-         onboard process has taken it. -->
+    <!-- KEEP_ALL, for the reason given at action_reader: a forged model (refused by its
+         signature on board) cannot replace the real one before the onboard process has
+         taken it (KEEP_ALL never replaces; a sample that finds the history full is sent
+         again by its reliable writer). One sample per UAV, not two: a sample may be 256 KiB
+         and every hosted UAV has its own reader, so at most 128 x 256 KiB = 32 MiB held
+         (Fast DDS 2.9 wants max_samples >= max_instances x max_samples_per_instance, and
+         every UAV's instance reaches every reader). DYNAMIC_REUSABLE allocates only for
+         samples held, and the onboard's deploy worker takes each sample at once (dropping
+         the other UAVs' unverified), so the history holds about one sample at a time. -->
     <data_reader profile_name="deploy_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>128</max_samples>
           <max_instances>128</max_instances>
-          <max_samples_per_instance>2</max_samples_per_instance>
+          <max_samples_per_instance>1</max_samples_per_instance>
           <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>

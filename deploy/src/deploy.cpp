@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char kTag[] = "swarm-model-deploy-v1";
+// v2: the version is signed too (v1 signatures are not valid v2 ones: the tag differs).
+constexpr char kTag[] = "swarm-model-deploy-v2";
 
 void init_sodium() {
   static const int ok = sodium_init();
@@ -68,12 +70,14 @@ void write_new_file(const std::string& path, const std::string& text, mode_t mod
   if (!ok) throw DeployError(path + ": cannot write: " + std::strerror(errno));
 }
 
-// The signed message: tag, uav id (2 bytes, little endian), checksum length and bytes, data.
-std::vector<std::uint8_t> message(int uav_id, const std::string& checksum,
+// The signed message (docs/deploy.md): tag with its terminating zero, uav id (2 bytes,
+// little endian), version (8 bytes, little endian), checksum length (1 byte) and bytes, data.
+std::vector<std::uint8_t> message(int uav_id, std::uint64_t version, const std::string& checksum,
                                   const std::vector<std::uint8_t>& data) {
   std::vector<std::uint8_t> m(kTag, kTag + sizeof kTag);  // with the terminating zero
   m.push_back(static_cast<std::uint8_t>(uav_id & 0xff));
   m.push_back(static_cast<std::uint8_t>((uav_id >> 8) & 0xff));
+  for (int b = 0; b < 8; ++b) m.push_back(static_cast<std::uint8_t>((version >> (8 * b)) & 0xff));
   m.push_back(static_cast<std::uint8_t>(checksum.size() & 0xff));
   m.insert(m.end(), checksum.begin(), checksum.end());
   m.insert(m.end(), data.begin(), data.end());
@@ -107,14 +111,15 @@ SecretKey read_secret_key(const std::string& path) {
 
 std::string key_id(const PublicKey& key) { return to_hex(key.data(), 8); }
 
-Signature sign(const SecretKey& key, int uav_id, const std::string& checksum,
-               const std::vector<std::uint8_t>& data) {
+Signature sign(const SecretKey& key, int uav_id, std::uint64_t version,
+               const std::string& checksum, const std::vector<std::uint8_t>& data) {
   init_sodium();
   if (data.size() > kMaxModelBytes) {
     throw DeployError("model of " + std::to_string(data.size()) + " bytes is over the " +
                       std::to_string(kMaxModelBytes) + "-byte bound");
   }
-  const std::vector<std::uint8_t> m = message(uav_id, checksum, data);
+  if (version == 0) throw DeployError("deploy version 0: versions start at 1");
+  const std::vector<std::uint8_t> m = message(uav_id, version, checksum, data);
   Signature sig{};
   crypto_sign_detached(sig.data(), nullptr, m.data(), m.size(), key.data());
   return sig;
@@ -129,15 +134,17 @@ std::string checksum_format_refusal(const std::string& checksum) {
          " characters)";
 }
 
-std::string check(const PublicKey& key, int uav_id, const std::string& checksum,
-                  const std::vector<std::uint8_t>& data, const Signature& signature) {
+std::string check(const PublicKey& key, int uav_id, std::uint64_t version,
+                  const std::string& checksum, const std::vector<std::uint8_t>& data,
+                  const Signature& signature) {
   if (sodium_init() < 0) return "libsodium failed to initialise";
   if (data.size() > kMaxModelBytes) {
     return "model of " + std::to_string(data.size()) + " bytes is over the bound";
   }
   if (std::string why = checksum_format_refusal(checksum); !why.empty()) return why;
   if (uav_id < 0 || uav_id > 0xffff) return "uav id out of range";
-  const std::vector<std::uint8_t> m = message(uav_id, checksum, data);
+  if (version == 0) return "deploy version 0 (versions start at 1)";
+  const std::vector<std::uint8_t> m = message(uav_id, version, checksum, data);
   if (crypto_sign_verify_detached(signature.data(), m.data(), m.size(), key.data()) != 0) {
     return "bad signature (not signed for this UAV by the operator key " + key_id(key) + ")";
   }
@@ -186,6 +193,29 @@ void store_atomically(const std::string& path, const std::vector<std::uint8_t>& 
     ::fsync(dfd);
     ::close(dfd);
   }
+}
+
+std::uint64_t read_version(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return 0;
+  std::ifstream in(path);
+  if (!in) throw DeployError(path + ": cannot open the deploy version file");
+  std::string line;
+  std::getline(in, line);
+  bool digits = !line.empty() && line.size() <= 20;
+  for (const char c : line) digits = digits && c >= '0' && c <= '9';
+  errno = 0;
+  const unsigned long long v = digits ? std::strtoull(line.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE) {
+    throw DeployError(path + ": line 1: expected the highest accepted deploy version (a decimal "
+                      "number)");
+  }
+  return v;
+}
+
+void write_version(const std::string& path, std::uint64_t version) {
+  const std::string text = std::to_string(version) + "\n";
+  store_atomically(path, std::vector<std::uint8_t>(text.begin(), text.end()));
 }
 
 std::vector<std::uint8_t> read_model_file(const std::string& path) {

@@ -68,15 +68,17 @@ int deploy_models(dds::Participant& p, const DeployRequest& request) {
     m.stamp_ns(static_cast<std::uint64_t>(
         std::chrono::duration_cast<std::chrono::nanoseconds>(t0.time_since_epoch()).count()));
     m.uav_id(static_cast<std::uint16_t>(t.uav));
+    m.version(request.version);
     m.model_checksum(t.checksum);
     m.data(t.data);
-    const deploy::Signature sig = deploy::sign(key, t.uav, t.checksum, t.data);
+    const deploy::Signature sig = deploy::sign(key, t.uav, request.version, t.checksum, t.data);
     std::copy(sig.begin(), sig.end(), m.signature().begin());
     if (!writer->write(&m)) {  // Fast DDS 2.9: write(void*) returns bool
       throw std::runtime_error("cannot publish the model of uav " + std::to_string(t.uav));
     }
-    std::fprintf(stderr, "swarm-ctl: sent %s (%zu bytes, checksum %s) to uav %d\n",
-                 t.path.c_str(), t.data.size(), t.checksum.c_str(), t.uav);
+    std::fprintf(stderr, "swarm-ctl: sent %s (%zu bytes, checksum %s, version %llu) to uav %d\n",
+                 t.path.c_str(), t.data.size(), t.checksum.c_str(),
+                 static_cast<unsigned long long>(request.version), t.uav);
   }
 
   // Transient-local: a UAV that starts while this waits still gets its model.

@@ -3,6 +3,7 @@
 // status says it took the model (active, or staged for its next mission) or refused it.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "swarm/dds/participant.hpp"
@@ -13,6 +14,7 @@ struct DeployRequest {
   std::string models_dir;  // DIR/agent<i>.actor goes to UAV i
   int uav = -1;            // only this UAV (-1: every agent<i>.actor in the directory)
   std::string key_file;    // operator secret key (swarm-ctl keygen)
+  std::uint64_t version = 0;  // signed deploy version (>= 1), the same for every target
   double timeout = 5.0;    // s to wait for every UAV's answer
 };
 

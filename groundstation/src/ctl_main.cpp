@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <thread>
 
 #include "ctl_deploy.hpp"
@@ -225,6 +226,12 @@ int main(int argc, char** argv) {
   deploy->add_option("--key", deploy_request.key_file, "operator secret key (swarm-ctl keygen)")
       ->required()
       ->check(CLI::ExistingFile);
+  deploy->add_option("--version", deploy_request.version,
+                     "deploy version, signed with the model: each UAV takes only versions above "
+                     "the highest it has taken (a rollback: the old file with a higher version; "
+                     "docs/deploy.md)")
+      ->required()
+      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
   std::string key_prefix;
   CLI::App* keygen = app.add_subcommand(
       "keygen", "make an operator Ed25519 key pair: PREFIX.key (secret, 0600) and PREFIX.pub "

@@ -23,21 +23,25 @@ Agent::Agent(int uav_id, const std::vector<std::uint8_t>& bytes, const std::stri
   }
 }
 
-std::string Agent::fits_like(const Agent& other) const {
-  if (actor_.meta.mission != other.actor_.meta.mission) {
-    return "model is for mission " + actor_.meta.mission + ", this UAV flies " +
-           other.actor_.meta.mission;
+Agent::Shape Agent::shape() const {
+  return Shape{actor_.meta.mission, actor_.meta.role, actor_.meta.agent_index, runner_->obs_dim(),
+               trained_observation_};
+}
+
+std::string Agent::fits_like(const Shape& other) const {
+  if (actor_.meta.mission != other.mission) {
+    return "model is for mission " + actor_.meta.mission + ", this UAV flies " + other.mission;
   }
-  if (actor_.meta.role != other.actor_.meta.role) {
-    return "model role " + actor_.meta.role + ", this UAV's role is " + other.actor_.meta.role;
+  if (actor_.meta.role != other.role) {
+    return "model role " + actor_.meta.role + ", this UAV's role is " + other.role;
   }
-  if (runner_->obs_dim() != other.runner_->obs_dim()) {
+  if (runner_->obs_dim() != other.obs_dim) {
     return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", this UAV needs " +
-           std::to_string(other.runner_->obs_dim());
+           std::to_string(other.obs_dim);
   }
-  if (policy::is_shared(actor_.meta) && trained_observation_ != other.trained_observation_) {
+  if (policy::is_shared(actor_.meta) && trained_observation_ != other.observation) {
     return "model trained observing " + world::to_string(trained_observation_) + ", this UAV's observes " +
-           world::to_string(other.trained_observation_);
+           world::to_string(other.observation);
   }
   return "";
 }

@@ -65,17 +65,19 @@ OnboardNode::OnboardNode(dds::Participant& participant, int uav_id)
       fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
                                          << fdds::StatusMask::subscription_matched());
   deploy_sample_.data().reserve(deploy::kMaxModelBytes);  // the IDL bound
-  deploy_reader_ = participant_.reader(TopicId::kDeploy, dds::kDeployReaderProfile, &listener_,
-                                       fdds::StatusMask::data_available());
+  // No listener: the deploy worker waits on this reader itself.
+  deploy_reader_ = participant_.reader(TopicId::kDeploy, dds::kDeployReaderProfile, nullptr,
+                                       fdds::StatusMask::none());
 }
 
 // Readers first lose their listener, then the destructor waits for a callback that is
 // already running; the participant (declared last) then deletes every entity before any
 // other member is destroyed.
 OnboardNode::~OnboardNode() {
+  deploy_stop_ = true;  // the worker wakes within its wait's timeout
+  if (deploy_thread_.joinable()) deploy_thread_.join();
   state_reader_->set_listener(nullptr);
   mission_reader_->set_listener(nullptr);
-  deploy_reader_->set_listener(nullptr);
   closing_ = true;
   while (callbacks_.load() > 0) std::this_thread::yield();
   // The participant lives on (other UAVs of this process may use it): this UAV's entities go
@@ -334,6 +336,7 @@ void OnboardNode::handle_missions() {
       publish_status(link::Lifecycle::kError, error_.c_str());
       continue;
     }
+    inbox_.set_flying(*agent_);  // a deployment must fit this mission from now on
     // The mission (again, after a rematch) from the ground station this UAV waits for.
     if (gs_hold_ && same) resume("its mission again");
     gs_hold_ = false;
@@ -463,32 +466,60 @@ void OnboardNode::handle_states() {
   }
 }
 
-void OnboardNode::handle_deploys() {
+void OnboardNode::deploy_loop() {
   fdds::SampleInfo info;
-  while (deploy_reader_->take_next_sample(&deploy_sample_, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data || deploy_sample_.uav_id() != uav_id_) continue;
-    deploy::Signature signature;
-    std::copy(deploy_sample_.signature().begin(), deploy_sample_.signature().end(),
-              signature.begin());
-    const ModelInbox::Verdict v =
-        inbox_.offer(deploy_sample_.model_checksum().to_string(), deploy_sample_.data(), signature, *agent_);
-    deploy_note_ = v.note.substr(0, 200);  // AgentStatus.detail's bound
-    if (v.result == ModelInbox::Result::kRefused) {
-      std::fprintf(stderr, "swarm-onboard[%d]: %s; keeping model %s\n", uav_id_, v.note.c_str(),
-                   agent_->checksum().c_str());
-    } else if (v.result == ModelInbox::Result::kStaged) {
-      std::fprintf(stderr, "swarm-onboard[%d]: %s: verified and stored in %s\n", uav_id_,
-                   v.note.c_str(), inbox_.store_path().c_str());
+  while (!stop_ && !deploy_stop_) {
+    // Every wait has a timeout: stop() and the destructor are seen within 100 ms.
+    deploy_reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100000000));
+    // One sample at a time: the rest wait in the reader's bounded history (deploy_reader,
+    // config/qos), and their writers resend what found it full.
+    while (!stop_ && !deploy_stop_ &&
+           deploy_reader_->take_next_sample(&deploy_sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || deploy_sample_.uav_id() != uav_id_) continue;
+      deploy::Signature signature;
+      std::copy(deploy_sample_.signature().begin(), deploy_sample_.signature().end(),
+                signature.begin());
+      const ModelInbox::Verdict v =
+          inbox_.offer(deploy_sample_.model_checksum().to_string(), deploy_sample_.version(),
+                       deploy_sample_.data(), signature);
+      if (v.result == ModelInbox::Result::kRefused) {
+        if (deploy_log_.admit()) {
+          std::fprintf(stderr, "swarm-onboard[%d]: %s; keeping the model flying (%llu refused or "
+                               "taken in all)\n",
+                       uav_id_, v.note.c_str(), static_cast<unsigned long long>(deploy_log_.total()));
+        }
+      } else if (v.result == ModelInbox::Result::kStaged) {
+        std::fprintf(stderr, "swarm-onboard[%d]: %s: verified and stored in %s (version %llu)\n",
+                     uav_id_, v.note.c_str(), inbox_.store_path().c_str(),
+                     static_cast<unsigned long long>(deploy_sample_.version()));
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        deploy_news_ = v.note.substr(0, 200);  // AgentStatus.detail's bound
+        has_deploy_news_ = true;
+        woken_ = true;
+      }
+      cv_.notify_one();
     }
-    // Switched only between missions: at once without one (or after its last step), else
-    // staged until the next mission starts.
-    const bool between = !agent_->has_mission() ||
-                         answered_step_ + 1 >= agent_->mission().step_limit;
-    if (inbox_.has_staged() && between) {
-      switch_model();
-    } else {
-      publish_status(state_, deploy_note_.c_str());
-    }
+  }
+}
+
+void OnboardNode::handle_deploys() {
+  bool news = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (has_deploy_news_) deploy_note_.swap(deploy_news_);
+    news = has_deploy_news_;
+    has_deploy_news_ = false;
+  }
+  // Switched only between missions: at once without one (or after its last step), else
+  // staged until the next mission starts.
+  const bool between = !agent_->has_mission() ||
+                       answered_step_ + 1 >= agent_->mission().step_limit;
+  if (between && inbox_.has_staged()) {
+    switch_model();
+  } else if (news) {
+    publish_status(state_, deploy_note_.c_str());
   }
 }
 
@@ -496,6 +527,7 @@ void OnboardNode::switch_model() {
   if (!inbox_.has_staged()) return;
   const std::string old = agent_->checksum();
   agent_ = inbox_.take_staged();
+  inbox_.set_flying(*agent_);
   answered_step_ = -1;
   pending_step_ = -1;
   deploy_note_ = "deploy of " + agent_->checksum() + " active";
@@ -522,7 +554,9 @@ int OnboardNode::run(const std::string& model_path) {
                agent_->meta().role.c_str(), agent_->meta().obs_dim, agent_->checksum().c_str());
   publish_status(link::Lifecycle::kReady, "");
   agent_ready_ = true;
+  inbox_.set_flying(*agent_);
   agent_lock.unlock();
+  deploy_thread_ = std::thread([this] { deploy_loop(); });
 
   Clock::time_point last_status = Clock::now();
   Clock::time_point last_assert = Clock::now();
@@ -560,6 +594,8 @@ int OnboardNode::run(const std::string& model_path) {
     }
     agent_lock.unlock();
   }
+  deploy_stop_ = true;
+  if (deploy_thread_.joinable()) deploy_thread_.join();
   agent_lock.lock();
   agent_ready_ = false;
   std::fprintf(stderr,

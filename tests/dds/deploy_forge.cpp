@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix");
   app.add_option("--security", options.keystore, "keystore (uses its operator identity)");
   app.add_option("--run-for", run_for, "s before giving up");
+  std::uint64_t version = 1;
+  app.add_option("--version", version, "deploy version signed and sent");
   SWARM_CLI_PARSE(app, argc, argv);
   try {
     options.qos_file = swarm::dds::find_qos_file(options.qos_file);
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
     const std::string checksum = swarm::policy::actor_checksum(data);
     swarm::deploy::Signature sig{};
     if (mode != "unsigned") sig = swarm::deploy::sign(swarm::deploy::read_secret_key(key), uav,
-                                                     checksum, data);
+                                                     version, checksum, data);
     if (mode == "tampered") data[data.size() / 2] ^= 0x01;  // after signing
 
     swarm::dds::Participant p(options);
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
     auto* status = p.reader(TopicId::kAgentStatus, swarm::dds::kStatusReaderProfile);
     swarm::msg::ModelDeploy m;
     m.uav_id(static_cast<std::uint16_t>(uav));
+    m.version(version);
     m.model_checksum(checksum);
     m.data(data);
     std::copy(sig.begin(), sig.end(), m.signature().begin());

@@ -114,7 +114,7 @@ def test_deploy_fly():
     old, new = make_models("old", 100), SRC / "models" / "navigate"
     key = keygen()
     store = start_onboards(old, key)
-    r = ctl(["deploy", "--models", str(new), "--key", f"{key}.key"])
+    r = ctl(["deploy", "--version", "1", "--models", str(new), "--key", f"{key}.key"])
     print(r.stdout.strip())
     if r.returncode != 0 or "deployed=3/3" not in r.stdout:
         fail(f"deploy failed ({r.returncode}): {r.stdout}\n{r.stderr}")
@@ -153,7 +153,7 @@ def test_deploy_refused():
     subprocess.run([str(BIN / "swarm-model"), "random", "--out", str(wrong / "agent0.actor"),
                     "--mission", "roundup", "--role", "pursuer", "--agent", "0", "--agents", "4",
                     "--obs", "16", "--seed", "5"], check=True, stdout=subprocess.DEVNULL, timeout=30)
-    r = ctl(["deploy", "--models", str(wrong), "--uav", "0", "--key", f"{key}.key"])
+    r = ctl(["deploy", "--version", "1", "--models", str(wrong), "--uav", "0", "--key", f"{key}.key"])
     if r.returncode == 0 or "uav0=refused" not in r.stdout or "does not fit" not in r.stdout:
         fail(f"wrong-mission model not refused: {r.stdout}{r.stderr}")
     print(r.stdout.strip())

@@ -45,32 +45,66 @@ TEST(Deploy, SignedModelVerifiesOnlyForItsUav) {
   Keys k;
   const auto data = shipped_model();
   const std::string sum = swarm::policy::actor_checksum(data);
-  const sd::Signature sig = sd::sign(k.key, 0, sum, data);
-  EXPECT_EQ(sd::check(k.pub, 0, sum, data, sig), "");
-  EXPECT_NE(sd::check(k.pub, 1, sum, data, sig), "") << "valid for another UAV";
+  const sd::Signature sig = sd::sign(k.key, 0, 7, sum, data);
+  EXPECT_EQ(sd::check(k.pub, 0, 7, sum, data, sig), "");
+  EXPECT_NE(sd::check(k.pub, 1, 7, sum, data, sig), "") << "valid for another UAV";
   auto tampered = data;
   tampered[tampered.size() / 2] ^= 1;
-  EXPECT_NE(sd::check(k.pub, 0, sum, tampered, sig).find("signature"), std::string::npos);
-  EXPECT_NE(sd::check(k.pub, 0, "0000000000000000", data, sig), "");
+  EXPECT_NE(sd::check(k.pub, 0, 7, sum, tampered, sig).find("signature"), std::string::npos);
+  EXPECT_NE(sd::check(k.pub, 0, 7, "0000000000000000", data, sig), "");
   sd::Signature zero{};
-  EXPECT_NE(sd::check(k.pub, 0, sum, data, zero), "") << "unsigned accepted";
+  EXPECT_NE(sd::check(k.pub, 0, 7, sum, data, zero), "") << "unsigned accepted";
   Keys other;
-  EXPECT_NE(sd::check(other.pub, 0, sum, data, sig), "") << "another key accepted";
+  EXPECT_NE(sd::check(other.pub, 0, 7, sum, data, sig), "") << "another key accepted";
+}
+
+// The version is signed: a recorded deployment cannot be relabelled as a newer one.
+TEST(Deploy, SignatureBindsTheVersion) {
+  Keys k;
+  const auto data = shipped_model();
+  const std::string sum = swarm::policy::actor_checksum(data);
+  const sd::Signature sig = sd::sign(k.key, 0, 3, sum, data);
+  EXPECT_EQ(sd::check(k.pub, 0, 3, sum, data, sig), "");
+  EXPECT_NE(sd::check(k.pub, 0, 4, sum, data, sig).find("bad signature"), std::string::npos);
+  EXPECT_NE(sd::check(k.pub, 0, 3ull + (1ull << 32), sum, data, sig), "");
+  EXPECT_THROW(sd::sign(k.key, 0, 0, sum, data), sd::DeployError);
+  EXPECT_NE(sd::check(k.pub, 0, 0, sum, data, sig), "");
+}
+
+TEST(Deploy, VersionFileRoundTripsAndIsChecked) {
+  const fs::path d = tmp_dir() / "versions";
+  fs::create_directories(d);
+  const std::string path = (d / "agent0.version").string();
+  EXPECT_EQ(sd::read_version(path), 0u) << "no file: nothing accepted yet";
+  sd::write_version(path, 18446744073709551615ull);
+  EXPECT_EQ(sd::read_version(path), 18446744073709551615ull);
+  sd::write_version(path, 5);
+  EXPECT_EQ(sd::read_version(path), 5u);
+  for (const char* bad : {"", "-1", "5 ", "0x5", "18446744073709551616", "abc"}) {
+    std::ofstream(path) << bad << "\n";
+    try {
+      sd::read_version(path);
+      ADD_FAILURE() << "read version file '" << bad << "'";
+    } catch (const sd::DeployError& e) {
+      EXPECT_NE(std::string(e.what()).find("agent0.version: line 1"), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(d);
 }
 
 TEST(Deploy, CorrectlySignedWrongChecksumIsRefused) {
   Keys k;
   const auto data = shipped_model();
-  const sd::Signature sig = sd::sign(k.key, 2, "0123456789abcdef", data);
-  EXPECT_NE(sd::check(k.pub, 2, "0123456789abcdef", data, sig).find("checksum"),
+  const sd::Signature sig = sd::sign(k.key, 2, 1, "0123456789abcdef", data);
+  EXPECT_NE(sd::check(k.pub, 2, 1, "0123456789abcdef", data, sig).find("checksum"),
             std::string::npos);
 }
 
 TEST(Deploy, OversizedModelIsRefusedBeforeAnything) {
   Keys k;
   const std::vector<std::uint8_t> huge(sd::kMaxModelBytes + 1, 0);
-  EXPECT_THROW(sd::sign(k.key, 0, "x", huge), sd::DeployError);
-  EXPECT_NE(sd::check(k.pub, 0, "x", huge, sd::Signature{}), "");
+  EXPECT_THROW(sd::sign(k.key, 0, 1, "x", huge), sd::DeployError);
+  EXPECT_NE(sd::check(k.pub, 0, 1, "x", huge, sd::Signature{}), "");
 }
 
 TEST(Deploy, KeyFilesAreCheckedAndNeverOverwritten) {

@@ -95,6 +95,11 @@ TEST(unit_limits, keyed_topic_instance_limits_fit_the_largest_mission) {
     const int per = number(body, "max_samples_per_instance");
     EXPECT_GE(per, 1) << name << ": max_samples_per_instance";
     EXPECT_GE(number(body, "max_samples"), sw::kMaxAgents * per) << name << ": max_samples";
+    if (name == "deploy_reader") {
+      // Samples of up to 256 KiB, a reader per hosted UAV: one per instance (issue 21).
+      EXPECT_EQ(per, 1) << name << ": max_samples_per_instance (memory bound)";
+      EXPECT_EQ(number(body, "max_samples"), sw::kMaxAgents) << name << ": max_samples";
+    }
     ++checked;
   }
   EXPECT_EQ(checked, 6);  // a writer and a reader for each keyed topic

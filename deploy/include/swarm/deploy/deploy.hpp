@@ -39,15 +39,19 @@ SecretKey read_secret_key(const std::string& path);
 // The public key's first 8 bytes in hex: names the key in logs.
 std::string key_id(const PublicKey& key);
 
-// The signature of a model for one UAV: over a fixed tag, the uav id, the declared
-// checksum and the file's bytes, so a model signed for UAV 1 is not valid for UAV 0.
-// Throws DeployError when `data` is over kMaxModelBytes.
-Signature sign(const SecretKey& key, int uav_id, const std::string& checksum,
-               const std::vector<std::uint8_t>& data);
-// "" when `data` (at most kMaxModelBytes) is signed by `key` for `uav_id` and its checksum
-// (policy::actor_checksum) is `checksum`; else the reason. Never throws.
-std::string check(const PublicKey& key, int uav_id, const std::string& checksum,
-                  const std::vector<std::uint8_t>& data, const Signature& signature);
+// The signature of a model for one UAV: over a fixed tag, the uav id, the deploy version,
+// the declared checksum and the file's bytes (the signed message: docs/deploy.md), so a
+// model signed for UAV 1 is not valid for UAV 0, nor under another version. `version` is
+// the operator's counter for this UAV (at least 1): a UAV accepts only versions above the
+// highest it has accepted, so a recorded older deployment cannot be replayed.
+// Throws DeployError when `data` is over kMaxModelBytes or the version is 0.
+Signature sign(const SecretKey& key, int uav_id, std::uint64_t version,
+               const std::string& checksum, const std::vector<std::uint8_t>& data);
+// "" when `data` (at most kMaxModelBytes) is signed by `key` for `uav_id` and `version` and
+// its checksum (policy::actor_checksum) is `checksum`; else the reason. Never throws.
+std::string check(const PublicKey& key, int uav_id, std::uint64_t version,
+                  const std::string& checksum, const std::vector<std::uint8_t>& data,
+                  const Signature& signature);
 
 // "" when `checksum` has the form of policy::actor_checksum (exactly 16 lower-case hex
 // digits), else the reason, which never quotes the string: a received checksum is untrusted
@@ -58,6 +62,12 @@ std::string checksum_format_refusal(const std::string& checksum);
 // `path`, fsync of the directory. A crash leaves the old file or the new one, never a mix.
 // Throws DeployError naming the file.
 void store_atomically(const std::string& path, const std::vector<std::uint8_t>& data);
+
+// The highest deploy version a UAV has accepted, kept beside its stored model (one line,
+// decimal). read_version returns 0 when `path` does not exist; throws DeployError naming the
+// file and line when it is not one decimal number. write_version stores atomically.
+std::uint64_t read_version(const std::string& path);
+void write_version(const std::string& path, std::uint64_t version);
 
 // Reads a model file of at most kMaxModelBytes; throws DeployError naming the file.
 std::vector<std::uint8_t> read_model_file(const std::string& path);

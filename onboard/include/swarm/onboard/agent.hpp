@@ -43,9 +43,20 @@ class Agent {
   // trained for; a shared actor (policy::is_shared) one of any N without groups that
   // observes what it was trained on (the refusal names both observations).
   std::string fit(const link::MissionInfo& m) const;
-  // "" when this model can replace `other` for a UAV without a mission (same mission kind,
-  // role and obs dims; shared actors: the same observation), else why.
-  std::string fits_like(const Agent& other) const;
+  // What a loaded model is, for the checks of a replacement (fits_like); never changes
+  // after construction, so a copy can be judged against off the flight thread.
+  struct Shape {
+    std::string mission;  // ActorMeta::mission
+    std::string role;     // ActorMeta::role
+    int agent_index = 0;
+    int obs_dim = 0;
+    world::Observation observation;  // a shared actor's (policy::shared_observation)
+  };
+  Shape shape() const;
+  // "" when this model can replace a model of shape `other` for a UAV without a mission
+  // (same mission kind, role and obs dims; shared actors: the same observation), else why.
+  std::string fits_like(const Shape& other) const;
+  std::string fits_like(const Agent& other) const { return fits_like(other.shape()); }
   // "" when `m` requires no model checksum of this UAV or this model's, else why.
   std::string checksum_refusal(const link::MissionInfo& m) const;
   bool has_mission() const { return has_mission_; }

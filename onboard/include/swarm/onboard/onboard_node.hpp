@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "swarm/dds/participant.hpp"
@@ -107,7 +108,12 @@ class OnboardNode {
   // A received message that failed link::check: counted, logged (rate-limited).
   void refuse(const char* what, const link::Refusal& why);
   void handle_states();
-  // Deployed models: judged by the inbox, flown from the next mission (switch_model).
+  // The deploy worker (deploy_thread_): takes this UAV's deployments from the deploy reader
+  // and has the inbox judge them (signature, decoding, fsync: never under agent_mutex_),
+  // then hands the verdict to the main loop.
+  void deploy_loop();
+  // With agent_mutex_ held: the worker's last verdict into the status, and a verified
+  // model switched in at the step boundary between missions (else at the next start).
   void handle_deploys();
   void switch_model();
 
@@ -176,8 +182,14 @@ class OnboardNode {
   link::StepStatesMsg state_msg_;
   link::MissionInfo mission_msg_;
   ModelInbox inbox_{uav_id_};
-  msg::ModelDeploy deploy_sample_;
+  msg::ModelDeploy deploy_sample_;  // the worker's only
+  link::LogLimit deploy_log_;       // the worker's only
   std::string deploy_note_;  // the last deployment's outcome, in every idle/periodic status
+  // The worker's newest verdict for the main loop; guarded by mutex_.
+  std::string deploy_news_;
+  bool has_deploy_news_ = false;
+  std::atomic<bool> deploy_stop_{false};
+  std::thread deploy_thread_;  // started by run() once the model flies; joined before teardown
 
   Listener listener_;
   StateListener state_listener_;
