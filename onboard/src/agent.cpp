@@ -39,11 +39,34 @@ std::string Agent::fits_like(const Shape& other) const {
     return "model obs_dim " + std::to_string(runner_->obs_dim()) + ", this UAV needs " +
            std::to_string(other.obs_dim);
   }
+  if (!policy::is_shared(actor_.meta) && actor_.meta.agent_index != other.agent_index) {
+    return "model is the actor of agent index " + std::to_string(actor_.meta.agent_index) +
+           ", this UAV flies agent index " + std::to_string(other.agent_index);
+  }
   if (policy::is_shared(actor_.meta) && trained_observation_ != other.observation) {
     return "model trained observing " + world::to_string(trained_observation_) + ", this UAV's observes " +
            world::to_string(other.observation);
   }
   return "";
+}
+
+std::string Agent::index_refusal(const link::MissionInfo& m) const {
+  if (policy::is_shared(actor_.meta)) return "";
+  const world::MissionParams params = link::params_of(m);
+  int expected = uav_id_;
+  if (params.group_size > 0) {
+    try {
+      const world::Groups groups = link::groups_of(m);
+      expected = uav_id_ < params.num_uavs ? groups.slot_of.at(static_cast<std::size_t>(uav_id_))
+                                           : params.group_size;
+    } catch (const std::exception& e) {
+      return std::string("mission groups invalid: ") + e.what();
+    }
+  }
+  if (actor_.meta.agent_index == expected) return "";
+  return "model is the actor of agent index " + std::to_string(actor_.meta.agent_index) +
+         ", uav " + std::to_string(uav_id_) + " flies agent index " + std::to_string(expected) +
+         " in mission " + std::to_string(m.mission_id);
 }
 
 std::string Agent::checksum_refusal(const link::MissionInfo& m) const {

@@ -97,8 +97,10 @@ ModelInbox::Verdict ModelInbox::offer(const std::string& checksum, std::uint64_t
       return refused(e.what());
     }
     // The fit to the mission this UAV has (flying or last flown), else to the model it flies.
-    const std::string why =
+    std::string why =
         flying.has_mission ? fresh->fit(flying.mission) : fresh->fits_like(flying.shape);
+    // A per-UAV actor is trained for one agent index: another UAV's is refused.
+    if (why.empty() && flying.has_mission) why = fresh->index_refusal(flying.mission);
     if (!why.empty()) return refused("does not fit: " + why);
   }
   try {

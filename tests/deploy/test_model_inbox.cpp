@@ -68,7 +68,7 @@ struct ModelInbox_ : ::testing::Test {
 TEST_F(ModelInbox_, GoodModelIsStoredAndStaged) {
   const auto owned = enabled_inbox();
   ModelInbox& inbox = *owned;
-  const auto data = model("navigate/agent1.actor");  // same mission, role and dims
+  const auto data = variant("new");  // same mission, role, dims and agent index
   const std::string sum = swarm::policy::actor_checksum(data);
   const auto v = inbox.offer(sum, 1, data, sd::sign(key, 0, 1, sum, data), current);
   EXPECT_EQ(v.result, ModelInbox::Result::kStaged) << v.note;
@@ -108,6 +108,8 @@ TEST_F(ModelInbox_, BadModelsAreRefusedAndNothingIsStored) {
       {"for uav 1", sum, data, sd::sign(key, 1, 1, sum, data), "bad signature"},
       {"another version", sum, data, sd::sign(key, 0, 2, sum, data), "bad signature"},
       {"wrong mission", wrong_sum, wrong, sd::sign(key, 0, 1, wrong_sum, wrong), "does not fit"},
+      {"agent1's actor for uav 0", sum, data, sd::sign(key, 0, 1, sum, data),
+       "does not fit: model is the actor of agent index 1, this UAV flies agent index 0"},
   };
   for (const auto& c : cases) {
     const auto v = inbox.offer(c.checksum, 1, c.bytes, c.sig, current);

@@ -57,6 +57,10 @@ class Agent {
   // (same mission kind, role and obs dims; shared actors: the same observation), else why.
   std::string fits_like(const Shape& other) const;
   std::string fits_like(const Agent& other) const { return fits_like(other.shape()); }
+  // "" when a per-UAV model's agent index is the one this UAV flies in mission `m` (its
+  // uav id; in groups its slot, a target the index after the group's pursuers), else why.
+  // A shared model (policy::is_shared) has no per-UAV index: always "".
+  std::string index_refusal(const link::MissionInfo& m) const;
   // "" when `m` requires no model checksum of this UAV or this model's, else why.
   std::string checksum_refusal(const link::MissionInfo& m) const;
   bool has_mission() const { return has_mission_; }
