@@ -70,9 +70,11 @@ OnboardNode::OnboardNode(dds::Participant& participant, int uav_id)
                                        fdds::StatusMask::none());
 }
 
-// Readers first lose their listener, then the destructor waits for a callback that is
-// already running; the participant (declared last) then deletes every entity before any
-// other member is destroyed.
+// The deploy worker is joined first; the state and mission readers then lose their
+// listener (the deploy reader has none) and the destructor waits for a callback already
+// running. The participant is not a member (a reference: other UAVs of the process may use
+// it): this UAV's readers and writers are removed from it explicitly below, before any
+// member is destroyed.
 OnboardNode::~OnboardNode() {
   deploy_stop_ = true;  // the worker wakes within its wait's timeout
   if (deploy_thread_.joinable()) deploy_thread_.join();

@@ -1,6 +1,6 @@
 // MPE2 / PettingZoo v3 physics, observations, rewards and metrics (spec: world.md).
-// Floating-point operations follow the reference's order wherever it matters, so golden
-// episodes agree to ~1e-15.
+// Floating-point operations follow the reference's order wherever it matters, so the golden
+// episodes replay with zero difference (conformance_* tests, tests/world/CMakeLists.txt).
 #include "swarm/world/world.hpp"
 
 #include "swarm/world/limits.hpp"

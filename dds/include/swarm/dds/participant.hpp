@@ -1,5 +1,5 @@
 // What every swarm program shares on the DDS side: finding and loading the QoS profile
-// file, one participant with its publisher, subscriber and the six topics, and the
+// file, one participant with its publisher, subscriber and the seven topics (TopicId), and the
 // conversions between the generated types and the plain messages of swarm/link.
 #pragma once
 

@@ -1,6 +1,7 @@
 // Plain C++ mirrors of the DDS messages (idl/swarm/msg/*.idl), so the core libraries of
 // the onboard process and the ground station never include Fast DDS. The DDS adapters
-// convert between these and the generated types (swarm/dds/convert.hpp). Units as in the IDL.
+// convert between these and the generated types (dds::to_msg / dds::from_msg, declared in
+// swarm/dds/participant.hpp, defined in dds/src/convert.cpp). Units as in the IDL.
 #pragma once
 
 #include <cstdint>

@@ -117,8 +117,9 @@ class OnboardNode {
   void handle_deploys();
   void switch_model();
 
-  // Members in destruction order, last first: the DDS entities go before anything a
-  // callback touches (the listeners, the agent and its mutex, the samples).
+  // The destructor's body joins the deploy worker and removes this UAV's DDS entities
+  // from the participant before any member is destroyed, so no callback can touch a
+  // destroyed member (the listeners, the agent and its mutex, the samples).
   int uav_id_;
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
