@@ -160,6 +160,50 @@ TEST(SharedTraining, ShortCurriculumLearnsAndFliesAnyN) {
   }
 }
 
+TEST(SharedTraining, MixedStageFliesItsMissionsInTurnAndResumes) {
+  const auto dir = temp_dir("mixed");
+  const std::string cfg_path = (dir / "mixed.yaml").string();
+  {
+    std::ofstream f(cfg_path);
+    f << "stages:\n  - {mission: " << mission("navigate_local.yaml") << ", episodes: 20}\n"
+      << "  - {missions: [" << mission("navigate6_local.yaml") << ", " << mission("navigate_local.yaml")
+      << "], episodes: 30}\n"
+      << "train:\n  algorithm: improved\n  reward: alloc\n  actor_hidden: [16]\n  critic_hidden: [32]\n"
+      << "  critic_embed: 8\n  batch_size: 64\n  buffer_size: 20000\n  update_every: 20\n  warmup: 300\n"
+      << "  seed: 5\n  checkpoint_every: 7\n";
+  }
+  const st::SharedConfig c = st::load_shared_config(cfg_path);
+  ASSERT_EQ(c.stages[1].mix.size(), 2u);
+  st::SharedTrainOptions o;
+  o.quiet = true;
+  o.git_commit = "test";
+  o.out_dir = (dir / "whole").string();
+  st::train_shared(c, o);
+  // Stage 1 alternates 6 and 3 UAVs (train.csv's uavs column).
+  std::ifstream csv(o.out_dir + "/train.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::vector<int> uavs;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (int k = 0; k < 3; ++k) std::getline(ss, cell, ',');
+    uavs.push_back(std::stoi(cell));
+  }
+  ASSERT_EQ(uavs.size(), 50u);
+  EXPECT_EQ(uavs[19], 3);
+  for (int e = 20; e < 50; ++e) EXPECT_EQ(uavs[static_cast<std::size_t>(e)], (e - 20) % 2 == 0 ? 6 : 3) << e;
+  const std::string want = read_bytes(swarm::policy::shared_model_path(o.out_dir));
+  st::SharedTrainOptions s = o;
+  s.out_dir = (dir / "stopped").string();
+  s.stop_after = 37;  // inside the mixed stage, both buffers filled
+  EXPECT_TRUE(st::train_shared(c, s).stopped);
+  s.stop_after = 0;
+  s.resume = true;
+  st::train_shared(c, s);
+  EXPECT_EQ(read_bytes(swarm::policy::shared_model_path(s.out_dir)), want);
+}
+
 TEST(SharedTraining, StoppedRunResumesToTheSameActorBitForBit) {
   const auto dir = temp_dir("resume");
   const std::string cfg_path = write_config(dir, 60, 30);

@@ -63,8 +63,9 @@ int cmd_train_shared(const TrainArgs& a) {
   o.git_commit = SWARM_GIT_COMMIT;
   std::string plan;
   for (const trainer::SharedStage& s : c.stages) {
-    plan += (plan.empty() ? "" : ", ") + std::to_string(world::num_agents(s.params)) + " UAVs x " +
-            std::to_string(s.episodes);
+    std::string uavs;
+    for (const trainer::SharedMission& m : s.mix) uavs += (uavs.empty() ? "" : "+") + std::to_string(m.params.num_uavs);
+    plan += (plan.empty() ? "" : ", ") + uavs + " UAVs x " + std::to_string(s.episodes);
   }
   std::fprintf(stderr, "%s a shared actor (%s, %s): %zu stages (%s episodes), seed %llu, output %s\n",
                o.resume ? "resuming" : "training", trainer::to_string(c.train.algorithm),

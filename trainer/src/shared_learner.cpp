@@ -38,34 +38,55 @@ SharedConfig load_shared_config(const std::string& path) {
     if (!stages[k].IsMap()) top.fail(where, "a map {mission: FILE, episodes: E}");
     world::MapReader st(stages[k], path, where);
     SharedStage s;
-    const std::string rel = st.get_string("mission", "");
-    if (rel.empty()) st.fail("mission", "missing (path of a mission file, relative to this file)");
-    std::filesystem::path mp(rel);
-    if (mp.is_relative()) mp = std::filesystem::path(path).parent_path() / mp;
-    s.mission_path = mp.lexically_normal().string();
-    if (!std::filesystem::is_regular_file(s.mission_path)) {
-      st.fail("mission", "no mission file at " + s.mission_path + " (the path is relative to this file)");
+    std::vector<std::string> rels;
+    if (st.has("mission") == st.has("missions")) st.fail("mission", "give mission: FILE or missions: [FILE, ...]");
+    if (st.has("mission")) {
+      rels.push_back(st.get_string("mission", ""));
+    } else {
+      const YAML::Node list = st.raw("missions");
+      if (!list.IsSequence() || list.size() == 0 || list.size() > 8) {
+        st.fail("missions", "a list of 1 to 8 mission files");
+      }
+      for (const YAML::Node& x : list) {
+        if (!x.IsScalar()) st.fail("missions", "a list of mission file paths");
+        rels.push_back(x.as<std::string>());
+      }
     }
     if (!st.has("episodes")) st.fail("episodes", "missing");
     s.episodes = st.get_int("episodes", 0, 1, 100000000);
+    const std::string key = st.has("missions") ? "missions" : "mission";
     st.finish();
-    const world::MissionFile m = world::load_mission_file(s.mission_path);
-    if (m.params.mission != world::Mission::kNavigate || m.kind != "navigate") {
-      st.fail("mission", s.mission_path + " is a " + m.kind + " mission; a shared actor trains on navigate missions");
+    for (const std::string& rel : rels) {
+      if (rel.empty()) st.fail(key, "missing (path of a mission file, relative to this file)");
+      std::filesystem::path mp(rel);
+      if (mp.is_relative()) mp = std::filesystem::path(path).parent_path() / mp;
+      SharedMission sm;
+      sm.path = mp.lexically_normal().string();
+      if (!std::filesystem::is_regular_file(sm.path)) {
+        st.fail(key, "no mission file at " + sm.path + " (the path is relative to this file)");
+      }
+      const world::MissionFile m = world::load_mission_file(sm.path);
+      if (m.params.mission != world::Mission::kNavigate || m.kind != "navigate") {
+        st.fail(key, sm.path + " is a " + m.kind + " mission; a shared actor trains on navigate missions");
+      }
+      if (m.params.observation.kind != world::ObservationKind::kLocal) {
+        st.fail(key, sm.path + " has MPE's full observation, whose size grows with N; a shared actor "
+                     "needs `observation: {kind: local, ...}` in every stage's mission");
+      }
+      if (k == 0 && s.mix.empty()) {
+        obs = m.params.observation;
+        t.mission_path = sm.path;
+      } else if (m.params.observation != obs) {
+        st.fail(key, sm.path + " observes " + world::to_string(m.params.observation) + ", the first mission " +
+                         world::to_string(obs) + ": every stage must observe alike");
+      }
+      sm.text = world::read_config_text(sm.path);
+      sm.params = m.params;
+      s.mix.push_back(std::move(sm));
     }
-    if (m.params.observation.kind != world::ObservationKind::kLocal) {
-      st.fail("mission", s.mission_path + " has MPE's full observation, whose size grows with N; a shared actor "
-                         "needs `observation: {kind: local, ...}` in every stage's mission");
-    }
-    if (k == 0) {
-      obs = m.params.observation;
-      t.mission_path = s.mission_path;
-    } else if (m.params.observation != obs) {
-      st.fail("mission", s.mission_path + " observes " + world::to_string(m.params.observation) + ", stage 0 " +
-                             world::to_string(obs) + ": every stage must observe alike");
-    }
-    s.mission_text = world::read_config_text(s.mission_path);
-    s.params = m.params;
+    s.mission_path = s.mix[0].path;
+    s.mission_text = s.mix[0].text;
+    s.params = s.mix[0].params;
     c.stages.push_back(std::move(s));
   }
   world::MissionFile first = world::load_mission_file(c.stages[0].mission_path);
@@ -78,12 +99,16 @@ SharedConfig load_shared_config(const std::string& path) {
   tr.finish();
   top.finish();
   // The training config's reward and episode_length apply to every stage's world.
+  auto apply = [&](world::MissionParams& p) {
+    p.reward = t.params.reward;
+    p.reward_margin = t.params.reward_margin;
+    p.reward_margin_ramp = t.params.reward_margin_ramp;
+    p.episode_length = t.params.episode_length;
+    world::validate(p);
+  };
   for (SharedStage& s : c.stages) {
-    s.params.reward = t.params.reward;
-    s.params.reward_margin = t.params.reward_margin;
-    s.params.reward_margin_ramp = t.params.reward_margin_ramp;
-    s.params.episode_length = t.params.episode_length;
-    world::validate(s.params);
+    apply(s.params);
+    for (SharedMission& m : s.mix) apply(m.params);
   }
   t.episodes = c.total_episodes();
   return c;

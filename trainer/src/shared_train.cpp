@@ -49,8 +49,8 @@ struct Progress {
   int episodes_done = 0;   // in all stages
   int stage_done = 0;      // in this stage
   double noise = 0.0;
-  long long transitions = 0;  // single-agent transitions stored in this stage
-  long long rounds_seen = 0;  // update_every periods passed in this stage
+  // Per mission of the stage: single-agent transitions stored, update_every periods passed.
+  std::vector<long long> transitions, rounds_seen;
   long long learning_rounds = 0;
   double wall_before = 0.0;   // training time of the runs before this one
   std::uint64_t csv_bytes = 0;
@@ -59,25 +59,27 @@ struct Progress {
   world::Rng::Snapshot noise_rng{};  // the exploration noise stream, as written
 };
 
-// One stage: its world, buffer and scratch (allocated here; play() never allocates).
+// One mission of a stage: its world, buffer and scratch (allocated here; play() allocates
+// only when the learner must be resized for this mission's N, between episodes).
 class StagePlayer {
  public:
   // first_episode: the global index of the stage's first episode, whose reset gives the
-  // observations the model files' examples are chosen from (the same on a resumed run).
-  StagePlayer(const SharedConfig& c, const SharedStage& stage, SharedLearner& learner, int first_episode)
+  // observations the model files' examples are chosen from (the same on a resumed run);
+  // share: how many missions the stage's buffer_size is split among.
+  StagePlayer(const SharedConfig& c, const world::MissionParams& params, SharedLearner& learner, int first_episode,
+              int share)
       : c_(c),
-        p_(stage.params),
+        p_(params),
         n_(world::num_agents(p_)),
         d_(learner.obs_dim()),
         learner_(learner),
-        buffer_(std::max(1, c.train.buffer_size / n_), n_, n_ * d_, world::kActDim),
+        buffer_(std::max(1, c.train.buffer_size / (n_ * share)), n_, n_ * d_, world::kActDim),
         obs_(static_cast<std::size_t>(n_ * d_)),
         next_obs_(obs_.size()),
         act_(static_cast<std::size_t>(n_ * world::kActDim)),
         rew_(static_cast<std::size_t>(n_)),
         r_(static_cast<std::size_t>(n_)),
         u_(static_cast<std::size_t>(n_)) {
-    learner_.set_agents(n_);
     metrics_.start(n_);
     world::Rng rng(world::episode_seed(c_.train.seed, static_cast<std::uint64_t>(first_episode)));
     world::observe_all(p_, world::reset(p_, rng), first_obs_);
@@ -86,7 +88,11 @@ class StagePlayer {
   ReplayBuffer& buffer() { return buffer_; }
   const std::vector<float>& first_obs() const { return first_obs_; }
 
-  const world::EpisodeMetrics& play(int global_ep, Progress& pr, world::Rng& noise_rng) {
+  int agents() const { return n_; }
+
+  const world::EpisodeMetrics& play(int global_ep, double noise, long long& transitions, long long& rounds_seen,
+                                    long long& learning_rounds, world::Rng& noise_rng) {
+    if (learner_.agents() != n_) learner_.set_agents(n_);
     world::Rng env_rng(world::episode_seed(c_.train.seed, static_cast<std::uint64_t>(global_ep)));
     world::State s = world::reset(p_, env_rng);
     world::observe_all(p_, s, obs_);
@@ -97,7 +103,7 @@ class StagePlayer {
       for (int i = 0; i < n_; ++i) {
         float* ai = act_.data() + world::kActDim * i;
         for (int k = 0; k < world::kActDim; ++k) {
-          ai[k] = static_cast<float>(std::clamp(ai[k] + pr.noise * noise_rng.normal(), -1.0, 1.0));
+          ai[k] = static_cast<float>(std::clamp(ai[k] + noise * noise_rng.normal(), -1.0, 1.0));
         }
         u_[static_cast<std::size_t>(i)] = {static_cast<double>(ai[0]), static_cast<double>(ai[1])};
       }
@@ -108,13 +114,13 @@ class StagePlayer {
       metrics_.add(t, world::metrics(p_, s), r_.data());
       buffer_.add(obs_.data(), act_.data(), rew_.data(), next_obs_.data());
       obs_.swap(next_obs_);
-      pr.transitions += n_;
+      transitions += n_;
       // A learning round every update_every single-agent transitions, once warm.
-      while (pr.rounds_seen < pr.transitions / every) {
-        ++pr.rounds_seen;
+      while (rounds_seen < transitions / every) {
+        ++rounds_seen;
         if (static_cast<long long>(buffer_.size()) * n_ >= c_.train.warmup) {
           learner_.update(buffer_);
-          ++pr.learning_rounds;
+          ++learning_rounds;
         }
       }
     }
@@ -170,8 +176,9 @@ void write_file_atomic(const std::string& path, const std::vector<std::uint8_t>&
   fs::rename(tmp, path);
 }
 
+// buffers: the stage's replay buffers, one per mission (none at a stage's start).
 void write_checkpoint(const std::string& path, const SharedConfig& c, const Progress& pr, const SharedLearner& learner,
-                      const ReplayBuffer& buffer) {
+                      const std::vector<const ReplayBuffer*>& buffers) {
   std::vector<std::uint8_t> out;
   out.insert(out.end(), kMagic, kMagic + 8);
   const auto* text = reinterpret_cast<const std::uint8_t*>(c.train.config_text.data());
@@ -180,8 +187,6 @@ void write_checkpoint(const std::string& path, const SharedConfig& c, const Prog
   put(out, pr.episodes_done);
   put(out, pr.stage_done);
   put(out, pr.noise);
-  put(out, pr.transitions);
-  put(out, pr.rounds_seen);
   put(out, pr.learning_rounds);
   put(out, pr.wall_before);
   put(out, pr.csv_bytes);
@@ -189,12 +194,18 @@ void write_checkpoint(const std::string& path, const SharedConfig& c, const Prog
   put_doubles(out, pr.stage_wall);
   put(out, pr.noise_rng);
   learner.write_state(out);
-  put(out, buffer.capacity());
-  put(out, buffer.rows());
-  put(out, buffer.size());
-  put(out, buffer.next());
-  const auto* cols = reinterpret_cast<const std::uint8_t*>(buffer.data().data());
-  out.insert(out.end(), cols, cols + static_cast<std::size_t>(buffer.size()) * buffer.rows() * sizeof(float));
+  put(out, static_cast<int>(buffers.size()));
+  for (std::size_t m = 0; m < buffers.size(); ++m) {
+    const ReplayBuffer& buffer = *buffers[m];
+    put(out, pr.transitions[m]);
+    put(out, pr.rounds_seen[m]);
+    put(out, buffer.capacity());
+    put(out, buffer.rows());
+    put(out, buffer.size());
+    put(out, buffer.next());
+    const auto* cols = reinterpret_cast<const std::uint8_t*>(buffer.data().data());
+    out.insert(out.end(), cols, cols + static_cast<std::size_t>(buffer.size()) * buffer.rows() * sizeof(float));
+  }
   write_file_atomic(path, out);
 }
 
@@ -224,8 +235,6 @@ Checkpoint read_checkpoint_head(const std::string& path, const SharedConfig& c) 
   pr.episodes_done = get<int>(ck.bytes, pos, path);
   pr.stage_done = get<int>(ck.bytes, pos, path);
   pr.noise = get<double>(ck.bytes, pos, path);
-  pr.transitions = get<long long>(ck.bytes, pos, path);
-  pr.rounds_seen = get<long long>(ck.bytes, pos, path);
   pr.learning_rounds = get<long long>(ck.bytes, pos, path);
   pr.wall_before = get<double>(ck.bytes, pos, path);
   pr.csv_bytes = get<std::uint64_t>(ck.bytes, pos, path);
@@ -240,26 +249,42 @@ Checkpoint read_checkpoint_head(const std::string& path, const SharedConfig& c) 
   return ck;
 }
 
-void read_checkpoint_rest(Checkpoint& ck, const std::string& path, SharedLearner& learner, ReplayBuffer& buffer) {
+// The learner's state, then the stage's buffers and their counters into `players`' buffers
+// (a checkpoint at a stage's start holds none: the stage starts them empty).
+void read_checkpoint_rest(Checkpoint& ck, const std::string& path, SharedLearner& learner,
+                          const std::vector<ReplayBuffer*>& buffers, Progress& pr) {
   std::size_t pos = ck.learner_pos;
   try {
     learner.read_state(ck.bytes, pos);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
-  const int capacity = get<int>(ck.bytes, pos, path);
-  const int rows = get<int>(ck.bytes, pos, path);
-  const int size = get<int>(ck.bytes, pos, path);
-  const int next = get<int>(ck.bytes, pos, path);
-  // A checkpoint at a stage's start holds no transitions (the stage's N makes its buffer).
-  if (size > 0 && (capacity != buffer.capacity() || rows != buffer.rows())) {
-    throw std::runtime_error(path + ": replay buffer of another shape");
+  const int count = get<int>(ck.bytes, pos, path);
+  if (count != 0 && count != static_cast<int>(buffers.size())) {
+    throw std::runtime_error(path + ": " + std::to_string(count) + " replay buffers, the stage has " +
+                             std::to_string(buffers.size()) + " missions");
   }
-  const std::size_t bytes = static_cast<std::size_t>(std::max(size, 0)) * static_cast<std::size_t>(rows) * sizeof(float);
-  if (size < 0 || ck.bytes.size() - pos != bytes) throw std::runtime_error(path + ": truncated checkpoint");
-  std::vector<float> cols(bytes / sizeof(float));
-  std::memcpy(cols.data(), ck.bytes.data() + pos, bytes);
-  buffer.restore(size, next, cols.data());
+  pr.transitions.assign(buffers.size(), 0);
+  pr.rounds_seen.assign(buffers.size(), 0);
+  for (int m = 0; m < count; ++m) {
+    ReplayBuffer& buffer = *buffers[static_cast<std::size_t>(m)];
+    pr.transitions[static_cast<std::size_t>(m)] = get<long long>(ck.bytes, pos, path);
+    pr.rounds_seen[static_cast<std::size_t>(m)] = get<long long>(ck.bytes, pos, path);
+    const int capacity = get<int>(ck.bytes, pos, path);
+    const int rows = get<int>(ck.bytes, pos, path);
+    const int size = get<int>(ck.bytes, pos, path);
+    const int next = get<int>(ck.bytes, pos, path);
+    if (capacity != buffer.capacity() || rows != buffer.rows() || size < 0) {
+      throw std::runtime_error(path + ": replay buffer of another shape");
+    }
+    const std::size_t bytes = static_cast<std::size_t>(size) * static_cast<std::size_t>(rows) * sizeof(float);
+    if (ck.bytes.size() - pos < bytes) throw std::runtime_error(path + ": truncated checkpoint");
+    std::vector<float> cols(bytes / sizeof(float));
+    std::memcpy(cols.data(), ck.bytes.data() + pos, bytes);
+    pos += bytes;
+    buffer.restore(size, next, cols.data());
+  }
+  if (pos != ck.bytes.size()) throw std::runtime_error(path + ": unexpected bytes at its end");
   ck.bytes.clear();
   ck.bytes.shrink_to_fit();
 }
@@ -378,45 +403,59 @@ SharedTrainResult train_shared(const SharedConfig& c, const SharedTrainOptions& 
     policy::save_actor(policy::shared_model_path(dir),
                        make_shared_model(c, st, learner.actor(), player.first_obs(), o.git_commit));
   };
-  auto checkpoint = [&](const StagePlayer& player, ReplayBuffer& buffer, const SharedStage& st) {
+  using Players = std::vector<std::unique_ptr<StagePlayer>>;
+  auto checkpoint = [&](const Players& players, const SharedStage& st) {
     std::fflush(csv);
     pr.csv_bytes = static_cast<std::uint64_t>(std::ftell(csv));
     const double before = pr.wall_before;
     pr.wall_before = wall();
     pr.noise_rng = noise_rng.snapshot();
-    write_checkpoint(ck_path, c, pr, learner, buffer);
+    std::vector<const ReplayBuffer*> buffers;
+    for (const auto& pl : players) buffers.push_back(&pl->buffer());
+    write_checkpoint(ck_path, c, pr, learner, buffers);
     pr.wall_before = before;
-    save_actor_files(st, player, o.out_dir);
+    save_actor_files(st, *players[0], o.out_dir);
   };
 
   for (int k = pr.stage; k < static_cast<int>(c.stages.size()); ++k) {
     const SharedStage& st = c.stages[static_cast<std::size_t>(k)];
-    const int n = world::num_agents(st.params);
     int first_episode = 0;
     for (int j = 0; j < k; ++j) first_episode += c.stages[static_cast<std::size_t>(j)].episodes;
-    StagePlayer player(c, st, learner, first_episode);
+    const int share = static_cast<int>(st.mix.size());
+    Players players;
+    std::vector<ReplayBuffer*> buffers;
+    for (const SharedMission& m : st.mix) {
+      players.push_back(std::make_unique<StagePlayer>(c, m.params, learner, first_episode, share));
+      buffers.push_back(&players.back()->buffer());
+    }
     if (ck) {
-      read_checkpoint_rest(*ck, ck_path, learner, player.buffer());
-      // The noise stream continues where the checkpoint left it.
+      // The noise stream continues where the checkpoint left it (restored above).
+      read_checkpoint_rest(*ck, ck_path, learner, buffers, pr);
       ck.reset();
     }
-    if (pr.stage != k) {  // a new stage
-      pr.stage = k;
-      pr.stage_done = 0;
-      pr.transitions = 0;
-      pr.rounds_seen = 0;
-      pr.noise = tc.noise_std;
+    if (pr.stage != k) pr.stage = k, pr.stage_done = 0, pr.noise = tc.noise_std;  // a new stage
+    if (pr.transitions.size() != players.size()) {
+      pr.transitions.assign(players.size(), 0);
+      pr.rounds_seen.assign(players.size(), 0);
     }
     if (!o.quiet) {
-      std::fprintf(stderr, "stage %d/%zu: %d UAVs on %s, %d episodes (from episode %d)\n", k + 1, c.stages.size(), n,
-                   st.mission_path.c_str(), st.episodes, pr.stage_done);
+      std::string what;
+      for (const SharedMission& m : st.mix) {
+        what += (what.empty() ? "" : ", ") + std::to_string(world::num_agents(m.params)) + " UAVs on " + m.path;
+      }
+      std::fprintf(stderr, "stage %d/%zu: %s%s, %d episodes (from episode %d)\n", k + 1, c.stages.size(), what.c_str(),
+                   share > 1 ? " in turn" : "", st.episodes, pr.stage_done);
     }
     Window win;
     const double stage_t0 = wall();
     auto last_line = Clock::now();
     const int log_every = std::max(1, st.episodes / 20);
     while (pr.stage_done < st.episodes) {
-      const world::EpisodeMetrics& m = player.play(pr.episodes_done, pr, noise_rng);
+      const std::size_t which = static_cast<std::size_t>(pr.stage_done % share);
+      StagePlayer& player = *players[which];
+      const int n = player.agents();
+      const world::EpisodeMetrics& m = player.play(pr.episodes_done, pr.noise, pr.transitions[which],
+                                                   pr.rounds_seen[which], pr.learning_rounds, noise_rng);
       pr.curve_R.push_back(m.R / n);
       win.push(m.R / n, static_cast<double>(m.landmarks_occupied) / n, static_cast<double>(m.collisions) / n);
       std::fprintf(csv, "%d,%d,%d,%.6g,%.6g,%d,%d,%.3f\n", pr.episodes_done, k, n, m.R, m.R / n, m.collisions,
@@ -439,7 +478,7 @@ SharedTrainResult train_shared(const SharedConfig& c, const SharedTrainOptions& 
                      duration_text(el).c_str(), duration_text(eta_stage).c_str());
       }
       if (stop && !stage_end) {
-        checkpoint(player, player.buffer(), st);
+        checkpoint(players, st);
         res.stopped = true;
         res.episodes = pr.episodes_done;
         res.learning_rounds = pr.learning_rounds;
@@ -450,25 +489,24 @@ SharedTrainResult train_shared(const SharedConfig& c, const SharedTrainOptions& 
         }
         return res;
       }
-      if (!stage_end && pr.stage_done % tc.checkpoint_every == 0) checkpoint(player, player.buffer(), st);
+      if (!stage_end && pr.stage_done % tc.checkpoint_every == 0) checkpoint(players, st);
     }
     pr.stage_wall.push_back(wall() - stage_t0);
-    save_actor_files(st, player, (fs::path(o.out_dir) / ("stage" + std::to_string(k))).string());
+    save_actor_files(st, *players[0], (fs::path(o.out_dir) / ("stage" + std::to_string(k))).string());
     const bool last = k + 1 == static_cast<int>(c.stages.size());
     if (!last) {
       // The next stage starts fresh (its N differs): the checkpoint holds no buffer then.
       pr.stage = k + 1;
       pr.stage_done = 0;
-      pr.transitions = 0;
-      pr.rounds_seen = 0;
+      pr.transitions.clear();
+      pr.rounds_seen.clear();
       pr.noise = tc.noise_std;
       std::fflush(csv);
       pr.csv_bytes = static_cast<std::uint64_t>(std::ftell(csv));
       const double before = pr.wall_before;
       pr.wall_before = wall();
       pr.noise_rng = noise_rng.snapshot();
-      ReplayBuffer empty(1, 1, 1, 1);
-      write_checkpoint(ck_path, c, pr, learner, empty);
+      write_checkpoint(ck_path, c, pr, learner, {});
       pr.wall_before = before;
       if (g_stop != 0 || (o.stop_after > 0 && pr.episodes_done >= o.stop_after)) {
         res.stopped = true;
@@ -482,7 +520,7 @@ SharedTrainResult train_shared(const SharedConfig& c, const SharedTrainOptions& 
         return res;
       }
     } else {
-      save_actor_files(st, player, o.out_dir);
+      save_actor_files(st, *players[0], o.out_dir);
     }
   }
   if (std::fflush(csv) != 0) throw std::runtime_error(csv_path + ": write failed");

@@ -26,17 +26,28 @@
 
 namespace swarm::trainer {
 
-// One stage of the curriculum: a mission file (its world, with the training config's reward
-// and episode_length applied) flown for `episodes` episodes.
+// A mission file of a stage: its world, with the training config's reward and episode_length
+// applied.
+struct SharedMission {
+  std::string path;
+  std::string text;
+  world::MissionParams params;
+};
+
+// One stage of the curriculum: `episodes` episodes of one mission (`mission: FILE`) or of
+// several flown in turn (`missions: [FILE, ...]`: episode k of the stage flies mission
+// k mod M, each with its own replay buffer of buffer_size / (N M) joint transitions), so a
+// last stage can keep every swarm size of the curriculum in training.
 struct SharedStage {
-  std::string mission_path;
+  std::string mission_path;  // the first mission's
   std::string mission_text;
   world::MissionParams params;
   int episodes = 0;
+  std::vector<SharedMission> mix;  // every mission of the stage, the first one first
 };
 
-// A staged training config: `stages:` (a list of {mission: FILE, episodes: E}, paths relative
-// to the config file) and `train:` (the keys of a per-agent config, buffer_size, warmup and
+// A staged training config: `stages:` (a list of {mission: FILE, episodes: E} or
+// {missions: [FILE, ...], episodes: E}, paths relative to the config file) and `train:` (the keys of a per-agent config, buffer_size, warmup and
 // update_every counted in single-agent transitions, plus critic_embed: the width of phi).
 // Every stage's mission must have the same local observation.
 struct SharedConfig {
