@@ -206,10 +206,9 @@ void GsNode::drain(Inbox& inbox) {
   // old writer's loss is a rejoin, not a forgery.
   for (const auto& h : lost_taken_) {
     const WriterId w = writer_id(h);
-    const int uav = senders_.on_writer_lost(w);
-    if (uav >= 0) {
-      inbox.add_lost(uav);
-    } else if (unbound_loss_log_.admit()) {
+    const std::vector<int>& uavs = senders_.on_writer_lost(w);
+    for (int uav : uavs) inbox.add_lost(uav);
+    if (uavs.empty() && unbound_loss_log_.admit()) {
       std::fprintf(stderr, "swarm-groundstation: ignored the liveliness loss of a status writer "
                            "bound to no UAV (participant %s; %llu such so far)\n",
                    w.participant_hex().c_str(),
@@ -217,8 +216,7 @@ void GsNode::drain(Inbox& inbox) {
     }
   }
   for (const auto& h : back_taken_) {
-    const int uav = senders_.on_writer_back(writer_id(h));
-    if (uav >= 0) inbox.add_rejoined(uav);
+    for (int uav : senders_.on_writer_back(writer_id(h))) inbox.add_rejoined(uav);
   }
   bool more = take_some(agent_reader_, agent_sample_, 2 * inbox.statuses.size(),
                         [&](const fdds::SampleInfo& info) {

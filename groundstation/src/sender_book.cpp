@@ -18,6 +18,7 @@ std::string WriterId::participant_hex() const {
 SenderBook::SenderBook(int max_uavs, std::size_t max_sources)
     : uavs_(static_cast<std::size_t>(std::max(0, max_uavs))), max_sources_(max_sources) {
   sources_.reserve(max_sources_);
+  changed_.reserve(uavs_.size());
 }
 
 StatusVerdict SenderBook::on_status(int uav, const WriterId& w) {
@@ -43,26 +44,28 @@ bool SenderBook::action_ok(int uav, const WriterId& w) {
   return false;
 }
 
-int SenderBook::on_writer_lost(const WriterId& w) {
+const std::vector<int>& SenderBook::on_writer_lost(const WriterId& w) {
+  changed_.clear();
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     Binding& b = uavs_[i];
     if (b.bound && b.writer == w) {
       b.lost = true;
-      return static_cast<int>(i);
+      changed_.push_back(static_cast<int>(i));
     }
   }
-  return -1;
+  return changed_;
 }
 
-int SenderBook::on_writer_back(const WriterId& w) {
+const std::vector<int>& SenderBook::on_writer_back(const WriterId& w) {
+  changed_.clear();
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     Binding& b = uavs_[i];
     if (b.bound && b.lost && b.writer == w) {
       b.lost = false;
-      return static_cast<int>(i);
+      changed_.push_back(static_cast<int>(i));
     }
   }
-  return -1;
+  return changed_;
 }
 
 bool SenderBook::bound(int uav) const { return uavs_[static_cast<std::size_t>(uav)].bound; }

@@ -45,19 +45,34 @@ TEST(SenderBook, ALostWriterIsReplacedByTheNextOneAndAForgersLossIsIgnored) {
   gs::SenderBook book(8);
   const gs::WriterId old_w = writer(1, 2), new_w = writer(2, 2);
   book.on_status(1, old_w);
-  EXPECT_EQ(book.on_writer_lost(writer(9, 2)), -1);  // bound to nothing: no effect
+  EXPECT_TRUE(book.on_writer_lost(writer(9, 2)).empty());  // bound to nothing: no effect
   EXPECT_FALSE(book.lost(1));
   EXPECT_EQ(book.on_status(1, new_w), gs::StatusVerdict::kForeign);  // the old one lives
-  EXPECT_EQ(book.on_writer_lost(old_w), 1);
+  EXPECT_EQ(book.on_writer_lost(old_w), std::vector<int>{1});
   EXPECT_TRUE(book.lost(1));
   EXPECT_EQ(book.on_status(1, new_w), gs::StatusVerdict::kRebound);
   EXPECT_FALSE(book.lost(1));
   EXPECT_FALSE(book.action_ok(1, writer(1, 3)));  // the old process no longer speaks for it
   EXPECT_TRUE(book.action_ok(1, writer(2, 3)));
   // Liveliness back on the same writer: held again.
-  EXPECT_EQ(book.on_writer_lost(new_w), 1);
-  EXPECT_EQ(book.on_writer_back(new_w), 1);
-  EXPECT_EQ(book.on_writer_back(new_w), -1);
+  EXPECT_EQ(book.on_writer_lost(new_w), std::vector<int>{1});
+  EXPECT_EQ(book.on_writer_back(new_w), std::vector<int>{1});
+  EXPECT_TRUE(book.on_writer_back(new_w).empty());
+}
+
+// One onboard process hosting several UAVs (--uav 0-5) writes every status with one
+// writer: when it dies, every UAV bound to it is open to a new writer, not only the first.
+TEST(SenderBook, ALostWriterFreesEveryUavBoundToIt) {
+  gs::SenderBook book(8);
+  const gs::WriterId packed = writer(1, 2), other = writer(2, 2);
+  for (int u = 0; u < 6; ++u) book.on_status(u, packed);
+  book.on_status(6, other);
+  EXPECT_EQ(book.on_writer_lost(packed), (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  for (int u = 0; u < 6; ++u) {
+    EXPECT_TRUE(book.lost(u)) << "uav " << u;
+    EXPECT_EQ(book.on_status(u, writer(3, 2)), gs::StatusVerdict::kRebound) << "uav " << u;
+  }
+  EXPECT_FALSE(book.lost(6));  // another writer's UAV is untouched
 }
 
 TEST(SenderBook, SourcesAreBounded) {

@@ -40,12 +40,14 @@ class SenderBook {
   // bound status writer's participant, or `uav` has no binding at all: the mission then
   // judges the id). False: refused and counted.
   bool action_ok(int uav, const WriterId& w);
-  // The writer `w` lost its liveliness or unmatched: the UAV it is bound to (now open to
-  // a new writer), -1 when it is bound to none.
-  int on_writer_lost(const WriterId& w);
-  // The liveliness of `w` is back: the UAV it is bound to when that binding was lost (it
-  // is held again), else -1.
-  int on_writer_back(const WriterId& w);
+  // The writer `w` lost its liveliness or unmatched: every UAV bound to it (now open to a
+  // new writer), empty when none. One onboard process hosting several UAVs (--uav 0-5)
+  // writes all their statuses with one writer, so all of them are bound to it. The
+  // vector is the book's own (preallocated), valid until the next call.
+  const std::vector<int>& on_writer_lost(const WriterId& w);
+  // The liveliness of `w` is back: the UAVs bound to it whose binding was lost (held
+  // again), empty when none; the same vector as on_writer_lost's.
+  const std::vector<int>& on_writer_back(const WriterId& w);
   bool bound(int uav) const;
   bool lost(int uav) const;
 
@@ -73,6 +75,7 @@ class SenderBook {
   void count(int uav, const WriterId& w, bool status);
 
   std::vector<Binding> uavs_;
+  std::vector<int> changed_;  // on_writer_lost / on_writer_back's answer
   std::vector<Source> sources_;
   std::size_t max_sources_;
   std::uint64_t refused_statuses_ = 0;
