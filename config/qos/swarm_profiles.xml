@@ -252,7 +252,13 @@
          and that UAV was flown with its failsafe action for one step (trust_forged_uav under
          ASan, 2 of 36 runs). With KEEP_ALL a sample is never replaced: one that finds
          the instance full is refused and sent again by its reliable writer after the next
-         heartbeat (50 ms), so a forger can delay a real action but never remove it. -->
+         heartbeat (50 ms), so a forger can delay a real action but never remove it.
+         max_samples is max_instances x max_samples_per_instance (128 x 4): the history can
+         never be full while an instance has room, so the samples of other uav_ids (a
+         flood for 125 unknown ids) never take a known UAV's 4. The ground station takes
+         them at once and drops them; its inbox keeps room for each UAV of the mission
+         (Inbox::add_action, controller.hpp), so they cannot push a known one out there
+         either (issue 21). -->
     <data_reader profile_name="action_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>

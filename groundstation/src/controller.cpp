@@ -475,9 +475,11 @@ class Loop {
 }  // namespace
 
 void Inbox::reserve(int uavs) {
-  // Per poll: a few answers per UAV (late and duplicate ones), two statuses per UAV, a
-  // few operator commands, every UAV lost (or back) at once.
-  actions.reserve(4 * static_cast<std::size_t>(uavs) + 16);
+  // Per poll: the actions' rooms (add_action), two statuses per UAV, a few operator
+  // commands, every UAV lost (or back) at once.
+  actions.reserve(kActionsPerUav * static_cast<std::size_t>(uavs) + kActionsOther);
+  actions_of_.assign(static_cast<std::size_t>(uavs), 0);
+  actions_other_ = 0;
   lost.reserve(static_cast<std::size_t>(uavs) + 8);
   rejoined.reserve(static_cast<std::size_t>(uavs) + 8);
   commands.reserve(4);

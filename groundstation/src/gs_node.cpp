@@ -253,7 +253,9 @@ void GsNode::drain(Inbox& inbox) {
       refuse_foreign("action", action_sample_.uav_id(), w);
       return;
     }
-    if (link::ActionMsg* a = inbox.add_action()) dds::from_msg(action_sample_, *a);
+    if (link::ActionMsg* a = inbox.add_action(action_sample_.uav_id())) {
+      dds::from_msg(action_sample_, *a);
+    }
   });
   more |= take_some(command_reader_, mission_sample_, 2 * inbox.commands.capacity(),
                     [&](const fdds::SampleInfo&) {

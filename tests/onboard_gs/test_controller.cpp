@@ -71,7 +71,7 @@ class FakeLink : public gs::GsLink {
   }
   // UAV `i`'s answer to the step awaited: the action (0.5, -0.5).
   void answer(gs::Inbox& inbox, int i) {
-    link::ActionMsg* slot = inbox.add_action();
+    link::ActionMsg* slot = inbox.add_action(i);
     ASSERT_NE(slot, nullptr);
     link::ActionMsg& a = *slot;
     a.uav_id = i;
@@ -433,7 +433,7 @@ TEST(Controller, FloodIsBoundedCountedAndLoggedAtALimitedRate) {
       FakeLink::poll(until, inbox);  // the real UAVs' answers first
       for (int k = 0; k < kFlood; ++k) {
         ++offered_;
-        link::ActionMsg* a = inbox.add_action();
+        link::ActionMsg* a = inbox.add_action(99);
         if (!a) continue;  // full: dropped and counted by the inbox
         a->uav_id = 99;
         a->mission_id = mission_id_;
@@ -471,6 +471,44 @@ TEST(Controller, FloodIsBoundedCountedAndLoggedAtALimitedRate) {
   EXPECT_GE(lines, 1u);
   EXPECT_LE(lines, 10u) << "one log line per rejected action";
   EXPECT_EQ(fake.allocations_, 0u) << "the flooded execution phase allocated";
+}
+
+// A flood for 125 unknown uav ids (8 actions each) handed over before the real answers
+// in every poll (DDS gives no order between writers): each UAV of the mission has its own
+// room in the inbox, so every step flies the three real actions, never the failsafe after
+// the timeout (issue 21: 1 of 5 lockstep runs lost a whole step's answers).
+TEST(Controller, AFloodForUnknownIdsNeverPushesAKnownUavsAnswerOut) {
+  constexpr int kSteps = 6;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 22, kSteps);
+  class FloodFirst : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      for (int id = 3; id < 128; ++id) {
+        for (int k = 0; k < 8; ++k) {
+          link::ActionMsg* a = inbox.add_action(id);
+          if (!a) continue;  // no room for it: dropped and counted
+          a->uav_id = id;
+          a->mission_id = mission_id_;
+          a->step = step_;
+        }
+      }
+      FakeLink::poll(until, inbox);
+    }
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  config.action_timeout = 0.3;  // a lost answer shows as a failsafe step, quickly
+  std::atomic<bool> stop{false};
+  testing::internal::CaptureStderr();
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  testing::internal::GetCapturedStderr();
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), kSteps);
+  EXPECT_EQ(run.total_missed(), 0u);
+  for (const gs::UavRecord& u : run.uavs()) {
+    EXPECT_EQ(u.flags.failsafe_steps, 0u) << "uav " << u.flags.uav_id;
+  }
+  EXPECT_GT(r.dropped, 0u) << "the flood found room for all of it";
 }
 
 }  // namespace

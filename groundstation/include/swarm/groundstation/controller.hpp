@@ -2,6 +2,7 @@
 // which the DDS adapter (gs_node.hpp) implements and a test may fake.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -30,9 +31,17 @@ struct Inbox {
   std::vector<link::MissionInfo> commands; // operator commands (abort / replace); rare
   std::uint64_t dropped = 0;               // messages that found no room, since reserve()
 
-  // A slot for one more action; nullptr (and counted) when the inbox is full.
-  link::ActionMsg* add_action() {
-    if (actions.size() == actions.capacity()) return drop<link::ActionMsg>();
+  // A slot for one more action claiming `uav_id` (the caller fills it in); nullptr (and
+  // counted) when that sender's room is full. Each of the mission's UAVs has its own room
+  // (kActionsPerUav per poll) and every other uav_id shares kActionsOther, so a flood for
+  // unknown ids can never push a known UAV's answer out (issue 21).
+  link::ActionMsg* add_action(int uav_id) {
+    std::uint8_t& used = uav_id >= 0 && uav_id < static_cast<int>(actions_of_.size())
+                             ? actions_of_[static_cast<std::size_t>(uav_id)]
+                             : actions_other_;
+    const std::uint8_t room = &used == &actions_other_ ? kActionsOther : kActionsPerUav;
+    if (used >= room || actions.size() == actions.capacity()) return drop<link::ActionMsg>();
+    ++used;
     return &actions.emplace_back();
   }
   // A slot for one more status, reusing an earlier one's string capacity; nullptr (and
@@ -59,10 +68,16 @@ struct Inbox {
     }
     rejoined.push_back(uav);
   }
+  // Per poll: a few answers per UAV (late and duplicate ones, a resent step), and a
+  // little room for every other uav_id together (rejected by the mission, but counted).
+  static constexpr std::uint8_t kActionsPerUav = 4;
+  static constexpr std::uint8_t kActionsOther = 16;
   // Room for the statuses and actions of `uavs` UAVs (configure phase).
   void reserve(int uavs);
   void clear() {
     actions.clear();
+    std::fill(actions_of_.begin(), actions_of_.end(), std::uint8_t{0});
+    actions_other_ = 0;
     status_count = 0;
     lost.clear();
     rejoined.clear();
@@ -70,6 +85,8 @@ struct Inbox {
   }
 
  private:
+  std::vector<std::uint8_t> actions_of_;  // actions taken this poll, per UAV of the mission
+  std::uint8_t actions_other_ = 0;        // ... for every other uav_id together
   template <typename T>
   T* drop() {
     ++dropped;
