@@ -488,6 +488,9 @@ int main(int argc, char** argv) {
   swarm::process::SignalWatcher signals([&stop] { stop.request(); });
   try {
     const Mission mission = build_mission(o);
+    // Before any DDS entity or UAV process: an --out that cannot be written stops here,
+    // nothing flown (the outputs are written only once the mission has ended).
+    if (!o.out_dir.empty()) sg::prepare_out_dir(o.out_dir);
     o.dds.qos_file = swarm::dds::find_qos_file(o.dds.qos_file);
     o.dds.name = "swarm-groundstation";
     o.dds.discovery = swarm::dds::discovery_from_string(o.discovery);

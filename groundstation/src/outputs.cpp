@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -48,6 +51,24 @@ void write_text_file(const std::string& path, const std::string& text) {
 }
 
 }  // namespace
+
+void prepare_out_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("--out " + dir + ": cannot create the directory: " + ec.message());
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error("--out " + dir + ": not a directory");
+  const fs::path probe = fs::path(dir) / ".swarm-groundstation-write-test";
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (!f) {
+    throw std::runtime_error("--out " + dir + ": cannot write in the directory: " +
+                             std::strerror(errno));
+  }
+  const bool ok = std::fputs("probe\n", f) >= 0;
+  const bool closed = std::fclose(f) == 0;
+  fs::remove(probe, ec);
+  if (!ok || !closed) throw std::runtime_error("--out " + dir + ": cannot write in the directory");
+}
 
 void write_trajectory_csv(const std::string& path, const MissionRun& run) {
   write_text_file(path, trajectory_csv(run));

@@ -22,7 +22,7 @@ BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
            "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
            "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10,  # browser_map_test.py: 11
-           "two_targets": 12, "two_targets_trained": 13}
+           "two_targets": 12, "two_targets_trained": 13, "bad_out": 14}
 DOMAIN = (domain_base() + (os.getpid() % 17) * 13 + OFFSETS[NAME]) % 233  # distinct per PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
@@ -355,6 +355,31 @@ def test_no_onboard():
         fail("an error printed metrics:\n" + log)
 
 
+def test_bad_out():
+    """An --out that cannot be written (under a regular file) is an error naming it before
+    anything flies: exit 2, one outcome=error on stdout, no UAV launched, no step flown
+    (issue 21: the mission flew to its end, then every output was lost)."""
+    models = make_models("navigate")
+    blocker = TMP / "a_file"
+    blocker.write_text("not a directory\n")
+    bad = blocker / "out"
+    mf = SRC / "config" / "missions" / "navigate.yaml"
+    gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mf), "--launch-onboard",
+                "--models", str(models), "--timeout", "20", "--out", str(bad)] + dds_args(),
+               "gs.log")
+    rc = finish(gs, 30)
+    log = (TMP / "gs.log").read_text()
+    if rc != 2:
+        fail(f"exit status {rc}, expected 2:\n{log}")
+    if f"--out {bad}: cannot create the directory" not in log:
+        fail(f"the error does not name the path {bad}:\n{log}")
+    if log.count("outcome=") != 1 or "outcome=error" not in log:
+        fail(f"expected exactly one outcome=error:\n{log}")
+    for flown in ("ready after", "flying", "step 1/", "launched", "outcome=succeeded"):
+        if flown in log:
+            fail(f"something flew or started ({flown!r}):\n{log}")
+
+
 def test_two_targets():
     """roundup_2targets (6 pursuers in groups of three, 2 targets, strikes) with the shipped
     3-pursuer actors and the ground station flying the scripted fleeing targets: equal bit
@@ -437,7 +462,8 @@ def main():
          "ctl_answers": test_ctl_answers,
          "no_onboard": test_no_onboard,
          "two_targets": test_two_targets,
-         "two_targets_trained": test_two_targets_trained}
+         "two_targets_trained": test_two_targets_trained,
+         "bad_out": test_bad_out}
     CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 

@@ -5,9 +5,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
+
+#include <unistd.h>
 
 #include "alloc_counter.hpp"
 #include "swarm/groundstation/controller.hpp"
@@ -416,6 +421,30 @@ TEST(Controller, StepsCsvHasTheTimeOfEveryAnsweredStep) {
   const std::string csv = gs::steps_csv(r);
   EXPECT_EQ(csv.find(",,"), std::string::npos) << "a step without its time: " << csv;
   EXPECT_NE(csv.find("\n3,"), std::string::npos) << csv;
+}
+
+// --out is checked before the flight (issue 21): a path that cannot be a directory is an
+// error naming it; a writable one is created and left without the probe file.
+TEST(Outputs, AnOutDirThatCannotBeWrittenIsRefusedNamingIt) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::path(testing::TempDir()) / ("gs_out_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const fs::path file = tmp / "a_file";
+  { std::FILE* f = std::fopen(file.c_str(), "w"); ASSERT_NE(f, nullptr); std::fclose(f); }
+  const std::string bad = (file / "out").string();
+  try {
+    gs::prepare_out_dir(bad);
+    ADD_FAILURE() << "no error for " << bad;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(gs::prepare_out_dir(file.string()), std::runtime_error);  // a file, not a dir
+  const fs::path good = tmp / "new" / "out";
+  EXPECT_NO_THROW(gs::prepare_out_dir(good.string()));
+  EXPECT_TRUE(fs::is_directory(good));
+  EXPECT_TRUE(fs::is_empty(good)) << "the probe file was left behind";
+  fs::remove_all(tmp);
 }
 
 // A flood: every poll brings far more actions (from an id no mission has) than the inbox

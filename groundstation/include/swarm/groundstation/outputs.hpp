@@ -22,6 +22,11 @@ StepTimes step_times(const std::vector<double>& step_us);
 // trajectory.csv's text: episode,step,uav,x,y,vx,vy,ax,ay (ax, ay: the applied action,
 // normalised to [-1, 1]; see docs/runtime.md).
 std::string trajectory_csv(const MissionRun& run);
+// --out, checked before anything flies: creates `dir` (and its parents) when missing and
+// writes, then removes, a probe file in it. Throws std::runtime_error naming the path and
+// the reason when the directory cannot be created or written, so that a mission is never
+// flown only for its outputs to be lost at the end.
+void prepare_out_dir(const std::string& dir);
 // Throws std::runtime_error naming the file it cannot write.
 void write_trajectory_csv(const std::string& path, const MissionRun& run);
 // steps.csv's text, one row per step flown: step,start_us,publish_us,step_us,missed,polls
