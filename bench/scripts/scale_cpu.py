@@ -73,7 +73,7 @@ def main():
     wall = max(t for _, t in last.values()) - t_ready
     gs = last[p.pid][0] - (first.get(p.pid) or 0.0)
     onboard = sum(c - (first.get(pid) or 0.0) for pid, (c, _) in last.items() if pid != p.pid)
-    keys = ["missed_deadlines", "step_median_us", "step_p99_us", "ready_s",
+    keys = ["missed_deadlines", "gs_overruns", "step_median_us", "step_p99_us", "ready_s",
             "phase_publish_us_median", "phase_advance_us_median", "phase_status_us_median",
             "phase_hooks_us_median", "polls_per_step_median", "loop_cpu_s", "flight_cpu_s"]
     print(f"n={N} rate={RATE:g} per_process={PER} rt_priority={RT} " +

@@ -15,7 +15,9 @@
 // --scale instead (docs/scale.md): realtime missions of N = 10, 30, 50 UAVs at 100 and 10 Hz
 // and 100 UAVs at 10 Hz (several per onboard process), one onboard process per UAV unless
 // --uavs-per-process says otherwise (--rt-priority P: all of them under SCHED_FIFO):
-//  scaleN_RATEhz_missed, _step_median_us, _step_p99_us, _ready_s, _load1 (load average
+//  scaleN_RATEhz_missed (the UAVs' missed deadlines), _gs_overruns (steps the ground
+//               station itself started more than half a period late, apart from the UAVs'
+//               misses), _step_median_us, _step_p99_us, _ready_s, _load1 (load average
 //               before the run); where the time goes: _cpu_s (every process of the run,
 //               start-up included), _gs_cpu_per_step_us (the ground station's CPU per step
 //               while flying, all its threads), _gs_loop_cpu_s (its mission loop's thread),
@@ -329,10 +331,11 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
     const double cpu0 = children_cpu_s();
     auto r = mission(tmp, c.n, "realtime", steps, domain++, options.qos_file, "", launch);
     const double cpu = children_cpu_s() - cpu0;
-    std::printf("%s_uavs_per_process=%d\n%s_steps=%s\n%s_missed=%s\n%s_step_median_us=%s\n"
-                "%s_step_p99_us=%s\n%s_ready_s=%s\n%s_load1=%.2f\n",
+    std::printf("%s_uavs_per_process=%d\n%s_steps=%s\n%s_missed=%s\n%s_gs_overruns=%s\n"
+                "%s_step_median_us=%s\n%s_step_p99_us=%s\n%s_ready_s=%s\n%s_load1=%.2f\n",
                 key.c_str(), c.per_process, key.c_str(), r["steps"].c_str(), key.c_str(),
-                r["missed_deadlines"].c_str(), key.c_str(), r["step_median_us"].c_str(),
+                r["missed_deadlines"].c_str(), key.c_str(), r["gs_overruns"].c_str(),
+                key.c_str(), r["step_median_us"].c_str(),
                 key.c_str(), r["step_p99_us"].c_str(), key.c_str(), r["ready_s"].c_str(),
                 key.c_str(), load);
     std::printf("%s_cpu_s=%.2f\n%s_gs_cpu_per_step_us=%s\n%s_gs_loop_cpu_s=%s\n"

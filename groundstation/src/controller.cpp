@@ -100,6 +100,7 @@ class Loop {
       v->reserve(run_.steps());
     }
     result.missed.reserve(run_.steps());
+    result.gs_overrun.reserve(run_.steps());
     const Clock::time_point flight_start = Clock::now();
     // For lining steps.csv up with system traces (perf, bench/scripts/damon_bursts.py):
     // steady_clock is CLOCK_MONOTONIC in libstdc++.
@@ -116,6 +117,20 @@ class Loop {
         replan_pending_ = true;
       }
       apply_replace();
+      bool overrun = false;
+      if (config_.mode == Mode::kRealtime) {
+        // `tick` is this step's scheduled start (the last step's deadline). Late by more
+        // than half a period, the ground station itself stalled (descheduled, a slow hook):
+        // counted as its overrun, and the schedule starts again from now. Without this the
+        // deadlines stayed in the past and the next steps flew every UAV with the failsafe
+        // action, counted as the UAVs' misses (issue 21).
+        const Clock::time_point now = Clock::now();
+        if (now - tick > period / 2) {
+          overrun = true;
+          ++result.gs_overruns;
+          tick = now;
+        }
+      }
       const Clock::time_point built = Clock::now();
       run_.fill_states(since_ns(t0_), states_);
       link_.expect_actions(run_.alive_count());
@@ -164,6 +179,7 @@ class Loop {
       ph.polls.push_back(polls);
       result.start_us.push_back(
           std::chrono::duration<double, std::micro>(sent - flight_start).count());
+      result.gs_overrun.push_back(overrun ? 1 : 0);
       const std::uint32_t missed_before = run_.total_missed();
       Clock::time_point t = Clock::now();
       run_.advance();

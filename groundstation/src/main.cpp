@@ -399,10 +399,11 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
       std::printf("captures=%d\n", run.metrics().captures);
     }
     std::printf("collisions=%d\nobstacle_contacts=%d\nshield_interventions=%u\n"
-                "missed_deadlines=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
+                "missed_deadlines=%u\ngs_overruns=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
                 "dropped_messages=%llu\nstep_median_us=%.1f\nstep_p99_us=%.1f\n",
                 run.metrics().collisions, run.metrics().obstacle_contacts,
-                run.total_shield_interventions(), run.total_missed(), run.rejected_unknown(),
+                run.total_shield_interventions(), run.total_missed(), result.gs_overruns,
+                run.rejected_unknown(),
                 static_cast<unsigned long long>(node.refused()),
                 static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us);
     std::printf("ready_s=%.3f\n", result.ready_s);

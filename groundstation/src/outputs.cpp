@@ -75,7 +75,7 @@ void write_trajectory_csv(const std::string& path, const MissionRun& run) {
 }
 
 std::string steps_csv(const RunResult& result) {
-  std::string out = "step,start_us,publish_us,step_us,missed,polls\n";
+  std::string out = "step,start_us,publish_us,step_us,missed,polls,gs_overrun\n";
   const std::size_t n = result.start_us.size();
   out.reserve(out.size() + n * 48);
   char row[160];
@@ -84,9 +84,10 @@ std::string steps_csv(const RunResult& result) {
     const auto at = [k](const std::vector<double>& v) { return k < v.size() ? v[k] : 0.0; };
     char step_text[32] = "";
     if (step_us >= 0.0) std::snprintf(step_text, sizeof step_text, "%.1f", step_us);
-    std::snprintf(row, sizeof row, "%zu,%.1f,%.1f,%s,%u,%.0f\n", k, result.start_us[k],
+    std::snprintf(row, sizeof row, "%zu,%.1f,%.1f,%s,%u,%.0f,%u\n", k, result.start_us[k],
                   at(result.phases.publish_us), step_text,
-                  k < result.missed.size() ? result.missed[k] : 0u, at(result.phases.polls));
+                  k < result.missed.size() ? result.missed[k] : 0u, at(result.phases.polls),
+                  k < result.gs_overrun.size() ? unsigned{result.gs_overrun[k]} : 0u);
     out += row;
   }
   return out;
@@ -234,6 +235,7 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     j["groups"] = groups;
   }
   j["missed_deadlines"] = run.total_missed();
+  j["gs_overruns"] = result.gs_overruns;  // the ground station's own, apart from the UAVs'
   j["rejected_unknown"] = run.rejected_unknown();
   // Who may say what (docs/security.md): samples refused because another writer is bound to
   // their uav_id, per source, and operator commands refused (wrong mission id).

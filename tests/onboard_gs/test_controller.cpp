@@ -401,7 +401,8 @@ TEST(Controller, RealtimeCountsMissesOfASilentUav) {
   }
   EXPECT_GT(r.start_us[kSteps - 1], 0.04e6 * (kSteps - 1)) << "steps 50 ms apart";
   const std::string csv = gs::steps_csv(r);
-  EXPECT_EQ(csv.rfind("step,start_us,publish_us,step_us,missed,polls\n0,", 0), 0u) << csv;
+  EXPECT_EQ(csv.rfind("step,start_us,publish_us,step_us,missed,polls,gs_overrun\n0,", 0), 0u)
+      << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), kSteps + 1) << csv;
   EXPECT_NE(csv.find(",,1,"), std::string::npos) << "empty step_us, 1 missed: " << csv;
 }
@@ -447,7 +448,39 @@ TEST(Outputs, AnOutDirThatCannotBeWrittenIsRefusedNamingIt) {
   fs::remove_all(tmp);
 }
 
-// A flood: every poll brings far more actions (from an id no mission has) than the inbox
+// Realtime: the ground station itself stalls for four periods (a slow hook after step 3).
+// That is its overrun, counted apart, and the schedule starts again from the next step:
+// the UAVs, which answer every step at once, miss no deadline (issue 21: the deadlines
+// stayed in the past and the next steps flew every UAV with its failsafe action).
+TEST(Controller, AGroundStationStallIsItsOverrunAndTheScheduleResyncs) {
+  constexpr int kSteps = 10;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 23, kSteps);
+  FakeLink fake(run.num_agents());
+  gs::RunConfig config;
+  config.mode = gs::Mode::kRealtime;
+  config.rate_hz = 20.0;  // 50 ms a step
+  gs::Hooks hooks;
+  hooks.progress = [](const gs::MissionRun& r) {
+    if (r.step() == 4) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  };
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop, hooks);
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), kSteps);
+  EXPECT_EQ(run.total_missed(), 0u) << "the ground station's stall was counted as UAV misses";
+  for (const gs::UavRecord& u : run.uavs()) {
+    EXPECT_EQ(u.flags.failsafe_steps, 0u) << "uav " << u.flags.uav_id;
+  }
+  ASSERT_EQ(r.gs_overrun.size(), static_cast<std::size_t>(kSteps));
+  EXPECT_EQ(r.gs_overrun[4], 1u) << "the step after the stall is the overrun";
+  EXPECT_GE(r.gs_overruns, 1u);
+  EXPECT_LE(r.gs_overruns, 3u) << "the schedule did not re-sync";
+  const std::string csv = gs::steps_csv(r);
+  EXPECT_NE(csv.find("\n4,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",1\n5,"), std::string::npos) << "step 4's gs_overrun: " << csv;
+}
+
+// A flood: every poll brings// A flood: every poll brings// A flood: every poll brings far more actions (from an id no mission has) than the inbox
 // holds. The loop's work and memory per poll stay bounded, the excess is counted, every
 // rejection is counted, and the log says so a few times, not once per action.
 TEST(Controller, FloodIsBoundedCountedAndLoggedAtALimitedRate) {

@@ -129,6 +129,11 @@ struct RunResult {
   // many UAVs missed its deadline (flown with the failsafe action while alive).
   std::vector<double> start_us;
   std::vector<std::uint32_t> missed;
+  // Realtime: steps whose states went out more than half a period after their scheduled
+  // start, the ground station's own overrun (it stalled), not a UAV's miss; the schedule
+  // starts again from such a step (a whole period for its answers). Per step 0/1, and all.
+  std::vector<std::uint8_t> gs_overrun;
+  std::uint32_t gs_overruns = 0;
   double flight_s = 0.0;      // from the first step's states to the end of the last step
   double flight_start_monotonic_s = 0.0;  // when the flight began (CLOCK_MONOTONIC, s)
   double flight_cpu_s = 0.0;  // CPU of the whole process (every thread) meanwhile

@@ -29,10 +29,12 @@ std::string trajectory_csv(const MissionRun& run);
 void prepare_out_dir(const std::string& dir);
 // Throws std::runtime_error naming the file it cannot write.
 void write_trajectory_csv(const std::string& path, const MissionRun& run);
-// steps.csv's text, one row per step flown: step,start_us,publish_us,step_us,missed,polls
-// (start_us: when the step's states went out, since the first step's; step_us: states out ->
-// every action in, empty when some action was missing; missed: UAVs that missed the step's
-// deadline). It shows when a realtime mission's deadlines were missed (docs/scale.md).
+// steps.csv's text, one row per step flown:
+// step,start_us,publish_us,step_us,missed,polls,gs_overrun (start_us: when the step's
+// states went out, since the first step's; step_us: states out -> every action in, empty
+// when some action was missing; missed: UAVs that missed the step's deadline; gs_overrun:
+// 1 when the ground station itself started the step late and re-synced its schedule).
+// It shows when a realtime mission's deadlines were missed (docs/scale.md).
 std::string steps_csv(const RunResult& result);
 void write_steps_csv(const std::string& path, const RunResult& result);
 // `recon` (reconnaissance missions, else null) adds planned_fraction, covered_fraction,
