@@ -355,6 +355,15 @@
           <lease_duration><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
+      <!-- Heartbeat every 250 ms instead of the default 3 s: a status written before the
+           ground station's reader matched (transient local: a UAV, or another participant
+           claiming its id, that reported before the ground station started) reaches it
+           within one period. With 3 s the ground station decided its start without it
+           (trust_conflict_lockstep, 3 of 5 runs); it waits at most 1.5 s for a matched
+           status writer's first status (gs_node.cpp). -->
+      <times>
+        <heartbeatPeriod><nanosec>250000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <!-- KEEP_ALL, at most 4 samples per UAV, for the reason given at action_reader: a
          forger's status for a UAV can no longer replace that UAV's real status before the

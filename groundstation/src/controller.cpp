@@ -37,6 +37,17 @@ Clock::duration seconds(double s) {
 // reader matched after the first send (the state topic is volatile).
 constexpr std::chrono::milliseconds kResendAfter{250};
 
+// Before the start, decisions (start, or refuse on a UAV's error) wait until no binding was
+// made and no claim raised for this long: two participants claiming one UAV are heard a few
+// ms apart after discovery, and whichever came first must not decide alone (issue 21).
+constexpr std::chrono::milliseconds kSettle{500};
+
+std::string conflict_text(const Conflict& c) {
+  return "uav " + std::to_string(c.uav) + " is claimed by two live participants: " +
+         c.bound.participant_hex() + " (heard first) and " + c.claimant.participant_hex() +
+         " (GUID prefixes as the ground station sees them)";
+}
+
 // While the UAVs are awaited, say so (Hooks::waiting) this often.
 constexpr std::chrono::seconds kWaitingNoteEvery{3};
 
@@ -62,6 +73,7 @@ class Loop {
     run_.fill_status(link::Outcome::kWaiting, 0, status_);
     pending_fixed_.reserve(run_.state().fixed.size());
     returned_at_.assign(static_cast<std::size_t>(n), Clock::time_point{});
+    conflicts_.reserve(8);
     awaiting_flight_.assign(static_cast<std::size_t>(n), 0);
   }
 
@@ -70,6 +82,7 @@ class Loop {
     result.dropped = inbox_.dropped;
     result.rejected = rejected_log_.total();
     result.refused_commands = run_.refused_commands();
+    result.conflicts = conflicts_;
     return result;
   }
 
@@ -283,8 +296,18 @@ class Loop {
         result.error = hooks.health();
         if (!result.error.empty()) return false;
       }
+      if (!start_conflict_.empty()) {
+        // In every mode: without DDS Security nothing tells the UAV from the other one.
+        result.error = start_conflict_ +
+                       "; refusing to start: without DDS Security the ground station cannot "
+                       "tell which one is the UAV (docs/security.md); stop the other process";
+        return false;
+      }
+      const bool settled =
+          claims_pending_ == 0 && Clock::now() - last_binding_change_ >= kSettle;
       int ready = 0;
       for (const UavRecord& u : run_.uavs()) {
+        if (!settled) break;
         if (u.seen && !u.required_checksum.empty() &&
             u.last_status.model_checksum != u.required_checksum &&
             u.last_status.state != link::Lifecycle::kConfiguring) {
@@ -303,7 +326,9 @@ class Loop {
         }
         ready += !u.scripted && ready_state(u, run_.mission_id()) ? 1 : 0;
       }
-      if (ready == run_.flown_count() && link_.matched_uavs() >= run_.flown_count()) return true;
+      if (settled && ready == run_.flown_count() && link_.matched_uavs() >= run_.flown_count()) {
+        return true;
+      }
       const Clock::time_point now = Clock::now();
       if (now >= until) break;
       if (now >= next_note && hooks.waiting) {
@@ -342,6 +367,19 @@ class Loop {
 
   // Returns true when the mission must end now (operator abort).
   bool handle_inbox() {
+    if (inbox_.bindings_changed) last_binding_change_ = Clock::now();
+    claims_pending_ = inbox_.claims_pending;
+    for (const Conflict& c : inbox_.conflicts) {
+      if (!started_) {
+        if (start_conflict_.empty()) start_conflict_ = conflict_text(c);
+        continue;
+      }
+      // Flying: the UAV stays with the writer bound first; rare, so its text may allocate.
+      std::fprintf(stderr, "swarm-groundstation: conflict at step %d: %s; uav %d stays with "
+                           "the first, the other's samples are refused\n",
+                   run_.step(), conflict_text(c).c_str(), c.uav);
+      if (conflicts_.size() < conflicts_.capacity()) conflicts_.push_back(c);
+    }
     // Losses first, then returns, then statuses (which may complete a return): a status
     // taken after its writer's loss was noted never counts as a rejoin by itself.
     for (int uav : inbox_.lost) {
@@ -483,6 +521,12 @@ class Loop {
   // still awaited (for the "flying again after" figure).
   std::vector<Clock::time_point> returned_at_;
   std::vector<char> awaiting_flight_;
+  // Claims (sender_book.hpp), from the link's last poll: the start waits while one is
+  // pending or a binding is recent; a conflict before the start is an error.
+  int claims_pending_ = 0;
+  Clock::time_point last_binding_change_{};
+  std::string start_conflict_;
+  std::vector<Conflict> conflicts_;  // declared while flying
   bool aborted_ = false;   // an operator aborted while the UAVs were awaited
   bool started_ = false;   // every UAV was ready; the steps run
   const Hooks* hooks_ = nullptr;
@@ -499,6 +543,7 @@ void Inbox::reserve(int uavs) {
   lost.reserve(static_cast<std::size_t>(uavs) + 8);
   rejoined.reserve(static_cast<std::size_t>(uavs) + 8);
   commands.reserve(4);
+  conflicts.reserve(8);
   dropped = 0;
   // Status slots with room for their strings (bounds from AgentStatus.idl).
   statuses.resize(2 * static_cast<std::size_t>(uavs) + 8);

@@ -35,6 +35,9 @@ GsNode::GsNode(const dds::Options& options)
   back_.reserve(kMaxWriters);
   lost_taken_.reserve(kMaxWriters);
   back_taken_.reserve(kMaxWriters);
+  matched_.reserve(kMaxWriters);
+  matched_taken_.reserve(kMaxWriters);
+  unheard_.reserve(kMaxWriters);
   mission_writer_ = participant_.writer(TopicId::kMission, dds::kMissionWriterProfile);
   state_writer_ = participant_.writer(TopicId::kState, dds::kStateWriterProfile);
   status_writer_ = participant_.writer(TopicId::kMissionStatus, dds::kMissionStatusWriterProfile);
@@ -71,6 +74,16 @@ void GsNode::Listener::on_subscription_matched(fdds::DataReader*,
                                                const fdds::SubscriptionMatchedStatus& status) {
   // A UAV whose process ended cleanly unmatches instead of losing liveliness.
   if (status.current_count_change < 0) node_.lost_writer(status.last_publication_handle);
+  if (status.current_count_change > 0) node_.matched_writer(status.last_publication_handle);
+}
+
+void GsNode::matched_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (matched_.size() < kMaxWriters) matched_.push_back(h);
+    woken_ = true;
+  }
+  cv_.notify_one();
 }
 
 void GsNode::lost_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
@@ -199,15 +212,50 @@ void GsNode::drain(Inbox& inbox) {
     std::lock_guard<std::mutex> lock(mutex_);
     lost_taken_.assign(lost_.begin(), lost_.end());  // within the reserved room
     back_taken_.assign(back_.begin(), back_.end());
+    matched_taken_.assign(matched_.begin(), matched_.end());
     lost_.clear();
     back_.clear();
+    matched_.clear();
   }
+  const std::int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                  std::chrono::steady_clock::now().time_since_epoch())
+                                  .count();
+  // Status writers matched but not heard yet (their first, transient-local, status is on
+  // its way): the start waits for them, at most a claim window each (one that never writes).
+  for (const auto& h : matched_taken_) {
+    if (unheard_.size() < unheard_.capacity()) unheard_.push_back({writer_id(h), now_ns});
+  }
+  const auto heard = [this](const WriterId& w) {
+    unheard_.erase(std::remove_if(unheard_.begin(), unheard_.end(),
+                                  [&](const Unheard& u) { return u.writer == w; }),
+                   unheard_.end());
+  };
+  unheard_.erase(std::remove_if(unheard_.begin(), unheard_.end(),
+                                [&](const Unheard& u) {
+                                  return now_ns - u.since_ns >= SenderBook::kClaimWindowNs;
+                                }),
+                 unheard_.end());
   // Losses before this poll's statuses: a new writer's first status in the same poll as the
   // old writer's loss is a rejoin, not a forgery.
   for (const auto& h : lost_taken_) {
     const WriterId w = writer_id(h);
+    heard(w);
     const std::vector<int>& uavs = senders_.on_writer_lost(w);
     for (int uav : uavs) inbox.add_lost(uav);
+    // A restart inside the old writer's lease: the new process's held status and its
+    // answer to the step in flight are used now, as if they had come after the loss.
+    for (int uav : senders_.promoted()) {
+      std::fprintf(stderr, "swarm-groundstation: uav %d: its old writer is lost; the "
+                           "participant that claimed it meanwhile speaks for it now: a "
+                           "restart\n", uav);
+      inbox.add_rejoined(uav);
+      if (const link::AgentStatusMsg* held = senders_.held_status(uav)) {
+        if (link::AgentStatusMsg* slot = inbox.next_status()) *slot = *held;
+      }
+      if (const link::ActionMsg* held = senders_.held_action(uav)) {
+        if (link::ActionMsg* slot = inbox.add_action(uav)) *slot = *held;
+      }
+    }
     if (uavs.empty() && unbound_loss_log_.admit()) {
       std::fprintf(stderr, "swarm-groundstation: ignored the liveliness loss of a status writer "
                            "bound to no UAV (participant %s; %llu such so far)\n",
@@ -230,10 +278,22 @@ void GsNode::drain(Inbox& inbox) {
       return;
     }
     const WriterId w = writer_id(info.publication_handle);
-    switch (senders_.on_status(s->uav_id, w)) {
+    heard(w);
+    switch (senders_.on_status(s->uav_id, w, *s, now_ns)) {
       case StatusVerdict::kForeign:
         --inbox.status_count;
         refuse_foreign("status", s->uav_id, w);
+        return;
+      case StatusVerdict::kClaimed:
+        --inbox.status_count;
+        std::fprintf(stderr, "swarm-groundstation: uav %d is claimed by participant %s too; "
+                             "held until one of the two is lost (a restart) or both are still "
+                             "alive after %.1f s (a conflict)\n",
+                     s->uav_id, w.participant_hex().c_str(),
+                     1e-9 * static_cast<double>(SenderBook::kClaimWindowNs));
+        return;
+      case StatusVerdict::kHeld:
+        --inbox.status_count;
         return;
       case StatusVerdict::kRebound:
         std::fprintf(stderr, "swarm-groundstation: uav %d speaks through a new writer "
@@ -249,12 +309,14 @@ void GsNode::drain(Inbox& inbox) {
                     [&](const fdds::SampleInfo& info) {
     if (unauthorised(info, action_sample_.uav_id())) return;
     const WriterId w = writer_id(info.publication_handle);
-    if (!senders_.action_ok(action_sample_.uav_id(), w)) {
-      refuse_foreign("action", action_sample_.uav_id(), w);
-      return;
-    }
-    if (link::ActionMsg* a = inbox.add_action(action_sample_.uav_id())) {
-      dds::from_msg(action_sample_, *a);
+    link::ActionMsg a;
+    dds::from_msg(action_sample_, a);
+    switch (senders_.on_action(a, w)) {
+      case ActionVerdict::kRefused: refuse_foreign("action", a.uav_id, w); return;
+      case ActionVerdict::kHeld: return;
+      case ActionVerdict::kUse:
+        if (link::ActionMsg* slot = inbox.add_action(a.uav_id)) *slot = a;
+        return;
     }
   });
   more |= take_some(command_reader_, mission_sample_, 2 * inbox.commands.capacity(),
@@ -267,6 +329,10 @@ void GsNode::drain(Inbox& inbox) {
       refuse("operator command", why);
     }
   });
+  for (const Conflict& c : senders_.settle(now_ns)) inbox.add_conflict(c);
+  inbox.claims_pending = senders_.claims_pending() + static_cast<int>(unheard_.size());
+  inbox.bindings_changed = senders_.changes() != changes_seen_;
+  changes_seen_ = senders_.changes();
   std::lock_guard<std::mutex> lock(mutex_);
   if (more) woken_ = true;
 }

@@ -430,6 +430,10 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
                   static_cast<unsigned long long>(src.statuses),
                   static_cast<unsigned long long>(src.actions));
     }
+    for (const sg::Conflict& c : result.conflicts) {
+      std::printf("conflict=uav %d bound=%s claimant=%s\n", c.uav,
+                  c.bound.participant_hex().c_str(), c.claimant.participant_hex().c_str());
+    }
     for (const sg::UavRecord& u : run.uavs()) {
       std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u rejoins=%d lost_steps=%u\n",
                   u.flags.uav_id, u.flags.alive ? "alive" : "lost", u.seen ? "" : " (never seen)",

@@ -248,6 +248,14 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
                           {"actions", result.foreign_actions},
                           {"sources", sources}};
   j["refused_commands"] = result.refused_commands;
+  // Two live participants claiming one UAV while flying (sender_book.hpp): it stayed with
+  // the one heard first.
+  json conflicts = json::array();
+  for (const Conflict& c : result.conflicts) {
+    conflicts.push_back({{"uav", c.uav}, {"bound", c.bound.participant_hex()},
+                         {"claimant", c.claimant.participant_hex()}});
+  }
+  j["conflicts"] = conflicts;
   const StepTimes t = step_times(result.step_us);
   j["step_time_us"] = {{"median", t.median_us}, {"p99", t.p99_us}, {"max", t.max_us},
                        {"steps", t.counted}};

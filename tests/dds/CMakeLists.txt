@@ -17,7 +17,7 @@ gtest_discover_tests(convert_tests TEST_PREFIX "unit_")
 
 # Who may say what without DDS Security, ground station lost, UAV restarted (trust_test.py).
 foreach(name forged_uav forged_gs gs_lost gs_paused_ready gs_paused_flying rejoin_realtime
-    rejoin_lockstep)
+    rejoin_lockstep conflict_lockstep conflict_realtime restart_in_lease)
   add_test(NAME trust_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/trust_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

@@ -7,6 +7,9 @@
 //   --forge gs: speaks as a second ground station: a START of another kind assigning every
 //     UAV (before and during the real mission), and, for each real step it sees, the
 //     next step's states with other positions plus an abort of the real mission.
+//     --keep-alive: its status writer's liveliness is asserted every 100 ms instead of
+//     lapsing, so it is a live second claimant of U (a conflict, issue 21); --first: it
+//     announces U at once instead of after the real U (it may be heard first).
 //   --burst N: each forged action or state is written N times at once, more than the
 //     receiver's history holds (4), the way a forger that waited for a core answers the
 //     steps it missed: none of them may push out the real sample (config/qos).
@@ -57,15 +60,23 @@ swarm::link::MissionInfo other_kind_start(std::uint32_t id, int uavs) {
   return m;
 }
 
-void forge_uav(swarm::dds::Participant& p, int uav, int burst, Counts& n) {
+void forge_uav(swarm::dds::Participant& p, int uav, int burst, bool keep_alive, bool first,
+               Counts& n) {
   auto* status_w = p.writer(TopicId::kAgentStatus, swarm::dds::kStatusWriterProfile);
+  {  // as the ground station names participants: the 12-byte GUID prefix in hex
+    char hex[25];
+    const auto& prefix = status_w->guid().guidPrefix.value;
+    for (int i = 0; i < 12; ++i) std::snprintf(hex + 2 * i, 3, "%02x", prefix[i]);
+    std::printf("forger participant %s\n", hex);
+    std::fflush(stdout);
+  }
   auto* action_w = p.writer(TopicId::kAction, swarm::dds::kActionWriterProfile);
   auto* command_w = p.writer(TopicId::kCommand, swarm::dds::kCommandWriterProfile);
   auto* status_r = p.reader(TopicId::kAgentStatus, swarm::dds::kStatusReaderProfile);
   auto* state_r = p.reader(TopicId::kState, swarm::dds::kStateReaderProfile);
   fdds::SampleInfo info;
   swarm::msg::AgentStatus st;
-  bool real_seen = false;
+  bool real_seen = first;
   while (!g_stop && !real_seen) {  // the real UAV reports first: it is bound, we are not
     status_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 50000000));
     while (status_r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK) {
@@ -77,15 +88,20 @@ void forge_uav(swarm::dds::Participant& p, int uav, int burst, Counts& n) {
   forged.state = swarm::link::Lifecycle::kError;
   forged.detail = "forged: cannot fly";
   swarm::dds::to_msg(forged, st);
-  status_w->write(&st);  // then never asserted again: its liveliness lapses after 0.5 s
+  status_w->write(&st);  // without --keep-alive never asserted again: lapses after 0.5 s
   ++n.statuses;
   std::printf("forged error status for uav %d\n", uav);
   std::fflush(stdout);
   swarm::msg::StepStates s;
   int last = -1;
   bool commanded = false;
+  auto next_assert = Clock::now();
   while (!g_stop) {
     state_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 20000000));
+    if (keep_alive && Clock::now() >= next_assert) {
+      status_w->assert_liveliness();
+      next_assert = Clock::now() + std::chrono::milliseconds(100);
+    }
     while (state_r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || s.step() <= last) continue;
       last = s.step();
@@ -181,6 +197,7 @@ int main(int argc, char** argv) {
   CLI::App app{"loopback_forge: forges samples on the swarm topics (test helper)"};
   std::string forge;
   int uav = 0, uavs = 3, burst = 1;
+  bool keep_alive = false, first = false;
   double run_for = 60.0;  // s, upper bound on the helper's life
   swarm::dds::Options options;
   app.add_option("--forge", forge, "uav | gs")->required()->check(CLI::IsMember({"uav", "gs"}));
@@ -188,6 +205,8 @@ int main(int argc, char** argv) {
   app.add_option("--uavs", uavs, "UAVs the forged start assigns (--forge gs)");
   app.add_option("--burst", burst, "copies of each forged action or state, written at once")
       ->check(CLI::Range(1, 64));
+  app.add_flag("--keep-alive", keep_alive, "keep the forged status writer alive (--forge uav)");
+  app.add_flag("--first", first, "announce the UAV at once, not after the real one (--forge uav)");
   app.add_option("--domain", options.domain, "DDS domain id");
   app.add_option("--qos", options.qos_file, "QoS profile XML");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix");
@@ -207,7 +226,7 @@ int main(int argc, char** argv) {
       g_stop = true;
     });
     if (forge == "uav") {
-      forge_uav(p, uav, burst, n);
+      forge_uav(p, uav, burst, keep_alive, first, n);
     } else {
       forge_gs(p, uavs, burst, n);
     }

@@ -21,8 +21,9 @@ from case_runner import Case, domain_base, random_models  # noqa: E402  (tests/d
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 OFFSETS = {"forged_uav": 0, "forged_gs": 1, "gs_lost": 2, "rejoin_realtime": 3,
-           "rejoin_lockstep": 4, "gs_paused_ready": 5, "gs_paused_flying": 6}
-DOMAIN = (domain_base() + 13 + (os.getpid() % 17) * 7 + OFFSETS[NAME]) % 233
+           "rejoin_lockstep": 4, "gs_paused_ready": 5, "gs_paused_flying": 6,
+           "conflict_lockstep": 7, "conflict_realtime": 8, "restart_in_lease": 9}
+DOMAIN = (domain_base() + 13 + (os.getpid() % 17) * 10 + OFFSETS[NAME]) % 233
 PREFIX = f"trust_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
 TMP = CASE.tmp
@@ -128,8 +129,8 @@ def test_forged_uav():
     forger = spawn([str(BIN / "loopback_forge"), "--forge", "uav", "--uav", "0", "--burst",
                     str(BURST)] + dds_args(), "forge.log")
     need_line("forge.log", "forged error status", 30, "the forger never saw uav 0")
-    need_line("gs.log", "refused a status for uav 0 from participant", 10,
-              "the forged status was not refused")
+    need_line("gs.log", "uav 0 is claimed by participant", 10,
+              "the forged status was not held as a claim")
     need_line("gs.log", "ignored the liveliness loss of a status writer bound to no UAV", 10,
               "the forged writer's liveliness lapse was not seen")
     uavs.append(onboard(2, models))  # only now can the mission start
@@ -382,10 +383,93 @@ def rejoin(mode):
           f"zero actions after the rejoin {zero}/{len(rows)}")
 
 
+def conflict(mode):
+    """Issue 21: a live participant announces uav 0 (its status writer kept alive) before
+    the ground station starts, beside the real uav 0: whichever the ground station hears
+    first, it refuses to start, naming uav 0 and both participants; nothing flies."""
+    models = make_models()
+    run = "  mode: realtime\n  rate_hz: 20\n" if mode == "realtime" else ""
+    mf = mission_copy(f"navigate_{mode}", 50, run)
+    uavs = [onboard(i, models) for i in range(3)]
+    for i in range(3):
+        need_line(f"onboard{i}.log", "ready", 20, f"onboard {i} did not become ready")
+    forger = spawn([str(BIN / "loopback_forge"), "--forge", "uav", "--uav", "0", "--first",
+                    "--keep-alive"] + dds_args(), "forge.log")
+    need_line("forge.log", "forged error status", 20, "the forger did not announce uav 0")
+    m = re.search(r"forger participant ([0-9a-f]{24})", text("forge.log"))
+    if not m:
+        fail("the forger did not print its participant:\n" + text("forge.log"))
+    t0 = time.monotonic()
+    gs = groundstation(mf, 16)
+    rc = finish(gs, 40)
+    waited = time.monotonic() - t0
+    forger.send_signal(signal.SIGTERM)
+    forger.wait(timeout=10)
+    log = text("gs.log")
+    if rc != 2:
+        fail(f"exit status {rc}, expected 2 (refused to start):\n{log[-3000:]}")
+    c = re.search(r"uav 0 is claimed by two live participants: ([0-9a-f]{24}) \(heard first\) "
+                  r"and ([0-9a-f]{24})", log)
+    if not c or m.group(1) not in (c.group(1), c.group(2)) or c.group(1) == c.group(2):
+        fail(f"the refusal does not name uav 0, the forger {m.group(1)} and the real one:\n"
+             + log[-3000:])
+    if "refusing to start" not in log or "outcome=error" not in log:
+        fail("no refusal to start:\n" + log[-3000:])
+    if "flying" in log or re.search(r"step \d+/", log):
+        fail("something flew:\n" + log[-3000:])
+    for i, p in enumerate(uavs):
+        stop_cleanly(p, f"onboard{i}.log")
+    first = "forger" if c.group(1) == m.group(1) else "real uav"
+    print(f"figure conflict_{mode}: refused to start after {waited:.2f} s (test's clock), "
+          f"heard first: the {first}; named {c.group(1)} and {c.group(2)}")
+
+
+def test_restart_in_lease():
+    """Issue 21: uav 1 restarted in lockstep, its new process up while the old one's
+    writer lease still runs. Its status and its answer to the step in flight are held, not
+    refused, and used when the old writer is lost: no step waits for the 5 s action
+    timeout, uav 1 never flies the failsafe action, and it flies again."""
+    models = make_models()
+    mf = mission_copy("navigate_long", 200000, "  mode: lockstep\n  action_timeout: 5.0\n")
+    gs = groundstation(mf, 17)
+    uavs = [onboard(i, models) for i in range(3)]
+    need_line("gs.log", "s; flying", 30, "the mission did not start")
+    t_restart = time.monotonic()
+    new = onboard(1, models, "onboard1b.log")  # the new process first: its claim must meet
+    uavs[1].send_signal(signal.SIGKILL)        # the old writer's lease, as after a fast restart
+    uavs[1].wait(timeout=10)
+    uavs[1] = new
+    t_fly = need_line("gs.log", "uav 1 flying again", 20, "the restarted UAV did not fly again")
+    r = subprocess.run([str(BIN / "swarm-ctl")] + dds_args() + ["--timeout", "15", "abort"],
+                       capture_output=True, text=True, timeout=30)
+    if r.returncode != 0:
+        fail(f"swarm-ctl abort: {r.returncode} {r.stderr}")
+    finish(gs, 60)
+    s = summary()
+    log = text("gs.log")
+    u = s["uavs"][1]
+    held = "uav 1 is claimed by participant" in log
+    if "conflict at step" in log or "claimed by two live" in log:
+        fail("a restart was taken for a conflict:\n" + log[-3000:])
+    if u["failsafe_steps"] or u["missed_deadlines"] or not u["alive"] or u["rejoins"] != 1:
+        fail(f"the restart stalled or lost uav 1: {u}\n{log[-3000:]}")
+    with open(TMP / "out" / "steps.csv") as f:
+        starts = [float(row["start_us"]) for row in csv.DictReader(f)]
+    longest = max(b - a for a, b in zip(starts, starts[1:])) / 1e6
+    if longest >= 5.0:
+        fail(f"a step waited {longest:.2f} s: the action timeout")
+    print(f"figure restart_in_lease: new process claimed uav 1 inside the old lease: {held}; "
+          f"flying again {t_fly - t_restart:.3f} s after the restart (test's clock); longest "
+          f"step {longest:.3f} s; failsafe steps 0")
+
+
 def main():
     cases = {"forged_uav": test_forged_uav, "forged_gs": test_forged_gs, "gs_lost": test_gs_lost,
              "rejoin_realtime": lambda: rejoin("realtime"),
              "rejoin_lockstep": lambda: rejoin("lockstep"),
+             "conflict_lockstep": lambda: conflict("lockstep"),
+             "conflict_realtime": lambda: conflict("realtime"),
+             "restart_in_lease": test_restart_in_lease,
              "gs_paused_ready": test_gs_paused_ready, "gs_paused_flying": test_gs_paused_flying}
     CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 

@@ -259,6 +259,117 @@ TEST(Controller, ARestartedUavRejoinsAndIsAwaitedAgainInLockstep) {
   }
 }
 
+// A restart inside the old writer's lease (issue 21, item 13): the new process of uav 1
+// answered step 3 while the old writer still lived, so the link held its status and action;
+// at the old writer's loss it hands over, in one poll, the loss, the return, the held
+// status and the held answer. Step 3 flies that answer: no failsafe step, one rejoin.
+TEST(Controller, ARestartHeldDuringTheOldLeaseFliesTheStepInFlight) {
+  constexpr int kSteps = 8;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 24, kSteps);
+  class Promoting : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      if (step_ != 3 || !pending_) return FakeLink::poll(until, inbox);
+      if (++polls_at_3_ < 3) {  // the old process is dead: only uavs 0 and 2 answer
+        if (polls_at_3_ == 1) {
+          answer(inbox, 0);
+          answer(inbox, 2);
+        }
+        return;
+      }
+      inbox.add_lost(1);
+      inbox.add_rejoined(1);
+      link::AgentStatusMsg* st = inbox.next_status();
+      st->uav_id = 1;
+      st->mission_id = mission_id_;
+      st->state = link::Lifecycle::kActive;
+      answer(inbox, 1);
+      pending_ = false;
+    }
+    int polls_at_3_ = 0;
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  config.action_timeout = 5.0;  // a refused answer would stall the step this long
+  std::atomic<bool> stop{false};
+  testing::internal::CaptureStderr();
+  const auto t0 = Clock::now();
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  testing::internal::GetCapturedStderr();
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(2)) << "a step waited for its timeout";
+  ASSERT_EQ(run.step(), kSteps);
+  const gs::UavRecord& u = run.uavs()[1];
+  EXPECT_TRUE(u.flags.alive);
+  EXPECT_EQ(u.rejoins, 1);
+  EXPECT_EQ(u.flags.failsafe_steps, 0u);
+  EXPECT_EQ(run.total_missed(), 0u);
+  for (const gs::TrajectoryRow& row : run.trajectory()) {
+    if (row.uav == 1 && row.step > 0) {
+      EXPECT_EQ(row.u.x, 0.5) << "step " << row.step;
+    }
+  }
+  EXPECT_TRUE(r.error.empty()) << r.error;
+}
+
+// Two live participants claiming one UAV before the start (the link reports the conflict,
+// sender_book.hpp): the ground station refuses to start, naming the UAV and both
+// participants, in lockstep and in realtime; no step is flown.
+TEST(Controller, AConflictBeforeTheStartRefusesToStartNamingBoth) {
+  for (const gs::Mode mode : {gs::Mode::kLockstep, gs::Mode::kRealtime}) {
+    gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 25, 6);
+    class Conflicting : public FakeLink {
+     public:
+      using FakeLink::FakeLink;
+      void poll(Clock::time_point until, gs::Inbox& inbox) override {
+        FakeLink::poll(until, inbox);
+        if (++polls_ == 1) {  // with the first statuses, as discovery brings both
+          gs::Conflict c;
+          c.uav = 0;
+          c.bound.guid[0] = 0x01;
+          c.claimant.guid[0] = 0xf0;
+          c.claimant.guid[11] = 0x0d;
+          inbox.add_conflict(c);
+        }
+      }
+      int polls_ = 0;
+    } fake(run.num_agents());
+    gs::RunConfig config;
+    config.mode = mode;
+    std::atomic<bool> stop{false};
+    const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+    EXPECT_NE(r.error.find("uav 0 is claimed by two live participants: "
+                           "010000000000000000000000 (heard first) and "
+                           "f000000000000000000000" "0d"),
+              std::string::npos)
+        << gs::to_string(mode) << ": " << r.error;
+    EXPECT_NE(r.error.find("refusing to start"), std::string::npos) << r.error;
+    EXPECT_EQ(fake.state_batches_, 0) << gs::to_string(mode) << ": a step was flown";
+    EXPECT_EQ(run.step(), 0);
+  }
+}
+
+// A claim not settled yet holds the start back (the link says a claim is pending).
+TEST(Controller, APendingClaimHoldsTheStartBack) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 26, 4);
+  class Claimed : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      FakeLink::poll(until, inbox);
+      if (first_ == Clock::time_point{}) first_ = Clock::now();
+      if (Clock::now() - first_ < std::chrono::milliseconds(300)) inbox.claims_pending = 1;
+      if (state_batches_ == 0) last_unstarted_ = Clock::now();
+    }
+    Clock::time_point first_{}, last_unstarted_{};
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), 4);
+  EXPECT_GE(fake.last_unstarted_ - fake.first_, std::chrono::milliseconds(300));
+}
+
 // A liveliness lapse in lockstep (a lossy or cut link): uav 1 is reported lost while step 3
 // is awaited, and its answer to step 3 comes a few polls later. The step waits for it (it
 // was alive when the step started), applies its action, and it is alive again: the

@@ -29,6 +29,13 @@ struct Inbox {
   std::vector<int> lost;                   // UAV ids whose liveliness was lost
   std::vector<int> rejoined;  // lost UAV ids speaking again (a new bound writer, or liveliness back)
   std::vector<link::MissionInfo> commands; // operator commands (abort / replace); rare
+  std::vector<Conflict> conflicts;  // two live participants claiming one UAV (sender_book.hpp)
+  // Set by the link at each poll (sender_book.hpp): claims not settled yet (and status
+  // writers matched but not heard yet), and whether a binding was made or a claim raised in
+  // this poll. Before the start the loop decides
+  // nothing while a claim is pending or a binding is recent.
+  int claims_pending = 0;
+  bool bindings_changed = false;
   std::uint64_t dropped = 0;               // messages that found no room, since reserve()
 
   // A slot for one more action claiming `uav_id` (the caller fills it in); nullptr (and
@@ -61,6 +68,13 @@ struct Inbox {
     }
     lost.push_back(uav);
   }
+  void add_conflict(const Conflict& c) {
+    if (conflicts.size() == conflicts.capacity()) {
+      ++dropped;
+      return;
+    }
+    conflicts.push_back(c);
+  }
   void add_rejoined(int uav) {
     if (rejoined.size() == rejoined.capacity()) {
       ++dropped;
@@ -82,6 +96,9 @@ struct Inbox {
     lost.clear();
     rejoined.clear();
     commands.clear();
+    conflicts.clear();
+    claims_pending = 0;
+    bindings_changed = false;
   }
 
  private:
@@ -147,6 +164,9 @@ struct RunResult {
   std::uint64_t foreign_statuses = 0;
   std::uint64_t foreign_actions = 0;
   std::vector<SenderBook::Source> foreign_sources;
+  // Conflicts declared while flying (before the start one is an error): the UAV stayed
+  // with its bound writer, the claimant's samples were refused.
+  std::vector<Conflict> conflicts;
 };
 
 // Optional hooks: `progress` is called after each step and after each answered operator

@@ -1,7 +1,8 @@
 // The ground station's DDS adapter: GsLink over Fast DDS. Publishes the mission, the UAV
 // states and the mission status; receives actions, agent statuses, operator commands, and
 // liveliness changes of the UAVs' status writers. Each uav_id is bound to the writer of its
-// first status (sender_book.hpp); the mission writer's liveliness is asserted in poll().
+// first status, a second participant's claim is held until it is a restart or a conflict
+// (sender_book.hpp); the mission writer's liveliness is asserted in poll().
 #pragma once
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -79,6 +80,7 @@ class GsNode : public GsLink {
   };
 
   void lost_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h);
+  void matched_writer(const eprosima::fastrtps::rtps::InstanceHandle_t& h);
   void writer_back(const eprosima::fastrtps::rtps::InstanceHandle_t& h);
   void refuse_foreign(const char* what, int uav, const WriterId& from);
   void drain(Inbox& inbox);
@@ -93,7 +95,17 @@ class GsNode : public GsLink {
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> back_;
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> lost_taken_;
   std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> back_taken_;
+  // Status writers matched since the last poll (guarded by mutex_), and those matched but
+  // not heard yet (poll()'s): the start waits for their first status (controller.cpp).
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> matched_;
+  std::vector<eprosima::fastrtps::rtps::InstanceHandle_t> matched_taken_;
+  struct Unheard {
+    WriterId writer;
+    std::int64_t since_ns;
+  };
+  std::vector<Unheard> unheard_;
   SenderBook senders_{link::kMaxUavs};  // poll()'s thread only
+  std::uint64_t changes_seen_ = 0;      // senders_.changes() at the last poll
   link::LogLimit unbound_loss_log_;
   std::chrono::steady_clock::time_point last_assert_{};
 
