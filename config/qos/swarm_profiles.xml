@@ -252,7 +252,13 @@
          and that UAV was flown with its failsafe action for one step (trust_forged_uav under
          ASan, 2 of 36 runs). With KEEP_ALL a sample is never replaced: one that finds
          the instance full is refused and sent again by its reliable writer after the next
-         heartbeat (50 ms), so a forger can delay a real action but never remove it. -->
+         heartbeat (50 ms), so a forger can delay a real action but never remove it.
+         max_samples is max_instances x max_samples_per_instance (128 x 4): the history can
+         never be full while an instance has room, so the samples of other uav_ids (a
+         flood for 125 unknown ids) never take a known UAV's 4. The ground station takes
+         them at once and drops them; its inbox keeps room for each UAV of the mission
+         (Inbox::add_action, controller.hpp), so they cannot push a known one out there
+         either (issue 21). -->
     <data_reader profile_name="action_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -349,6 +355,15 @@
           <lease_duration><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
       </qos>
+      <!-- Heartbeat every 250 ms instead of the default 3 s: a status written before the
+           ground station's reader matched (transient local: a UAV, or another participant
+           claiming its id, that reported before the ground station started) reaches it
+           within one period. With 3 s the ground station decided its start without it
+           (trust_conflict_lockstep, 3 of 5 runs); it waits at most 1.5 s for a matched
+           status writer's first status (gs_node.cpp). -->
+      <times>
+        <heartbeatPeriod><nanosec>250000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <!-- KEEP_ALL, at most 4 samples per UAV, for the reason given at action_reader: a
          forger's status for a UAV can no longer replace that UAV's real status before the

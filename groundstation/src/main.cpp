@@ -399,10 +399,11 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
       std::printf("captures=%d\n", run.metrics().captures);
     }
     std::printf("collisions=%d\nobstacle_contacts=%d\nshield_interventions=%u\n"
-                "missed_deadlines=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
+                "missed_deadlines=%u\ngs_overruns=%u\nrejected_unknown=%u\nrefused_messages=%llu\n"
                 "dropped_messages=%llu\nstep_median_us=%.1f\nstep_p99_us=%.1f\n",
                 run.metrics().collisions, run.metrics().obstacle_contacts,
-                run.total_shield_interventions(), run.total_missed(), run.rejected_unknown(),
+                run.total_shield_interventions(), run.total_missed(), result.gs_overruns,
+                run.rejected_unknown(),
                 static_cast<unsigned long long>(node.refused()),
                 static_cast<unsigned long long>(result.dropped), t.median_us, t.p99_us);
     std::printf("ready_s=%.3f\n", result.ready_s);
@@ -428,6 +429,10 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
                   src.participant.participant_hex().c_str(), src.uav,
                   static_cast<unsigned long long>(src.statuses),
                   static_cast<unsigned long long>(src.actions));
+    }
+    for (const sg::Conflict& c : result.conflicts) {
+      std::printf("conflict=uav %d bound=%s claimant=%s\n", c.uav,
+                  c.bound.participant_hex().c_str(), c.claimant.participant_hex().c_str());
     }
     for (const sg::UavRecord& u : run.uavs()) {
       std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u rejoins=%d lost_steps=%u\n",
@@ -488,6 +493,9 @@ int main(int argc, char** argv) {
   swarm::process::SignalWatcher signals([&stop] { stop.request(); });
   try {
     const Mission mission = build_mission(o);
+    // Before any DDS entity or UAV process: an --out that cannot be written stops here,
+    // nothing flown (the outputs are written only once the mission has ended).
+    if (!o.out_dir.empty()) sg::prepare_out_dir(o.out_dir);
     o.dds.qos_file = swarm::dds::find_qos_file(o.dds.qos_file);
     o.dds.name = "swarm-groundstation";
     o.dds.discovery = swarm::dds::discovery_from_string(o.discovery);

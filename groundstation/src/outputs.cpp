@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -49,12 +52,30 @@ void write_text_file(const std::string& path, const std::string& text) {
 
 }  // namespace
 
+void prepare_out_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("--out " + dir + ": cannot create the directory: " + ec.message());
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error("--out " + dir + ": not a directory");
+  const fs::path probe = fs::path(dir) / ".swarm-groundstation-write-test";
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (!f) {
+    throw std::runtime_error("--out " + dir + ": cannot write in the directory: " +
+                             std::strerror(errno));
+  }
+  const bool ok = std::fputs("probe\n", f) >= 0;
+  const bool closed = std::fclose(f) == 0;
+  fs::remove(probe, ec);
+  if (!ok || !closed) throw std::runtime_error("--out " + dir + ": cannot write in the directory");
+}
+
 void write_trajectory_csv(const std::string& path, const MissionRun& run) {
   write_text_file(path, trajectory_csv(run));
 }
 
 std::string steps_csv(const RunResult& result) {
-  std::string out = "step,start_us,publish_us,step_us,missed,polls\n";
+  std::string out = "step,start_us,publish_us,step_us,missed,polls,gs_overrun\n";
   const std::size_t n = result.start_us.size();
   out.reserve(out.size() + n * 48);
   char row[160];
@@ -63,9 +84,10 @@ std::string steps_csv(const RunResult& result) {
     const auto at = [k](const std::vector<double>& v) { return k < v.size() ? v[k] : 0.0; };
     char step_text[32] = "";
     if (step_us >= 0.0) std::snprintf(step_text, sizeof step_text, "%.1f", step_us);
-    std::snprintf(row, sizeof row, "%zu,%.1f,%.1f,%s,%u,%.0f\n", k, result.start_us[k],
+    std::snprintf(row, sizeof row, "%zu,%.1f,%.1f,%s,%u,%.0f,%u\n", k, result.start_us[k],
                   at(result.phases.publish_us), step_text,
-                  k < result.missed.size() ? result.missed[k] : 0u, at(result.phases.polls));
+                  k < result.missed.size() ? result.missed[k] : 0u, at(result.phases.polls),
+                  k < result.gs_overrun.size() ? unsigned{result.gs_overrun[k]} : 0u);
     out += row;
   }
   return out;
@@ -213,6 +235,7 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     j["groups"] = groups;
   }
   j["missed_deadlines"] = run.total_missed();
+  j["gs_overruns"] = result.gs_overruns;  // the ground station's own, apart from the UAVs'
   j["rejected_unknown"] = run.rejected_unknown();
   // Who may say what (docs/security.md): samples refused because another writer is bound to
   // their uav_id, per source, and operator commands refused (wrong mission id).
@@ -225,6 +248,14 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
                           {"actions", result.foreign_actions},
                           {"sources", sources}};
   j["refused_commands"] = result.refused_commands;
+  // Two live participants claiming one UAV while flying (sender_book.hpp): it stayed with
+  // the one heard first.
+  json conflicts = json::array();
+  for (const Conflict& c : result.conflicts) {
+    conflicts.push_back({{"uav", c.uav}, {"bound", c.bound.participant_hex()},
+                         {"claimant", c.claimant.participant_hex()}});
+  }
+  j["conflicts"] = conflicts;
   const StepTimes t = step_times(result.step_us);
   j["step_time_us"] = {{"median", t.median_us}, {"p99", t.p99_us}, {"max", t.max_us},
                        {"steps", t.counted}};

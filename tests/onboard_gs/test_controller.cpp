@@ -5,9 +5,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
+
+#include <unistd.h>
 
 #include "alloc_counter.hpp"
 #include "swarm/groundstation/controller.hpp"
@@ -71,7 +76,7 @@ class FakeLink : public gs::GsLink {
   }
   // UAV `i`'s answer to the step awaited: the action (0.5, -0.5).
   void answer(gs::Inbox& inbox, int i) {
-    link::ActionMsg* slot = inbox.add_action();
+    link::ActionMsg* slot = inbox.add_action(i);
     ASSERT_NE(slot, nullptr);
     link::ActionMsg& a = *slot;
     a.uav_id = i;
@@ -254,6 +259,117 @@ TEST(Controller, ARestartedUavRejoinsAndIsAwaitedAgainInLockstep) {
   }
 }
 
+// A restart inside the old writer's lease (issue 21, item 13): the new process of uav 1
+// answered step 3 while the old writer still lived, so the link held its status and action;
+// at the old writer's loss it hands over, in one poll, the loss, the return, the held
+// status and the held answer. Step 3 flies that answer: no failsafe step, one rejoin.
+TEST(Controller, ARestartHeldDuringTheOldLeaseFliesTheStepInFlight) {
+  constexpr int kSteps = 8;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 24, kSteps);
+  class Promoting : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      if (step_ != 3 || !pending_) return FakeLink::poll(until, inbox);
+      if (++polls_at_3_ < 3) {  // the old process is dead: only uavs 0 and 2 answer
+        if (polls_at_3_ == 1) {
+          answer(inbox, 0);
+          answer(inbox, 2);
+        }
+        return;
+      }
+      inbox.add_lost(1);
+      inbox.add_rejoined(1);
+      link::AgentStatusMsg* st = inbox.next_status();
+      st->uav_id = 1;
+      st->mission_id = mission_id_;
+      st->state = link::Lifecycle::kActive;
+      answer(inbox, 1);
+      pending_ = false;
+    }
+    int polls_at_3_ = 0;
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  config.action_timeout = 5.0;  // a refused answer would stall the step this long
+  std::atomic<bool> stop{false};
+  testing::internal::CaptureStderr();
+  const auto t0 = Clock::now();
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  testing::internal::GetCapturedStderr();
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(2)) << "a step waited for its timeout";
+  ASSERT_EQ(run.step(), kSteps);
+  const gs::UavRecord& u = run.uavs()[1];
+  EXPECT_TRUE(u.flags.alive);
+  EXPECT_EQ(u.rejoins, 1);
+  EXPECT_EQ(u.flags.failsafe_steps, 0u);
+  EXPECT_EQ(run.total_missed(), 0u);
+  for (const gs::TrajectoryRow& row : run.trajectory()) {
+    if (row.uav == 1 && row.step > 0) {
+      EXPECT_EQ(row.u.x, 0.5) << "step " << row.step;
+    }
+  }
+  EXPECT_TRUE(r.error.empty()) << r.error;
+}
+
+// Two live participants claiming one UAV before the start (the link reports the conflict,
+// sender_book.hpp): the ground station refuses to start, naming the UAV and both
+// participants, in lockstep and in realtime; no step is flown.
+TEST(Controller, AConflictBeforeTheStartRefusesToStartNamingBoth) {
+  for (const gs::Mode mode : {gs::Mode::kLockstep, gs::Mode::kRealtime}) {
+    gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 25, 6);
+    class Conflicting : public FakeLink {
+     public:
+      using FakeLink::FakeLink;
+      void poll(Clock::time_point until, gs::Inbox& inbox) override {
+        FakeLink::poll(until, inbox);
+        if (++polls_ == 1) {  // with the first statuses, as discovery brings both
+          gs::Conflict c;
+          c.uav = 0;
+          c.bound.guid[0] = 0x01;
+          c.claimant.guid[0] = 0xf0;
+          c.claimant.guid[11] = 0x0d;
+          inbox.add_conflict(c);
+        }
+      }
+      int polls_ = 0;
+    } fake(run.num_agents());
+    gs::RunConfig config;
+    config.mode = mode;
+    std::atomic<bool> stop{false};
+    const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+    EXPECT_NE(r.error.find("uav 0 is claimed by two live participants: "
+                           "010000000000000000000000 (heard first) and "
+                           "f000000000000000000000" "0d"),
+              std::string::npos)
+        << gs::to_string(mode) << ": " << r.error;
+    EXPECT_NE(r.error.find("refusing to start"), std::string::npos) << r.error;
+    EXPECT_EQ(fake.state_batches_, 0) << gs::to_string(mode) << ": a step was flown";
+    EXPECT_EQ(run.step(), 0);
+  }
+}
+
+// A claim not settled yet holds the start back (the link says a claim is pending).
+TEST(Controller, APendingClaimHoldsTheStartBack) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 26, 4);
+  class Claimed : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      FakeLink::poll(until, inbox);
+      if (first_ == Clock::time_point{}) first_ = Clock::now();
+      if (Clock::now() - first_ < std::chrono::milliseconds(300)) inbox.claims_pending = 1;
+      if (state_batches_ == 0) last_unstarted_ = Clock::now();
+    }
+    Clock::time_point first_{}, last_unstarted_{};
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), 4);
+  EXPECT_GE(fake.last_unstarted_ - fake.first_, std::chrono::milliseconds(300));
+}
+
 // A liveliness lapse in lockstep (a lossy or cut link): uav 1 is reported lost while step 3
 // is awaited, and its answer to step 3 comes a few polls later. The step waits for it (it
 // was alive when the step started), applies its action, and it is alive again: the
@@ -396,7 +512,8 @@ TEST(Controller, RealtimeCountsMissesOfASilentUav) {
   }
   EXPECT_GT(r.start_us[kSteps - 1], 0.04e6 * (kSteps - 1)) << "steps 50 ms apart";
   const std::string csv = gs::steps_csv(r);
-  EXPECT_EQ(csv.rfind("step,start_us,publish_us,step_us,missed,polls\n0,", 0), 0u) << csv;
+  EXPECT_EQ(csv.rfind("step,start_us,publish_us,step_us,missed,polls,gs_overrun\n0,", 0), 0u)
+      << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), kSteps + 1) << csv;
   EXPECT_NE(csv.find(",,1,"), std::string::npos) << "empty step_us, 1 missed: " << csv;
 }
@@ -418,7 +535,63 @@ TEST(Controller, StepsCsvHasTheTimeOfEveryAnsweredStep) {
   EXPECT_NE(csv.find("\n3,"), std::string::npos) << csv;
 }
 
-// A flood: every poll brings far more actions (from an id no mission has) than the inbox
+// --out is checked before the flight (issue 21): a path that cannot be a directory is an
+// error naming it; a writable one is created and left without the probe file.
+TEST(Outputs, AnOutDirThatCannotBeWrittenIsRefusedNamingIt) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::path(testing::TempDir()) / ("gs_out_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const fs::path file = tmp / "a_file";
+  { std::FILE* f = std::fopen(file.c_str(), "w"); ASSERT_NE(f, nullptr); std::fclose(f); }
+  const std::string bad = (file / "out").string();
+  try {
+    gs::prepare_out_dir(bad);
+    ADD_FAILURE() << "no error for " << bad;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(gs::prepare_out_dir(file.string()), std::runtime_error);  // a file, not a dir
+  const fs::path good = tmp / "new" / "out";
+  EXPECT_NO_THROW(gs::prepare_out_dir(good.string()));
+  EXPECT_TRUE(fs::is_directory(good));
+  EXPECT_TRUE(fs::is_empty(good)) << "the probe file was left behind";
+  fs::remove_all(tmp);
+}
+
+// Realtime: the ground station itself stalls for four periods (a slow hook after step 3).
+// That is its overrun, counted apart, and the schedule starts again from the next step:
+// the UAVs, which answer every step at once, miss no deadline (issue 21: the deadlines
+// stayed in the past and the next steps flew every UAV with its failsafe action).
+TEST(Controller, AGroundStationStallIsItsOverrunAndTheScheduleResyncs) {
+  constexpr int kSteps = 10;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 23, kSteps);
+  FakeLink fake(run.num_agents());
+  gs::RunConfig config;
+  config.mode = gs::Mode::kRealtime;
+  config.rate_hz = 20.0;  // 50 ms a step
+  gs::Hooks hooks;
+  hooks.progress = [](const gs::MissionRun& r) {
+    if (r.step() == 4) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  };
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop, hooks);
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), kSteps);
+  EXPECT_EQ(run.total_missed(), 0u) << "the ground station's stall was counted as UAV misses";
+  for (const gs::UavRecord& u : run.uavs()) {
+    EXPECT_EQ(u.flags.failsafe_steps, 0u) << "uav " << u.flags.uav_id;
+  }
+  ASSERT_EQ(r.gs_overrun.size(), static_cast<std::size_t>(kSteps));
+  EXPECT_EQ(r.gs_overrun[4], 1u) << "the step after the stall is the overrun";
+  EXPECT_GE(r.gs_overruns, 1u);
+  EXPECT_LE(r.gs_overruns, 3u) << "the schedule did not re-sync";
+  const std::string csv = gs::steps_csv(r);
+  EXPECT_NE(csv.find("\n4,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",1\n5,"), std::string::npos) << "step 4's gs_overrun: " << csv;
+}
+
+// A flood: every poll brings// A flood: every poll brings// A flood: every poll brings far more actions (from an id no mission has) than the inbox
 // holds. The loop's work and memory per poll stay bounded, the excess is counted, every
 // rejection is counted, and the log says so a few times, not once per action.
 TEST(Controller, FloodIsBoundedCountedAndLoggedAtALimitedRate) {
@@ -433,7 +606,7 @@ TEST(Controller, FloodIsBoundedCountedAndLoggedAtALimitedRate) {
       FakeLink::poll(until, inbox);  // the real UAVs' answers first
       for (int k = 0; k < kFlood; ++k) {
         ++offered_;
-        link::ActionMsg* a = inbox.add_action();
+        link::ActionMsg* a = inbox.add_action(99);
         if (!a) continue;  // full: dropped and counted by the inbox
         a->uav_id = 99;
         a->mission_id = mission_id_;
@@ -471,6 +644,44 @@ TEST(Controller, FloodIsBoundedCountedAndLoggedAtALimitedRate) {
   EXPECT_GE(lines, 1u);
   EXPECT_LE(lines, 10u) << "one log line per rejected action";
   EXPECT_EQ(fake.allocations_, 0u) << "the flooded execution phase allocated";
+}
+
+// A flood for 125 unknown uav ids (8 actions each) handed over before the real answers
+// in every poll (DDS gives no order between writers): each UAV of the mission has its own
+// room in the inbox, so every step flies the three real actions, never the failsafe after
+// the timeout (issue 21: 1 of 5 lockstep runs lost a whole step's answers).
+TEST(Controller, AFloodForUnknownIdsNeverPushesAKnownUavsAnswerOut) {
+  constexpr int kSteps = 6;
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 22, kSteps);
+  class FloodFirst : public FakeLink {
+   public:
+    using FakeLink::FakeLink;
+    void poll(Clock::time_point until, gs::Inbox& inbox) override {
+      for (int id = 3; id < 128; ++id) {
+        for (int k = 0; k < 8; ++k) {
+          link::ActionMsg* a = inbox.add_action(id);
+          if (!a) continue;  // no room for it: dropped and counted
+          a->uav_id = id;
+          a->mission_id = mission_id_;
+          a->step = step_;
+        }
+      }
+      FakeLink::poll(until, inbox);
+    }
+  } fake(run.num_agents());
+  gs::RunConfig config;
+  config.action_timeout = 0.3;  // a lost answer shows as a failsafe step, quickly
+  std::atomic<bool> stop{false};
+  testing::internal::CaptureStderr();
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  testing::internal::GetCapturedStderr();
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(run.step(), kSteps);
+  EXPECT_EQ(run.total_missed(), 0u);
+  for (const gs::UavRecord& u : run.uavs()) {
+    EXPECT_EQ(u.flags.failsafe_steps, 0u) << "uav " << u.flags.uav_id;
+  }
+  EXPECT_GT(r.dropped, 0u) << "the flood found room for all of it";
 }
 
 }  // namespace

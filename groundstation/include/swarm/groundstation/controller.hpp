@@ -2,6 +2,7 @@
 // which the DDS adapter (gs_node.hpp) implements and a test may fake.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -28,11 +29,26 @@ struct Inbox {
   std::vector<int> lost;                   // UAV ids whose liveliness was lost
   std::vector<int> rejoined;  // lost UAV ids speaking again (a new bound writer, or liveliness back)
   std::vector<link::MissionInfo> commands; // operator commands (abort / replace); rare
+  std::vector<Conflict> conflicts;  // two live participants claiming one UAV (sender_book.hpp)
+  // Set by the link at each poll (sender_book.hpp): claims not settled yet (and status
+  // writers matched but not heard yet), and whether a binding was made or a claim raised in
+  // this poll. Before the start the loop decides
+  // nothing while a claim is pending or a binding is recent.
+  int claims_pending = 0;
+  bool bindings_changed = false;
   std::uint64_t dropped = 0;               // messages that found no room, since reserve()
 
-  // A slot for one more action; nullptr (and counted) when the inbox is full.
-  link::ActionMsg* add_action() {
-    if (actions.size() == actions.capacity()) return drop<link::ActionMsg>();
+  // A slot for one more action claiming `uav_id` (the caller fills it in); nullptr (and
+  // counted) when that sender's room is full. Each of the mission's UAVs has its own room
+  // (kActionsPerUav per poll) and every other uav_id shares kActionsOther, so a flood for
+  // unknown ids can never push a known UAV's answer out (issue 21).
+  link::ActionMsg* add_action(int uav_id) {
+    std::uint8_t& used = uav_id >= 0 && uav_id < static_cast<int>(actions_of_.size())
+                             ? actions_of_[static_cast<std::size_t>(uav_id)]
+                             : actions_other_;
+    const std::uint8_t room = &used == &actions_other_ ? kActionsOther : kActionsPerUav;
+    if (used >= room || actions.size() == actions.capacity()) return drop<link::ActionMsg>();
+    ++used;
     return &actions.emplace_back();
   }
   // A slot for one more status, reusing an earlier one's string capacity; nullptr (and
@@ -52,6 +68,13 @@ struct Inbox {
     }
     lost.push_back(uav);
   }
+  void add_conflict(const Conflict& c) {
+    if (conflicts.size() == conflicts.capacity()) {
+      ++dropped;
+      return;
+    }
+    conflicts.push_back(c);
+  }
   void add_rejoined(int uav) {
     if (rejoined.size() == rejoined.capacity()) {
       ++dropped;
@@ -59,17 +82,28 @@ struct Inbox {
     }
     rejoined.push_back(uav);
   }
+  // Per poll: a few answers per UAV (late and duplicate ones, a resent step), and a
+  // little room for every other uav_id together (rejected by the mission, but counted).
+  static constexpr std::uint8_t kActionsPerUav = 4;
+  static constexpr std::uint8_t kActionsOther = 16;
   // Room for the statuses and actions of `uavs` UAVs (configure phase).
   void reserve(int uavs);
   void clear() {
     actions.clear();
+    std::fill(actions_of_.begin(), actions_of_.end(), std::uint8_t{0});
+    actions_other_ = 0;
     status_count = 0;
     lost.clear();
     rejoined.clear();
     commands.clear();
+    conflicts.clear();
+    claims_pending = 0;
+    bindings_changed = false;
   }
 
  private:
+  std::vector<std::uint8_t> actions_of_;  // actions taken this poll, per UAV of the mission
+  std::uint8_t actions_other_ = 0;        // ... for every other uav_id together
   template <typename T>
   T* drop() {
     ++dropped;
@@ -112,6 +146,11 @@ struct RunResult {
   // many UAVs missed its deadline (flown with the failsafe action while alive).
   std::vector<double> start_us;
   std::vector<std::uint32_t> missed;
+  // Realtime: steps whose states went out more than half a period after their scheduled
+  // start, the ground station's own overrun (it stalled), not a UAV's miss; the schedule
+  // starts again from such a step (a whole period for its answers). Per step 0/1, and all.
+  std::vector<std::uint8_t> gs_overrun;
+  std::uint32_t gs_overruns = 0;
   double flight_s = 0.0;      // from the first step's states to the end of the last step
   double flight_start_monotonic_s = 0.0;  // when the flight began (CLOCK_MONOTONIC, s)
   double flight_cpu_s = 0.0;  // CPU of the whole process (every thread) meanwhile
@@ -125,6 +164,9 @@ struct RunResult {
   std::uint64_t foreign_statuses = 0;
   std::uint64_t foreign_actions = 0;
   std::vector<SenderBook::Source> foreign_sources;
+  // Conflicts declared while flying (before the start one is an error): the UAV stayed
+  // with its bound writer, the claimant's samples were refused.
+  std::vector<Conflict> conflicts;
 };
 
 // Optional hooks: `progress` is called after each step and after each answered operator
