@@ -36,6 +36,12 @@ shield:
   enabled: true              # fly with it (swarm-trainer eval and swarm-onboard alike)
   margin: 0.1                # m kept beyond the sum of the two radii (tuned: docs/shield.md)
   horizon: 6                 # steps predicted
+  # The world's contact forces predicted too, over the whole horizon with the crowd escape
+  # (docs/shield.md), as the reconnaissance missions do: a swarm packs more UAVs around each
+  # one than navigate.yaml's 3, and without them the shield let about ten times more avoidable
+  # collisions through at N = 6 and 30 (hand runs on a shared actor in development, not kept).
+  contacts: true
+  crowd: true
 # `run:` is read by swarm-groundstation (every key optional; command-line options override).
 run:
   seed: 1                # episode seed: the world resets as `swarm-trainer eval --seed S`, episode 0
