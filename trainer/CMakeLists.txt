@@ -1,5 +1,6 @@
 # The offline trainer: MLP, Adam, replay, MADDPG/DDPG learner, training loop, evaluation
-# rollouts (shared with the ground station) and the swarm-trainer CLI. No DDS.
+# rollouts (shared with the ground station), new examples for model files (reexample) and the
+# swarm-trainer CLI. No DDS.
 add_library(swarm_trainer
   src/mlp.cpp
   src/optim.cpp
@@ -11,6 +12,7 @@ add_library(swarm_trainer
   src/bench.cpp
   src/oracle.cpp
   src/recon_eval.cpp
+  src/reexample.cpp
   src/shared_learner.cpp
   src/shared_train.cpp
 )

@@ -9,7 +9,8 @@ add_executable(trainer_tests
   test_cli.cpp
   test_eval.cpp
   test_eval_navgroups.cpp
-  test_shared.cpp)
+  test_shared.cpp
+  test_reexample.cpp)
 target_link_libraries(trainer_tests PRIVATE swarm::trainer swarm::warnings GTest::gtest_main
   nlohmann_json::nlohmann_json)
 # test_cli.cpp runs the real program.
@@ -43,3 +44,15 @@ if(TARGET swarm_groundstation)
       test $rc -ne 0; grep -q '3 model files (trained for 3 UAVs) but .*navigate6.yaml has 6 UAVs' \"$3/gs_n_mismatch.err\""
       sh $<TARGET_FILE:swarm_groundstation> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# swarm-trainer reexample in a fresh process, on a copy of models/navigate1: new examples
+# (32, printed), the same flight as the original (eval prints the same table: the weights
+# are unchanged), --help names --episodes, and a missing folder is a usage error (2).
+add_test(NAME functional_trainer_reexample
+  COMMAND sh -c "set -e; t=\"$1\"; d=\"$3/reexample_navigate1\"; rm -rf \"$d\"; cp -r \"$2/models/navigate1\" \"$d\"; \
+    \"$t\" reexample \"$d\" --episodes 3 > \"$d.out\"; grep -q 'agent0.actor: 32 examples, format version 2' \"$d.out\"; \
+    \"$t\" eval --models \"$2/models/navigate1\" --episodes 20 > \"$d.a\"; \"$t\" eval --models \"$d\" --episodes 20 > \"$d.b\"; \
+    cmp \"$d.a\" \"$d.b\"; \"$t\" reexample --help | grep -q -- --episodes; \
+    rc=0; \"$t\" reexample \"$d.missing\" 2> /dev/null || rc=$?; test $rc -eq 2; \
+    rm -rf \"$d\" \"$d.out\" \"$d.a\" \"$d.b\""
+    sh $<TARGET_FILE:swarm-trainer> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

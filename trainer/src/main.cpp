@@ -19,6 +19,7 @@
 #include "swarm/trainer/config.hpp"
 #include "swarm/plan/recon_config.hpp"
 #include "swarm/trainer/recon_eval.hpp"
+#include "swarm/trainer/reexample.hpp"
 #include "swarm/trainer/rollout.hpp"
 #include "swarm/trainer/shared.hpp"
 #include "swarm/trainer/train.hpp"
@@ -355,6 +356,34 @@ int cmd_eval(const EvalArgs& a) {
   return 0;
 }
 
+// `reexample DIR...`: each folder's agent<i>.actor files rewritten with new examples
+// (reexample.hpp); the folder's files are all chosen before any is written.
+int cmd_reexample(const std::vector<std::string>& dirs, int episodes, std::uint64_t seed) {
+  for (const std::string& dir : dirs) {
+    const std::vector<std::string> files = policy::model_files(dir);
+    std::vector<policy::Actor> actors;
+    std::vector<std::string> old_sums;
+    for (const std::string& f : files) {
+      const std::vector<std::uint8_t> bytes = policy::read_model_file(f);
+      actors.push_back(policy::decode_actor(bytes, f));
+      old_sums.push_back(policy::actor_checksum(bytes));
+    }
+    const std::vector<policy::Actor> fresh = trainer::reexample(actors, dir, seed, episodes);
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      policy::save_actor(files[i], fresh[i]);
+      const trainer::Saturation was = trainer::example_saturation(actors[i].meta);
+      const trainer::Saturation now = trainer::example_saturation(fresh[i].meta);
+      std::printf("%s: %zu examples, format version %u (was %zu, version %u); outputs unsaturated (|y| < 0.9) %zu "
+                  "of %zu (was %zu of %zu); checksum %s -> %s\n",
+                  files[i].c_str(), fresh[i].meta.num_examples(), fresh[i].meta.format_version,
+                  actors[i].meta.num_examples(), actors[i].meta.format_version, now.unsaturated, now.outputs,
+                  was.unsaturated, was.outputs, old_sums[i].c_str(),
+                  policy::actor_checksum(policy::read_model_file(files[i])).c_str());
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -407,8 +436,27 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", bo.threads, "learner threads")->check(CLI::Range(1, 64));
   bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")->check(CLI::Range(1, 100000));
 
+  std::vector<std::string> rx_dirs;
+  int rx_episodes = 20;
+  std::uint64_t rx_seed = 1;
+  CLI::App* rx = app.add_subcommand(
+      "reexample",
+      "rewrite the examples of model files (docs/model-format.md): chosen again from the observations of "
+      "episodes of the world stored in them, flown by them; weights and the other fields unchanged (a "
+      "version-1 file becomes version 2 with the same world)");
+  rx->add_option("DIR", rx_dirs, "model folders, each with agent0.actor, agent1.actor, ...")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  rx->add_option("--episodes", rx_episodes, "episodes observed per folder")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  rx->add_option("--seed", rx_seed, "episode seed (episode e resets with Rng((seed << 32) + e)) and example seed")
+      ->capture_default_str()
+      ->check(CLI::Range(0ULL, 4294967295ULL));
+
   SWARM_CLI_PARSE(app, argc, argv);
   try {
+    if (*rx) return cmd_reexample(rx_dirs, rx_episodes, rx_seed);
     if (*train) return cmd_train(ta);
     if (*eval) return cmd_eval(ea);
     if (*bench) return swarm::trainer::run_bench(bo);
