@@ -4,6 +4,7 @@
 add_executable(policy_tests
   test_model_file.cpp
   test_model_examples.cpp
+  test_shipped_examples.cpp
   test_actor_runner.cpp
   test_model_set.cpp
   test_shared_model.cpp
