@@ -20,3 +20,12 @@ add_test(NAME conformance_replay_detects_one_ulp
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/replay_detects_one_ulp.py
     $<TARGET_FILE:swarm-sim> ${PROJECT_SOURCE_DIR}/tests/data/conformance/spread_05.json
     ${CMAKE_CURRENT_BINARY_DIR}/replay_ulp)
+
+# swarm-sim spawns (docs/results/spawns/overlaps.txt): with pads 0.45 m apart (more than two
+# radii of 0.15 m) no reset starts overlapping; with MPE spawns some do; --help names --resets.
+add_test(NAME functional_sim_spawns
+  COMMAND sh -c "set -e; s=\"$1\"; m=\"$2/config/missions/reconnaissance6.yaml\"; \
+    \"$s\" spawns --mission \"$m\" --resets 500 | grep -q ' 500 resets .*: 0 start with'; \
+    \"$s\" spawns --mission \"$m\" --resets 500 --spawn-separation 0 | grep -q ': [1-9][0-9]* start with'; \
+    \"$s\" spawns --help | grep -q -- --resets"
+    sh $<TARGET_FILE:swarm-sim> ${PROJECT_SOURCE_DIR})

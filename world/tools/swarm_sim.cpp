@@ -1,6 +1,7 @@
 // swarm-sim: the world on its own. `replay` runs a golden MPE episode through the world
 // (and checks it), `bench` measures env steps per second, `rollout` runs one seeded
-// episode of a mission file with random actions and prints what happened.
+// episode of a mission file with random actions and prints what happened, `spawns` counts
+// the resets whose agents start overlapping.
 #include "swarm/cli/parse.hpp"
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "swarm/world/config.hpp"
+#include "swarm/world/episode.hpp"
 #include "swarm/world/world.hpp"
 
 namespace sw = swarm::world;
@@ -261,6 +263,32 @@ int run_rollout(const std::string& path, std::uint64_t seed) {
   return 0;
 }
 
+// `spawns`: resets 0..n-1 by the seed rule of swarm-trainer eval (world/episode.hpp); how
+// many start with at least one UAV pair overlapping (world::metrics, the spawn_overlaps of
+// eval). separation >= 0 overrides world.spawn_separation.
+int run_spawns(const std::string& path, int n, std::uint64_t seed, double separation) {
+  sw::MissionParams p = sw::load_mission_file(path).params;
+  if (separation >= 0.0) {
+    p.spawn_separation = separation;
+    sw::validate(p);
+  }
+  int with = 0;
+  long pairs = 0;
+  for (int e = 0; e < n; ++e) {
+    sw::Rng rng(sw::episode_seed(seed, static_cast<std::uint64_t>(e)));
+    const sw::State s = sw::reset(p, rng);
+    const int overlapping = sw::metrics(p, s).uav_collisions;
+    with += overlapping > 0;
+    pairs += overlapping;
+  }
+  std::printf("%s: %d UAVs of radius %.3g m spawned in U[-%.3g, %.3g]^2 m, spawn_separation %.3g m; %d resets "
+              "(seed %llu, episode e resets with Rng((seed << 32) + e)): %d start with a UAV pair overlapping "
+              "(%.1f %%), %.3f overlapping pairs per reset\n",
+              path.c_str(), p.num_uavs, p.uav.size, p.agent_spawn, p.agent_spawn, p.spawn_separation, n,
+              static_cast<unsigned long long>(seed), with, 100.0 * with / n, static_cast<double>(pairs) / n);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -285,11 +313,24 @@ int main(int argc, char** argv) {
   rollout->add_option("--mission", mission, "mission YAML file")->required();
   rollout->add_option("--seed", seed, "reset and action seed");
 
+  auto* spawns = app.add_subcommand("spawns", "How many resets of a mission start with UAVs overlapping");
+  std::string spawns_mission;
+  int resets = 10000;
+  std::uint64_t spawns_seed = 100000;
+  double separation = -1.0;
+  spawns->add_option("--mission", spawns_mission, "mission YAML file")->required();
+  spawns->add_option("--resets", resets, "resets counted")->capture_default_str()->check(CLI::Range(1, 100000000));
+  spawns->add_option("--seed", spawns_seed, "seed, as swarm-trainer eval --seed")->capture_default_str();
+  spawns->add_option("--spawn-separation", separation,
+                     "m between the agents at reset (overrides world.spawn_separation; 0: MPE spawns)")
+      ->check(CLI::Range(0.0, 100.0));
+
   SWARM_CLI_PARSE(app, argc, argv);
   try {
     if (*replay) return run_replay(file, check);
     if (*bench) return run_bench(seconds);
     if (*rollout) return run_rollout(mission, seed);
+    if (*spawns) return run_spawns(spawns_mission, resets, spawns_seed, separation);
   } catch (const std::exception& e) {
     std::cerr << "swarm-sim: error: " << e.what() << "\n";
     return 2;
