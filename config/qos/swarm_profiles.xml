@@ -250,7 +250,7 @@
          a UAV (it answers every step it sees; after a wait for a core, several at once)
          pushed the real UAV's action out of the instance before the ground station took it,
          and that UAV was flown with its failsafe action for one step (trust_forged_uav under
-         ASan, 2 of 36 runs). With KEEP_ALL a sample is never replaced: one that finds
+         ASan, in a few runs by hand; docs/checks.md). With KEEP_ALL a sample is never replaced: one that finds
          the instance full is refused and sent again by its reliable writer after the next
          heartbeat (50 ms), so a forger can delay a real action but never remove it.
          max_samples is max_instances x max_samples_per_instance (128 x 4): the history can
