@@ -236,8 +236,9 @@
              action is still unacknowledged when the next is written (the ground station
              acknowledges on heartbeats), so Fast DDS sent a heartbeat with every action and
              the ground station answered each with an ACKNACK, one more datagram per UAV and
-             step (strace of one onboard at 30 UAVs, 100 Hz: 72 ACKNACKs a second received
-             with it, 17 without; docs/scale.md). The periodic heartbeat below repairs a lost
+             step (seen by hand with strace on one onboard at 30 UAVs, 100 Hz: an ACKNACK for
+             nearly every action with it, only those answering the 50 ms heartbeat without;
+             the counts were not kept; docs/scale.md). The periodic heartbeat below repairs a lost
              action within 50 ms, as before. -->
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>

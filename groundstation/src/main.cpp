@@ -502,9 +502,10 @@ int main(int argc, char** argv) {
     if (o.dds.identity.empty()) o.dds.identity = "groundstation";
     // Declared before the node, so destroyed after it: the UAV processes are stopped only
     // once this participant is gone. Debian's Fast DDS 2.9.1 aborted the ground station
-    // (an assertion in PDP::check_remote_participant_liveliness) in 4 of about 150 missions
-    // of 30 UAVs when all of them left at once while its participant still ran, and nothing
-    // after that point was written (docs/scale.md, "The ground station aborted at the end").
+    // (an assertion in PDP::check_remote_participant_liveliness) in a few missions of 30
+    // UAVs (counted by hand, not kept) when all of them left at once while its participant
+    // still ran, and nothing after that point was written (docs/scale.md, "The ground
+    // station aborted at the end").
     std::unique_ptr<sg::OnboardLauncher> launcher;
     sg::GsNode node(o.dds);
     const swarm::process::StopRequest::Attachment attached(stop, [&node] { node.wake(); });
