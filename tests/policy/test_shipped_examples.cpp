@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -20,9 +19,10 @@ namespace swarm::policy {
 namespace {
 
 const char* const kShipped[] = {
-    "navigate/agent0.actor",  "navigate/agent1.actor",  "navigate/agent2.actor",  "navigate1/agent0.actor",
-    "navigate6/agent0.actor", "navigate6/agent1.actor", "navigate6/agent2.actor", "navigate6/agent3.actor",
-    "navigate6/agent4.actor", "navigate6/agent5.actor", "roundup/agent0.actor",   "roundup/agent1.actor",
+    "navigate/agent0.actor",  "navigate/agent1.actor",  "navigate/agent2.actor",
+    "navigate1/agent0.actor", "navigate6/agent0.actor", "navigate6/agent1.actor",
+    "navigate6/agent2.actor", "navigate6/agent3.actor", "navigate6/agent4.actor",
+    "navigate6/agent5.actor", "roundup/agent0.actor",   "roundup/agent1.actor",
     "roundup/agent2.actor",   "roundup/agent3.actor"};
 
 constexpr int kWeightsPerLayer = 20;  // single weights edited per layer and file (biases included)
@@ -138,13 +138,18 @@ TEST(ShippedModelExamples, CatchSingleWeightEdits) {
     }
   }
   auto line = [](const char* what, const Tally& t) {
-    std::printf("  %-16s caught %4zu of %4zu edits; of the %4zu that change an output on some probe, %4zu\n", what,
-                t.caught, t.tried, t.observable, t.caught);
+    std::printf(
+        "  %-16s caught %4zu of %4zu edits; of the %4zu that change an output on some probe, "
+        "%4zu\n",
+        what, t.caught, t.tried, t.observable, t.caught);
   };
-  std::printf("shipped models (%zu files), single weights edited (sign flipped, doubled), checksum recomputed:\n",
-              sizeof kShipped / sizeof kShipped[0]);
+  std::printf(
+      "shipped models (%zu files), single weights edited (sign flipped, doubled), checksum "
+      "recomputed:\n",
+      sizeof kShipped / sizeof kShipped[0]);
   line("all", all);
-  for (std::size_t li = 0; li < per_layer.size(); ++li) line(("layer " + std::to_string(li)).c_str(), per_layer[li]);
+  for (std::size_t li = 0; li < per_layer.size(); ++li)
+    line(("layer " + std::to_string(li)).c_str(), per_layer[li]);
   for (const auto& [dir, t] : per_folder) line(("models/" + dir).c_str(), t);
   // The examples catch most of the edits that change what the actor computes, in every
   // layer (what they cannot catch: docs/model-format.md).

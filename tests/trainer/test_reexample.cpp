@@ -18,7 +18,8 @@ namespace {
 // A 3-UAV team of random actors with the meta of the version-1 test file (its training
 // config overrides episode_length to 7 and the reward to paper).
 std::vector<sp::Actor> v1_team() {
-  const sp::Actor v1 = sp::load_actor(SWARM_SOURCE_DIR "/tests/data/models/v1_navigate_overridden.actor");
+  const sp::Actor v1 =
+      sp::load_actor(SWARM_SOURCE_DIR "/tests/data/models/v1_navigate_overridden.actor");
   std::vector<sp::Actor> team;
   for (int i = 0; i < 3; ++i) {
     sp::ActorMeta m = v1.meta;
@@ -93,7 +94,8 @@ TEST(Reexample, RefusesATeamThatIsNotTheMissions) {
     st::reexample(team, "two", 1, 1);
     FAIL() << "two actors for three UAVs";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("two: 2 actor files, its mission has 3 agents"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("two: 2 actor files, its mission has 3 agents"),
+              std::string::npos)
         << e.what();
   }
   team = v1_team();

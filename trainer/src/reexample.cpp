@@ -13,13 +13,14 @@
 namespace swarm::trainer {
 
 std::vector<std::vector<float>> observe_episodes(const world::MissionParams& p,
-                                                 const std::vector<policy::Actor>& actors, std::uint64_t seed,
-                                                 int episodes) {
+                                                 const std::vector<policy::Actor>& actors,
+                                                 std::uint64_t seed, int episodes) {
   const int n = world::num_agents(p);
-  if (p.group_size > 0) throw std::invalid_argument("observe_episodes: a mission in groups is not supported");
+  if (p.group_size > 0)
+    throw std::invalid_argument("observe_episodes: a mission in groups is not supported");
   if (static_cast<int>(actors.size()) != n) {
-    throw std::invalid_argument("observe_episodes: " + std::to_string(actors.size()) + " actors for " +
-                                std::to_string(n) + " agents");
+    throw std::invalid_argument("observe_episodes: " + std::to_string(actors.size()) +
+                                " actors for " + std::to_string(n) + " agents");
   }
   std::vector<std::size_t> offset(static_cast<std::size_t>(n) + 1, 0);
   for (int i = 0; i < n; ++i) {
@@ -35,10 +36,12 @@ std::vector<std::vector<float>> observe_episodes(const world::MissionParams& p,
     // The states the actors act on: the reset one and every one after a step but the last.
     for (int t = 0; t < p.episode_length; ++t) {
       world::observe_all(p, s, obs);
-      for (int i = 0; i < n; ++i) out[i].insert(out[i].end(), obs.begin() + offset[i], obs.begin() + offset[i + 1]);
+      for (int i = 0; i < n; ++i)
+        out[i].insert(out[i].end(), obs.begin() + offset[i], obs.begin() + offset[i + 1]);
       policy.act(p, s, rng, u.data());
       world::step(p, s, u.data());
-      if (world::all_targets_struck(p, s)) break;  // strike: the episode ends, as in rollout_episode
+      if (world::all_targets_struck(p, s))
+        break;  // strike: the episode ends, as in rollout_episode
     }
   }
   return out;
@@ -55,23 +58,25 @@ policy::ActorMeta as_version2(const policy::ActorMeta& meta, const std::string& 
   }
   policy::ActorMeta out = meta;
   out.mission_config = world::mission_yaml(
-      p, "The world this model was trained in: its version-1 mission file with the training config's\n"
-         "overrides applied (rewritten as format version 2 by swarm-trainer reexample).");
+      p,
+      "The world this model was trained in: its version-1 mission file with the training config's\n"
+      "overrides applied (rewritten as format version 2 by swarm-trainer reexample).");
   if (rest.size() > 0) out.mission_config += YAML::Dump(rest) + "\n";
   out.format_version = 2;
   // The new text must read back as the same world and the same other sections.
   const world::MissionFile before = mission_from_meta(meta, what);
   const world::MissionFile after = mission_from_meta(out, what + " (rewritten)");
   if (world::mission_yaml(after.params, "") != world::mission_yaml(before.params, "") ||
-      YAML::Dump(after.shield) != YAML::Dump(before.shield) || YAML::Dump(after.run) != YAML::Dump(before.run) ||
-      after.kind != before.kind) {
-    throw world::ConfigError(what + ": mission_config: the version-2 text does not read back as the stored world");
+      YAML::Dump(after.shield) != YAML::Dump(before.shield) ||
+      YAML::Dump(after.run) != YAML::Dump(before.run) || after.kind != before.kind) {
+    throw world::ConfigError(
+        what + ": mission_config: the version-2 text does not read back as the stored world");
   }
   return out;
 }
 
-std::vector<policy::Actor> reexample(const std::vector<policy::Actor>& actors, const std::string& dir,
-                                     std::uint64_t seed, int episodes) {
+std::vector<policy::Actor> reexample(const std::vector<policy::Actor>& actors,
+                                     const std::string& dir, std::uint64_t seed, int episodes) {
   if (actors.empty()) throw std::runtime_error(dir + ": no agent0.actor in this directory");
   const std::string first = policy::model_path(dir, 0);
   const world::MissionParams p = params_from_meta(actors[0].meta, first);
@@ -79,18 +84,22 @@ std::vector<policy::Actor> reexample(const std::vector<policy::Actor>& actors, c
   for (std::size_t i = 0; i < actors.size(); ++i) {
     const std::string path = policy::model_path(dir, static_cast<int>(i));
     const policy::ActorMeta& m = actors[i].meta;
-    if (policy::is_shared(m)) throw std::runtime_error(path + ": role shared: reexample takes agent<i>.actor files");
+    if (policy::is_shared(m))
+      throw std::runtime_error(path + ": role shared: reexample takes agent<i>.actor files");
     if (world::mission_yaml(params_from_meta(m, path), "") != world_text) {
       throw std::runtime_error(path + ": mission_config: another world than " + first + "'s");
     }
     if (m.agent_index != static_cast<int>(i)) {
-      throw std::runtime_error(path + ": agent index " + std::to_string(m.agent_index) + ", expected " +
-                               std::to_string(i));
+      throw std::runtime_error(path + ": agent index " + std::to_string(m.agent_index) +
+                               ", expected " + std::to_string(i));
     }
   }
-  if (p.group_size > 0) throw std::runtime_error(first + ": mission_config: group_size: missions in groups are not supported");
+  if (p.group_size > 0)
+    throw std::runtime_error(first +
+                             ": mission_config: group_size: missions in groups are not supported");
   if (static_cast<int>(actors.size()) != world::num_agents(p)) {
-    throw std::runtime_error(dir + ": " + std::to_string(actors.size()) + " actor files, its mission has " +
+    throw std::runtime_error(dir + ": " + std::to_string(actors.size()) +
+                             " actor files, its mission has " +
                              std::to_string(world::num_agents(p)) + " agents");
   }
   for (std::size_t i = 0; i < actors.size(); ++i) {

@@ -18,8 +18,8 @@ namespace swarm::trainer {
 // observations, obs_dim(p, i) floats each, the reset state's first. Navigate or roundup
 // without groups, one actor per agent in agent order.
 std::vector<std::vector<float>> observe_episodes(const world::MissionParams& p,
-                                                 const std::vector<policy::Actor>& actors, std::uint64_t seed,
-                                                 int episodes);
+                                                 const std::vector<policy::Actor>& actors,
+                                                 std::uint64_t seed, int episodes);
 
 // The meta of a version-1 file made into a version-2 one: mission_config becomes the
 // effective world (world::mission_yaml of trainer::params_from_meta, the training config's
@@ -33,8 +33,8 @@ policy::ActorMeta as_version2(const policy::ActorMeta& meta, const std::string& 
 // observations of observe_episodes on the world stored in agent 0's file. Weights and the
 // other fields are kept (a version-1 file becomes version 2, as_version2). `dir` names the
 // folder in errors, which are std::runtime_error naming the file and what is wrong.
-std::vector<policy::Actor> reexample(const std::vector<policy::Actor>& actors, const std::string& dir,
-                                     std::uint64_t seed, int episodes);
+std::vector<policy::Actor> reexample(const std::vector<policy::Actor>& actors,
+                                     const std::string& dir, std::uint64_t seed, int episodes);
 
 // Outputs of an actor's examples with |y| < 0.9 (tanh slope above 0.19): how many of all.
 struct Saturation {
