@@ -236,8 +236,9 @@
              action is still unacknowledged when the next is written (the ground station
              acknowledges on heartbeats), so Fast DDS sent a heartbeat with every action and
              the ground station answered each with an ACKNACK, one more datagram per UAV and
-             step (strace of one onboard at 30 UAVs, 100 Hz: 72 ACKNACKs a second received
-             with it, 17 without; docs/scale.md). The periodic heartbeat below repairs a lost
+             step (seen by hand with strace on one onboard at 30 UAVs, 100 Hz: an ACKNACK for
+             nearly every action with it, only those answering the 50 ms heartbeat without;
+             the counts were not kept; docs/scale.md). The periodic heartbeat below repairs a lost
              action within 50 ms, as before. -->
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>
@@ -250,7 +251,7 @@
          a UAV (it answers every step it sees; after a wait for a core, several at once)
          pushed the real UAV's action out of the instance before the ground station took it,
          and that UAV was flown with its failsafe action for one step (trust_forged_uav under
-         ASan, 2 of 36 runs). With KEEP_ALL a sample is never replaced: one that finds
+         ASan, in a few runs by hand; docs/checks.md). With KEEP_ALL a sample is never replaced: one that finds
          the instance full is refused and sent again by its reliable writer after the next
          heartbeat (50 ms), so a forger can delay a real action but never remove it.
          max_samples is max_instances x max_samples_per_instance (128 x 4): the history can
