@@ -19,6 +19,9 @@ struct Options {
   std::vector<std::string> variants;  // <mission>_<variant>[:SEEDS], e.g. navigate_alloc, navigate6_improved:1
   std::vector<int> seeds;
   bool allow_missing = false;  // print a missing run as missing instead of failing
+  // A trial of scripts/reproduce.sh (fewer seeds or episodes): a figure the notes quote that
+  // the report lacks prints as missing instead of failing. The full report stays strict.
+  bool trial = false;
 };
 
 class Report {

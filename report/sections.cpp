@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -340,6 +341,7 @@ void Report::notes() {
   const std::regex ref("\\{\\{([A-Za-z0-9_.]+)\\}\\}");
   std::string line;
   int n = 0;
+  std::vector<std::string> absent;  // trial only: "file:line: {{name}}" of each figure it lacks
   while (std::getline(in, line)) {
     ++n;
     std::string out;
@@ -347,14 +349,28 @@ void Report::notes() {
     std::size_t last = 0;
     for (; it != std::sregex_iterator(); ++it) {
       const auto f = figures_.find((*it)[1]);
-      if (f == figures_.end())
+      std::string figure;
+      if (f != figures_.end()) {
+        figure = f->second;
+      } else if (opt_.trial) {
+        // A trial (fewer seeds or episodes) lacks figures the full grid has: say so in place.
+        figure = "missing";
+        absent.push_back(opt_.notes.string() + ":" + std::to_string(n) + ": {{" + (*it)[1].str() + "}}");
+      } else {
         throw std::runtime_error(opt_.notes.string() + ":" + std::to_string(n) + ": unknown figure {{" +
                                  (*it)[1].str() + "}}");
-      out += line.substr(last, it->position() - last) + f->second;
+      }
+      out += line.substr(last, it->position() - last) + figure;
       last = it->position() + it->length();
     }
     md_ << out << line.substr(last) << "\n";
   }
+  if (absent.empty()) return;
+  md_ << "\n*A trial: " << absent.size() << " figures the notes quote are not in this report and print as "
+      << "missing:*\n\n";
+  for (const auto& a : absent) md_ << "- `" << a << "`\n";
+  std::cerr << "swarm-report: trial: " << absent.size() << " figures the notes quote are missing (first: "
+            << absent.front() << "); listed in results.md\n";
 }
 
 void Report::write() {

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       "navigate_maddpg navigate_improved navigate_alloc navigate_alloc30 roundup_maddpg roundup_improved "
       "navigate6_maddpg:1 navigate6_improved:1 navigate6_alloc:1";
   std::string seeds = "1 2 3";
-  bool allow_missing = false;
+  bool allow_missing = false, trial = false;
   app.add_option("--runs", runs, "folder with <mission>_<variant>_s<seed>/ runs and baseline_*.json")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--allow-missing", allow_missing,
                "print an expected run that is absent as missing (default: it is an error)");
+  app.add_flag("--trial", trial,
+               "a trial of fewer seeds or episodes (scripts/reproduce.sh): a figure the notes quote that the "
+               "report lacks prints as missing, listed after the notes (default: it is an error)");
   app.add_option("--experiment-configs", experiment_configs, "folder of experiment configs (a table row each)")
       ->check(CLI::ExistingDirectory);
   app.add_option("--experiments", experiments, "folder of their results from scripts/experiments.sh")
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
     o.experiment_configs = experiment_configs;
     o.configs = configs;
     o.allow_missing = allow_missing;
+    o.trial = trial;
     o.notes = notes;
     o.scaling = scaling;
     o.variants = words(variants);

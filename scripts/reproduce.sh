@@ -4,7 +4,10 @@
 # maddpg, improved; navigate with 6 UAVs: maddpg, improved, seed 1) for several seeds, evaluates every run (with and without the collision shield; roundup also against
 # the scripted fleeing target and every run's trained target), the random, no-op and
 # oracle baselines on the same episodes, and writes the report with its plots. Long: run it
-# in the background (about 50 minutes on an idle 2-core machine for the full grid).
+# in the background. The full grid's 21 runs took 411 min of training wall time in all
+# (docs/results.md sums the times their train.log files logged; one run took 5 to 45 min,
+# with other work sharing the machine), so about 3.5 hours with 2 jobs on 2 cores, plus
+# the evaluations.
 #
 #   scripts/reproduce.sh [--episodes N] [--seeds "1 2 3"] [--eval-episodes N] [--jobs J] [--no-train] [--restore]
 #
@@ -20,7 +23,9 @@
 # With the full settings (the defaults) runs go to out/reproduce/, are copied (results,
 # logs, actors) to docs/results/runs/, and the report goes to docs/results.md and
 # docs/results/. Any shorter trial goes to out/reproduce-trial/ with its report there, so it
-# never overwrites the tracked results. A finished run (same training config, episode count
+# never overwrites the tracked results; the figures of docs/results-notes.md that a trial
+# lacks (e.g. seed 2's with --seeds 1) print there as missing (swarm-report --trial), while
+# the full report fails on any. A finished run (same training config, episode count
 # and evaluation) is not trained again.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -42,7 +47,7 @@ while [ $# -gt 0 ]; do
     --no-train) no_train=1; shift ;;
     --restore) restore=1; shift ;;
     --run) only="$2 $3"; shift 3 ;;
-    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
     *) swarm_log "unknown option $1 (see --help)"; exit 2 ;;
   esac
 done
@@ -201,6 +206,8 @@ fi
 experiments=(--experiment-configs config/train/experiments)
 [ -d docs/results/experiments ] && experiments+=(--experiments docs/results/experiments)
 [ "$no_train" = 1 ] && experiments+=(--allow-missing)
+# A trial lacks figures the notes quote (e.g. seed 2's with --seeds 1): they print as missing.
+[ "$report_dir" = docs ] || experiments+=(--trial)
 # The shared actor's scaling section (scripts/scaling.sh), when its evaluations are there.
 [ -d docs/results/scaling ] && experiments+=(--scaling docs/results/scaling)
 "$bin/swarm-report" --runs "$runs" --out "$report_dir" --variants "$variants" --seeds "$seeds" \
