@@ -43,3 +43,25 @@ if(TARGET swarm_groundstation)
       test $rc -ne 0; grep -q '3 model files (trained for 3 UAVs) but .*navigate6.yaml has 6 UAVs' \"$3/gs_n_mismatch.err\""
       sh $<TARGET_FILE:swarm_groundstation> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# `train` prints the random and no-op policies' mean R before it starts (the same figures
+# as `eval --policy random|noop` on those episodes) and when learning starts: after the
+# warm-up (100 transitions with batch 32: env step 100, episode 4 of 25 steps), or never
+# when the run is shorter than the warm-up (the shipped config's 25,600: episode 1024).
+add_test(NAME functional_train_prints_baselines
+  COMMAND sh -c "set -e; t=\"$1\"; o=\"$3/functional_train_baselines\"; rm -rf \"$o\" \"$o.yaml\"; \
+    sed -e \"s|\\.\\./missions/|$2/config/missions/|\" -e 's/batch_size: 1024/batch_size: 32/' \
+      -e 's/warmup: 25600/warmup: 100/' \"$2/config/train/navigate_improved.yaml\" > \"$o.yaml\"; \
+    \"$t\" train --config \"$o.yaml\" --episodes 6 --seed 7 --out \"$o\" 2> \"$o.err\"; \
+    grep -q 'learning starts after the warm-up of 100 transitions: at env step 100, in episode 4 of 6' \"$o.err\"; \
+    for p in random noop; do \
+      want=$(\"$t\" eval --models \"$o\" --episodes 300 --seed 7 --policy $p --shield off | \
+        awk '/R \\(literature scale\\)/ { printf \"%.2f\", $4 }'); \
+      test -n \"$want\"; name=$p; [ $p = noop ] && name=no-op; \
+      grep -q \"^baselines on episodes 0-299 of seed 7: .*$name R $want\" \"$o.err\"; \
+    done; \
+    \"$t\" train --config \"$2/config/train/navigate_improved.yaml\" --episodes 3 --out \"$o\" 2> \"$o.err\"; \
+    grep -q 'learning never starts: the warm-up of 25600 transitions (first learning round at env step 25600, episode 1024)' \"$o.err\"; \
+    rm -rf \"$o\" \"$o.yaml\" \"$o.err\"; echo PASS"
+  sh $<TARGET_FILE:swarm-trainer> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(functional_train_prints_baselines PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASS")

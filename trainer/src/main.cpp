@@ -32,6 +32,9 @@ namespace {
 
 using namespace swarm;
 
+// Episodes of the random and no-op baselines printed before a training run (about 0.2 s).
+constexpr int kBaselineEpisodes = 300;
+
 struct TrainArgs {
   std::string config;
   long long seed = -1;
@@ -119,6 +122,24 @@ int cmd_train(const TrainArgs& a) {
   std::fprintf(stderr, "training %s on %s: %d episodes, seed %llu, output %s\n", trainer::to_string(c.algorithm),
                world::to_string(c.params.mission), c.episodes, static_cast<unsigned long long>(c.seed),
                o.out_dir.c_str());
+  // What the curve is to be read against, and why it does not rise at first (issue 23).
+  const trainer::TrainBaselines b = trainer::train_baselines(c, kBaselineEpisodes);
+  std::fprintf(stderr,
+               "baselines on episodes 0-%d of seed %llu%s: random R %.2f, no-op R %.2f (swarm-trainer eval "
+               "--policy random|noop)\n",
+               b.episodes - 1, static_cast<unsigned long long>(c.seed), c.shield.enabled ? ", with the shield" : "",
+               b.random_R, b.noop_R);
+  if (b.first_learning_episode <= c.episodes) {
+    std::fprintf(stderr,
+                 "learning starts after the warm-up of %d transitions: at env step %lld, in episode %d of %d "
+                 "(until then the actors fly untrained, with exploration noise)\n",
+                 c.warmup, b.first_learning_step, b.first_learning_episode, c.episodes);
+  } else {
+    std::fprintf(stderr,
+                 "learning never starts: the warm-up of %d transitions (first learning round at env step %lld, "
+                 "episode %d) is longer than the %d episodes; lower train.warmup or give more --episodes\n",
+                 c.warmup, b.first_learning_step, b.first_learning_episode, c.episodes);
+  }
   const trainer::TrainResult r = trainer::train(c, o);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);

@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
 #include "swarm/plot/svg.hpp"
 #include "swarm/trainer/replay.hpp"
+#include "swarm/trainer/rollout.hpp"
 #include "swarm/world/episode.hpp"
 #include "swarm/world/world.hpp"
 
@@ -325,6 +327,29 @@ void save_models(const TrainConfig& config, const Learner& learner, const std::v
     const std::vector<float> obs(first, first + learner.obs_dim(i));
     policy::save_actor(policy::model_path(dir, i), make_model(config, learner, i, obs, git_commit));
   }
+}
+
+TrainBaselines train_baselines(const TrainConfig& config, int episodes) {
+  const world::MissionParams& p = config.params;
+  TrainBaselines b;
+  b.episodes = episodes;
+  std::unique_ptr<shield::TeamShield> shield;
+  if (config.shield.enabled) shield = std::make_unique<shield::TeamShield>(p, config.shield);
+  for (PolicyKind kind : {PolicyKind::kRandom, PolicyKind::kNoop}) {
+    JointPolicy policy(kind);
+    double sum = 0.0;
+    for (int e = 0; e < episodes; ++e) {
+      sum += rollout_episode(p, policy, config.seed, static_cast<std::uint64_t>(e), {}, shield.get()).R;
+    }
+    (kind == PolicyKind::kRandom ? b.random_R : b.noop_R) = sum / std::max(1, episodes);
+  }
+  const long long every = std::max(1, config.update_every);
+  const long long warmup = std::max<long long>(1, config.warmup);
+  b.first_learning_step = (warmup + every - 1) / every * every;
+  const long long steps = std::max(1, p.episode_length);
+  b.first_learning_episode = static_cast<int>(
+      std::min<long long>((b.first_learning_step + steps - 1) / steps, std::numeric_limits<int>::max()));
+  return b;
 }
 
 TrainResult train(const TrainConfig& config, const TrainOptions& options) {

@@ -34,6 +34,19 @@ struct TrainResult {
 // exploration noise and network initialisation use their own streams of config.seed.
 TrainResult train(const TrainConfig& config, const TrainOptions& options);
 
+// What a training run starts from, printed before it: the mean literature-scale R of the
+// random and no-op policies on `episodes` episodes of the config's world (episodes 0.. of
+// config.seed by the seed rule, as `swarm-trainer eval --policy random|noop --seed S`
+// plays them; with the shield when train.shield), and when learning starts: the first
+// learning round comes at the first env step k >= warmup with k % update_every == 0.
+struct TrainBaselines {
+  int episodes = 0;
+  double random_R = 0.0, noop_R = 0.0;
+  long long first_learning_step = 0;  // env step k above (1-based)
+  int first_learning_episode = 0;     // the episode (1-based) that holds it; > config.episodes: none
+};
+TrainBaselines train_baselines(const TrainConfig& config, int episodes);
+
 // One model file's content for agent i of a learner. example_obs: a real observation.
 policy::Actor make_model(const TrainConfig& config, const Learner& learner, int agent,
                          const std::vector<float>& example_obs, const std::string& git_commit);
