@@ -96,6 +96,13 @@ void make_key_pair(const std::string& prefix) {
   if (fs::exists(pub, ec) || fs::exists(key, ec)) {
     throw DeployError(prefix + ".pub or .key exists already: not overwritten");
   }
+  // `--out ops/alice` with no ops/ yet: make the folders, 0700 (it holds a secret key).
+  const fs::path dir = fs::path(prefix).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec)) {
+    fs::create_directories(dir, ec);
+    if (ec) throw DeployError(dir.string() + ": cannot create the key's directory: " + ec.message());
+    fs::permissions(dir, fs::perms::owner_all, ec);
+  }
   write_new_file(key, to_hex(sk.data(), sk.size()) + "\n", 0600);
   write_new_file(pub, to_hex(pk.data(), pk.size()) + "\n", 0644);
   sodium_memzero(sk.data(), sk.size());

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "swarm/deploy/deploy.hpp"
@@ -88,6 +89,7 @@ int deploy_models(dds::Participant& p, const DeployRequest& request) {
   link::AgentStatusMsg s;
   fdds::SampleInfo info;
   std::size_t answered = 0;
+  std::set<int> heard;  // UAVs whose status reached us: running, but maybe without a key
   while (answered < targets.size() && Clock::now() < until) {
     status->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 20000000));
     while (status->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
@@ -98,6 +100,7 @@ int deploy_models(dds::Participant& p, const DeployRequest& request) {
         continue;
       }
       if (link::check(s)) continue;
+      heard.insert(s.uav_id);
       for (Target& t : targets) {
         if (t.uav != s.uav_id || !t.answer.empty()) continue;
         const std::string note = "deploy of " + t.checksum + " ";
@@ -124,8 +127,28 @@ int deploy_models(dds::Participant& p, const DeployRequest& request) {
   std::printf("deployed=%d/%zu\nstaged=%d\n", active, targets.size(), staged);
   if (active > 0) std::printf("deploy_seconds=%.3f\n", last_active);
   if (answered < targets.size()) {
-    std::fprintf(stderr, "swarm-ctl: %zu of %zu UAVs did not answer within %.1f s\n",
-                 targets.size() - answered, targets.size(), request.timeout);
+    std::fprintf(stderr, "swarm-ctl: %zu of %zu UAVs did not answer within %.1f s on DDS domain %d\n",
+                 targets.size() - answered, targets.size(), request.timeout, request.domain);
+    std::string silent, running;  // UAV ids: no status at all; a status but no answer
+    for (const Target& t : targets) {
+      if (!t.answer.empty()) continue;
+      std::string& list = heard.count(t.uav) != 0 ? running : silent;
+      list += (list.empty() ? "" : ", ") + std::to_string(t.uav);
+    }
+    if (!running.empty()) {
+      std::fprintf(stderr, "swarm-ctl: uav %s sent status on domain %d but did not answer the deploy\n",
+                   running.c_str(), request.domain);
+    }
+    if (!silent.empty()) {
+      // keygen writes PREFIX.key and PREFIX.pub: the UAVs need the .pub beside this key.
+      const std::string& k = request.key_file;
+      const bool pair = k.size() > 4 && k.compare(k.size() - 4, 4, ".key") == 0;
+      const std::string pub = pair ? k.substr(0, k.size() - 4) + ".pub" : "the .pub of " + k;
+      std::fprintf(stderr,
+                   "swarm-ctl: no status from uav %s on domain %d: is each one's swarm-onboard running with "
+                   "--domain %d --operator-key %s --model-store DIR? (docs/deploy.md)\n",
+                   silent.c_str(), request.domain, request.domain, pub.c_str());
+    }
   }
   return active + staged == static_cast<int>(targets.size()) ? 0 : 1;
 }

@@ -16,6 +16,7 @@ struct DeployRequest {
   std::string key_file;    // operator secret key (swarm-ctl keygen)
   std::uint64_t version = 0;  // signed deploy version (>= 1), the same for every target
   double timeout = 5.0;    // s to wait for every UAV's answer
+  int domain = 0;          // the DDS domain, named when a UAV does not answer
 };
 
 // Prints uav<i>=active|staged|refused: why|no answer, deployed=N/M, staged=K and

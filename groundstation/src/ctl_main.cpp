@@ -261,6 +261,7 @@ int main(int argc, char** argv) {
     if (*status) return print_status(p, timeout);
     if (*deploy) {
       deploy_request.timeout = timeout;
+      deploy_request.domain = options.domain;
       return swarm::ctl::deploy_models(p, deploy_request);
     }
     return send_command(p, command, timeout);

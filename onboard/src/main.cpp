@@ -137,9 +137,9 @@ int main(int argc, char** argv) {
                  "signed with it (docs/deploy.md)")
       ->check(CLI::ExistingFile);
   app.add_option("--model-store", store,
-                 "directory where deployed models are stored (agent<ID>.actor); a model "
-                 "stored there is flown instead of --model when the process starts")
-      ->check(CLI::ExistingDirectory);
+                 "directory where deployed models are stored (agent<ID>.actor), created when "
+                 "missing; a model stored there is flown instead of --model when the process "
+                 "starts");
   int rt_priority = 0;
   app.add_option("--rt-priority", rt_priority,
                  "run under SCHED_FIFO at this priority (1-99; needs root or CAP_SYS_NICE; "
@@ -175,6 +175,15 @@ int main(int argc, char** argv) {
     }
     if (operator_key.empty() != store.empty()) {
       throw CLI::ValidationError("--operator-key and --model-store go together");
+    }
+    if (!store.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(store, ec);
+      std::error_code is_dir_ec;
+      if (ec || !std::filesystem::is_directory(store, is_dir_ec)) {
+        throw CLI::ValidationError("--model-store", store + ": cannot create the directory: " +
+                                                        (ec ? ec.message() : "not a directory"));
+      }
     }
   });
   SWARM_CLI_PARSE(app, argc, argv);

@@ -31,7 +31,8 @@ using SecretKey = std::array<std::uint8_t, kSecretKeyBytes>;
 using Signature = std::array<std::uint8_t, kSignatureBytes>;
 
 // Writes a new key pair: PREFIX.key (secret, mode 0600) and PREFIX.pub (public), each one
-// line of lower-case hex. Refuses to overwrite either. Throws DeployError naming the file.
+// line of lower-case hex, creating PREFIX's missing parent folders (mode 0700). Refuses to
+// overwrite either. Throws DeployError naming the file or folder.
 void make_key_pair(const std::string& prefix);
 // Reads a PREFIX.pub / PREFIX.key file as written above; errors name the file and line.
 PublicKey read_public_key(const std::string& path);
