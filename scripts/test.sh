@@ -1,7 +1,20 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole test suite. Non-zero on any failure.
-# Prints the wall-clock time of the build and of the tests.
+# Installs the Debian packages that are missing (scripts/common.sh), configures and builds
+# into build/ with every core, and runs the test suite with ctest; non-zero on any failure.
+# Prints the wall-clock time of the build and of the tests. Of the failed tests, only the
+# known flakes of tests/known_flakes.txt run once more, one at a time.
+#
+#   scripts/test.sh [CTEST_ARGS...]
+# CTEST_ARGS: passed to ctest as they are, e.g. -R '^unit_' (only the unit tests) or -L LABEL.
+# -h, --help: print this and exit, building and installing nothing.
+# Environment: SWARM_BUILD (the build folder, default build/), SWARM_TEST_DOMAIN_BASE (the
+# lowest DDS domain of the loopback tests, default 0).
 set -euo pipefail
+for arg in "$@"; do
+  case "$arg" in
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
+  esac
+done
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 swarm_install_deps
 t0=$SECONDS

@@ -24,6 +24,7 @@ if(SWARM_SANITIZE STREQUAL "")
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_known_flakes.py
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(unit_known_flakes PROPERTIES TIMEOUT 30 FAIL_REGULAR_EXPRESSION "FAIL ")
+  add_subdirectory(scripts)
 endif()
 add_subdirectory(onboard_gs)
 # The proof that tests/sanitizers/tsan.supp does not hide our own races.

@@ -1,0 +1,31 @@
+# What a newcomer runs first (issue 23): the scripts' --help and the demo's exit status.
+
+# scripts/test.sh --help (and -h, anywhere among the ctest arguments) prints what it does
+# and builds nothing: the build folder it would use must not appear.
+add_test(NAME functional_test_sh_help
+  COMMAND sh -c "set -e; b=\"$2/functional_test_sh_help.build\"; rm -rf \"$b\"; \
+    SWARM_BUILD=\"$b\" bash \"$1/scripts/test.sh\" --help > \"$b.out\"; \
+    grep -q 'CTEST_ARGS' \"$b.out\"; grep -q -- '--help' \"$b.out\"; \
+    SWARM_BUILD=\"$b\" bash \"$1/scripts/test.sh\" -R nothing -h > \"$b.out\"; grep -q 'CTEST_ARGS' \"$b.out\"; \
+    test ! -e \"$b\"; bash \"$1/scripts/demo.sh\" --help | grep -q -- '--no-build'; \
+    rc=0; bash \"$1/scripts/demo.sh\" --bogus 2> /dev/null || rc=$?; test $rc -eq 2; \
+    rm -f \"$b.out\"; echo PASS"
+  sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(functional_test_sh_help PROPERTIES TIMEOUT 30 PASS_REGULAR_EXPRESSION "PASS")
+
+# scripts/demo.sh exits with the mission's outcome: 1 and "mission FAILED" when it failed
+# (roundup, seed 1: its goal is met in no episode of `swarm-trainer eval --episodes 1
+# --seed 1`), 0 when it succeeded (navigate, seed 1). Lockstep, so the outcome is that of
+# eval; the programs already built (--no-build), a domain from SWARM_TEST_DOMAIN_BASE and
+# the PID, results in the build folder.
+add_test(NAME functional_demo_outcome
+  COMMAND sh -c "set -e; o=\"$2/functional_demo_outcome\"; rm -rf \"$o\"; \
+    d=$(( (\${SWARM_TEST_DOMAIN_BASE:-0} + ($$ % 19) * 12 + 9) % 233 )); \
+    set -- \"$1/scripts/demo.sh\" --no-build --mode lockstep --seed 1 --domain $d; \
+    rc=0; bash \"$@\" --mission roundup --out \"$o/roundup\" > /dev/null 2> \"$o.err\" || rc=$?; \
+    test $rc -eq 1; grep -q 'mission FAILED (outcome=failed, seed 1)' \"$o.err\"; \
+    bash \"$@\" --mission navigate --out \"$o/navigate\" > /dev/null 2> \"$o.err\"; \
+    grep -q 'mission succeeded' \"$o.err\"; rm -rf \"$o\" \"$o.err\"; echo PASS"
+  sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(functional_demo_outcome PROPERTIES TIMEOUT 120 LABELS dds
+  ENVIRONMENT "SWARM_BUILD=${CMAKE_BINARY_DIR}" PASS_REGULAR_EXPRESSION "PASS")
