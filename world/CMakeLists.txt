@@ -4,6 +4,7 @@ add_library(swarm_world
   src/world.cpp
   src/rng.cpp
   src/config.cpp
+  src/closest.cpp
   src/episode.cpp
   src/file.cpp
   src/groups.cpp

@@ -251,7 +251,7 @@ TEST(Shield, MissionFileSectionIsStrict) {
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  contacts: 2\n"),
             ":3: shield.contacts: expected true or false");
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  enabled: true\n  horizen: 8\n"),
-            ":4: shield.horizen: unknown key");
+            ":4: shield.horizen: unknown key (did you mean shield.horizon?)");
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  margin: -1\n"),
             ":3: shield.margin: value -1 is out of range [0, 10]");
   EXPECT_EQ(config_error("mission: navigate\nshield:\n  enabled: maybe\n"),
@@ -259,5 +259,5 @@ TEST(Shield, MissionFileSectionIsStrict) {
   EXPECT_EQ(config_error("mission: navigate\nsuccess:\n  max_collisions: -2\n"),
             ":3: success.max_collisions: value -2 is out of range [0, 1000000000]");
   EXPECT_EQ(config_error("mission: navigate\nsuccess:\n  max_colisions: 1\n"),
-            ":3: success.max_colisions: unknown key");
+            ":3: success.max_colisions: unknown key (did you mean success.max_collisions?)");
 }

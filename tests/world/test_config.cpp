@@ -59,6 +59,22 @@ TEST(unit_config, unknown_key_names_file_key_and_line) {
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
 }
 
+// A mistyped key names the closest key this map may hold; a key like no known one gets no
+// guess (issue 23).
+TEST(unit_config, unknown_key_suggests_the_closest_known_key) {
+  const auto f = write_temp("typo", "mission: navigate\nworld:\n  uavs: 3\n  landmraks: 3\n");
+  EXPECT_NE(error_of(f).find(":4: world.landmraks: unknown key (did you mean world.landmarks?)"), std::string::npos)
+      << error_of(f);
+  const auto top = write_temp("typo_top", "mission: navigate\nwrold:\n  uavs: 3\n");
+  EXPECT_NE(error_of(top).find(":2: wrold: unknown key (did you mean world?)"), std::string::npos) << error_of(top);
+  const auto far = write_temp("far", "mission: navigate\nworld:\n  zzzzzzzz: 1\n");
+  EXPECT_NE(error_of(far).find("world.zzzzzzzz: unknown key"), std::string::npos) << error_of(far);
+  EXPECT_EQ(error_of(far).find("did you mean"), std::string::npos) << error_of(far);
+  // Roundup has pursuers, not uavs: the guess is a key of this mission.
+  const auto roundup = write_temp("typo_roundup", "mission: roundup\nworld:\n  pursures: 3\n");
+  EXPECT_NE(error_of(roundup).find("(did you mean world.pursuers?)"), std::string::npos) << error_of(roundup);
+}
+
 TEST(unit_config, out_of_range_value_names_key_and_line) {
   const auto f = write_temp("range", "mission: navigate\nworld:\n  uav: {size: 0.15}\n  dt: -1\n");
   const std::string e = error_of(f);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "swarm/world/closest.hpp"
 #include "swarm/world/file.hpp"
 #include "swarm/world/limits.hpp"
 
@@ -176,8 +177,10 @@ void MapReader::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(read_.begin(), read_.end(), key) == read_.end()) {
+      // The keys read here are the ones this map may hold (for this mission).
+      const std::string near = closest_name(key, read_);
       throw ConfigError(file_ + ":" + line_of(it->first.Mark()) + ": " + quoted(full_key(key)) +
-                        ": unknown key");
+                        ": unknown key" + (near.empty() ? "" : " (did you mean " + full_key(near) + "?)"));
     }
   }
 }
