@@ -29,7 +29,11 @@ constexpr double kLegendPx = 190.0;
 constexpr double kPlotW = 760.0;
 constexpr double kPlotH = 460.0;
 constexpr double kLeft = 80.0;
-constexpr double kRight = 190.0;  // room for the legend
+constexpr double kRight = 190.0;  // room for the legend, at least
+constexpr double kLegendText = 44.0;  // legend: from the plot's edge to a name, px
+// The widest a character of the 13 px sans-serif legend runs (a capital M is about 0.83 em;
+// names are mostly lower case and digits, about 0.55 em): room for a name of n bytes.
+constexpr double kLegendCharPx = 0.65 * 13.0;
 constexpr double kTop = 50.0;
 constexpr double kBottom = 60.0;
 
@@ -319,13 +323,20 @@ std::string line_plot_svg(const std::string& title, const std::string& xlabel,
   const double pad = 0.05 * (y1 - y0);
   y0 -= pad;
   y1 += pad;
+  // The legend column grows with the longest name; the plot keeps its size, so the canvas
+  // grows instead of a long name ("R (mean of 300 episodes)") running off its edge.
+  double right = kRight;
+  for (const Series& s : series) {
+    right = std::max(right, kLegendText + kLegendCharPx * static_cast<double>(s.name.size()) + 10.0);
+  }
   const double w = kPlotW - kLeft - kRight;
   const double h = kPlotH - kTop - kBottom;
+  const double canvas_w = kLeft + w + right;
   auto px = [&](double x) { return kLeft + (x - x0) / (x1 - x0) * w; };
   auto py = [&](double y) { return kTop + (y1 - y) / (y1 - y0) * h; };
 
   std::ostringstream os;
-  open_svg(os, kPlotW, kPlotH);
+  open_svg(os, canvas_w, kPlotH);
   text(os, kLeft + w / 2, 28, title, "middle", " font-size=\"16\"");
   for (double t : nice_ticks(x0, x1, 6)) {
     os << "<line x1=\"" << num(px(t)) << "\" y1=\"" << num(kTop) << "\" x2=\"" << num(px(t))
@@ -374,7 +385,7 @@ std::string line_plot_svg(const std::string& title, const std::string& xlabel,
     const double lx = kLeft + w + 14;
     os << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 24)
        << "\" y2=\"" << num(ly) << "\" stroke=\"" << c << "\" stroke-width=\"3\"/>\n";
-    text(os, lx + 30, ly + 4, s.name);
+    text(os, lx + kLegendText - 14, ly + 4, s.name);
   }
   os << "</svg>\n";
   return os.str();

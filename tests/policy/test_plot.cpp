@@ -7,6 +7,8 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "swarm/plot/svg.hpp"
 
@@ -97,6 +99,30 @@ TEST(Plot, LinePlotWithBands) {
   EXPECT_EQ(count(svg, "<polygon"), 1);              // only a has a band
   EXPECT_NE(svg.find(">-200<"), std::string::npos);  // a 1-2-5 tick label
   EXPECT_NE(svg.find("improved"), std::string::npos);
+}
+
+// The number in the first attr="..." at or after `from`, -1 when there is none.
+double attr_after(const std::string& svg, std::size_t from, const std::string& attr) {
+  const std::size_t at = svg.find(attr + "=\"", from);
+  return at == std::string::npos ? -1.0 : std::stod(svg.substr(at + attr.size() + 2));
+}
+
+// A long legend name fits the canvas: train.svg's "R (mean of 300 episodes)" was cut at
+// the right edge. Its text starts at x and runs at most 0.6 em (13 px) per character.
+TEST(Plot, LinePlotLegendNamesFit) {
+  const std::vector<std::string> names = {"R (mean of 300 episodes)", "a", std::string(70, 'w')};
+  for (const std::string& name : names) {
+    Series a{name, {0, 1, 2}, {1, 2, 3}, {}, {}};
+    const std::string svg = line_plot_svg("training reward, navigate improved maddpg", "episode", "R", {a});
+    expect_well_formed(svg);
+    const double width = attr_after(svg, 0, "width");
+    const std::size_t legend = svg.rfind("<text");
+    ASSERT_NE(legend, std::string::npos);
+    EXPECT_NE(svg.find(">" + name + "<", legend), std::string::npos);
+    const double x = attr_after(svg, legend, "x");
+    EXPECT_LE(x + 0.6 * 13.0 * static_cast<double>(name.size()), width) << name;
+    EXPECT_GE(width, 760.0) << name;  // the plot area keeps its size
+  }
 }
 
 TEST(Plot, LinePlotDegenerateInput) {
