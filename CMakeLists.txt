@@ -81,7 +81,7 @@ target_compile_options(swarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_library(swarm_cli INTERFACE)
 add_library(swarm::cli ALIAS swarm_cli)
 target_include_directories(swarm_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/cli/include)
-target_link_libraries(swarm_cli INTERFACE CLI11::CLI11)
+target_link_libraries(swarm_cli INTERFACE CLI11::CLI11 swarm::world)  # world::closest_name
 
 # The git commit goes into model files, so a model names the code that made it.
 execute_process(COMMAND git rev-parse --short=12 HEAD

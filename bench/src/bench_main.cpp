@@ -461,12 +461,13 @@ int main(int argc, char** argv) {
   int count = 2000;
   int steps = 1000;
   app.add_option("--domain", options.domain, "DDS domain id (bench uses D..D+4)")
+      ->capture_default_str()
       ->check(CLI::Range(0, 228));
   app.add_option("--security", options.keystore,
                  "keystore for the secure figures (default: a new one made with scripts/swarm-keys)");
   app.add_option("--qos", options.qos_file, "QoS profile XML");
-  app.add_option("--count", count, "round trips to measure");
-  app.add_option("--steps", steps, "closed-loop steps per measurement");
+  app.add_option("--count", count, "round trips to measure")->capture_default_str();
+  app.add_option("--steps", steps, "closed-loop steps per measurement")->capture_default_str();
   app.add_flag("--echo", is_echo, "internal: run as the echo process");
   bool scale_run = false;
   int per_process = 1;
@@ -476,6 +477,7 @@ int main(int argc, char** argv) {
                "domains D..D+13)");
   app.add_option("--uavs-per-process", per_process,
                  "--scale: UAVs per swarm-onboard process (the 100-UAV case: at least 10)")
+      ->capture_default_str()
       ->check(CLI::Range(1, 128));
   int rt_priority = 0;
   app.add_option("--rt-priority", rt_priority,

@@ -198,10 +198,14 @@ int main(int argc, char** argv) {
   swarm::dds::Options options;
   double timeout = 5.0;
   std::string file;
-  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", options.domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
   app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
-  app.add_option("--timeout", timeout, "s to wait for the ground station and its answer")->check(CLI::Range(0.1, 600.0));
+  app.add_option("--timeout", timeout, "s to wait for the ground station and its answer")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
   app.add_option("--security", options.keystore,
                  "DDS Security keystore (scripts/swarm-keys; docs/security.md)");
   app.add_option("--identity", options.identity, "operator identity in the keystore (default: operator)");
@@ -210,6 +214,7 @@ int main(int argc, char** argv) {
   app.add_option("--discovery", discovery,
                  "simple | client: simple discovery, or a client of the ground station's "
                  "Discovery Server (a mission flown with swarm-groundstation --discovery server)")
+      ->capture_default_str()
       ->check(CLI::IsMember({"simple", "client"}));
   CLI::App* abort = app.add_subcommand("abort", "UAVs go to failsafe, the mission ends");
   CLI::App* replace = app.add_subcommand("replace", "new landmarks/obstacles; UAVs continue");

@@ -98,6 +98,7 @@ int parse_options(int argc, char** argv, Options& o) {
   app.add_option("--target", o.target,
                  "roundup: own (UAV processes fly the targets) | flee (the ground station flies "
                  "them with the scripted fleeing rule of swarm-trainer eval --target flee)")
+      ->capture_default_str()
       ->check(CLI::IsMember({"own", "flee"}));
   app.add_flag("--launch-onboard", o.launch, "start one swarm-onboard per UAV as a child");
   app.add_option("--models", o.models_dir,
@@ -105,10 +106,12 @@ int parse_options(int argc, char** argv, Options& o) {
   app.add_option("--uavs-per-process", o.uavs_per_process,
                  "--launch-onboard: K UAVs per swarm-onboard process (swarm-onboard --uav "
                  "0-9; for large simulations; default 1, the deployment's layout)")
+      ->capture_default_str()
       ->check(CLI::Range(1, 128));
   app.add_option("--discovery", o.discovery,
                  "simple | server: simple discovery, or be the Fast DDS Discovery Server "
                  "(127.0.0.1 only; --launch-onboard's UAVs are its clients; docs/runtime.md)")
+      ->capture_default_str()
       ->check(CLI::IsMember({"simple", "server"}));
   app.add_option("--rt-priority", o.rt_priority,
                  "run under SCHED_FIFO at this priority (1-99; needs root or CAP_SYS_NICE), "
@@ -119,7 +122,9 @@ int parse_options(int argc, char** argv, Options& o) {
                  "(its checksum goes into the mission; overrides run.model_checksums; docs/deploy.md)")
       ->check(CLI::ExistingDirectory);
   app.add_option("--out", o.out_dir, "write trajectory.csv, steps.csv, summary.json, trajectory.svg here");
-  app.add_option("--domain", o.dds.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", o.dds.domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
   app.add_option("--timeout", o.timeout, "s to wait for every UAV to be ready (run.ready_timeout)")
       ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--qos", o.dds.qos_file, "QoS profile XML (default: see config/qos)");

@@ -120,12 +120,15 @@ int main(int argc, char** argv) {
                  "directory holding agent<i>.actor for every UAV; a shared actor (shared.actor, "
                  "given as its file or its directory) flies every UAV")
       ->required();
-  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", options.domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
   app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
   app.add_option("--discovery", discovery,
                  "simple | client: simple discovery, or a client of the ground station's "
                  "Discovery Server (swarm-groundstation --discovery server)")
+      ->capture_default_str()
       ->check(CLI::IsMember({"simple", "client"}));
   app.add_option("--security", options.keystore,
                  "DDS Security keystore (scripts/swarm-keys; docs/security.md); one UAV only");

@@ -29,3 +29,33 @@ add_test(NAME functional_demo_outcome
   sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(functional_demo_outcome PROPERTIES TIMEOUT 120 LABELS dds
   ENVIRONMENT "SWARM_BUILD=${CMAKE_BINARY_DIR}" PASS_REGULAR_EXPRESSION "PASS")
+
+# Every program's --help shows the defaults of its options (CLI11 capture_default_str), and
+# a mistyped long option is a usage error (2) that names the closest one (issue 23).
+if(TARGET swarm_bench AND TARGET swarm-report)
+  add_test(NAME functional_help_defaults_and_typos
+    COMMAND sh -c "set -e; b=\"$1\"; o=\"$2/functional_help\"; \
+      \"$b/swarm-trainer\" eval --help > \"$o\"; grep -q -- '--episodes .*=100$' \"$o\"; \
+      grep -q -- '--policy .*=actor$' \"$o\"; \
+      \"$b/swarm-trainer\" bench --help | grep -q -- '--rounds .*=40$'; \
+      \"$b/swarm-groundstation\" --help | grep -q -- '--discovery .*=simple$'; \
+      \"$b/swarm-onboard\" --help | grep -q -- '--domain .*=0$'; \
+      \"$b/swarm-ctl\" --help | grep -q -- '--timeout .*=5$'; \
+      \"$b/swarm-bench\" --help | grep -q -- '--count INT=2000 '; \
+      \"$b/swarm-sim\" bench --help | grep -q -- '--seconds .*=1$'; \
+      \"$b/swarm-model\" random --help | grep -q -- '--seed UINT=1 '; \
+      \"$b/swarm-report\" --help | grep -q -- '--seeds TEXT=1 2 3 '; \
+      rc=0; \"$b/swarm-trainer\" eval --episods 5 2> \"$o\" || rc=$?; test $rc -eq 2; \
+      grep -q 'swarm-trainer: unknown option --episods; did you mean --episodes?' \"$o\"; \
+      rc=0; \"$b/swarm-groundstation\" --mision x.yaml 2> \"$o\" || rc=$?; test $rc -eq 2; \
+      grep -q 'did you mean --mission?' \"$o\"; \
+      rc=0; \"$b/swarm-ctl\" --domian 3 status 2> \"$o\" || rc=$?; test $rc -eq 2; \
+      grep -q 'did you mean --domain?' \"$o\"; \
+      rc=0; \"$b/swarm-sim\" rollout --mission x --zzzzzz 2> \"$o\" || rc=$?; test $rc -eq 2; \
+      if grep -q 'did you mean' \"$o\"; then exit 1; fi; \
+      rm -f \"$o\"; echo PASS"
+    sh $<TARGET_FILE_DIR:swarm-trainer> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(functional_help_defaults_and_typos PROPERTIES TIMEOUT 30
+    PASS_REGULAR_EXPRESSION "PASS")
+endif()
+

@@ -401,13 +401,19 @@ int main(int argc, char** argv) {
   CLI::App* eval = app.add_subcommand("eval", "evaluate deterministic actors (or a reference policy)");
   eval->add_option("--models", ea.models, "directory with agent<i>.actor files, or one shared.actor that every UAV flies");
   eval->add_option("--mission", ea.mission, "mission file (default: the one stored in the models)");
-  eval->add_option("--episodes", ea.episodes, "episodes")->check(CLI::Range(1, 100000000));
-  eval->add_option("--seed", ea.seed, "seed: episode e resets with Rng((seed << 32) + e)")->check(CLI::Range(0LL, 4294967295LL));
+  eval->add_option("--episodes", ea.episodes, "episodes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
+  eval->add_option("--seed", ea.seed, "seed: episode e resets with Rng((seed << 32) + e)")
+      ->capture_default_str()
+      ->check(CLI::Range(0LL, 4294967295LL));
   eval->add_option("--policy", ea.policy, "actor | random | noop | oracle")
+      ->capture_default_str()
       ->check(CLI::IsMember({"actor", "random", "noop", "oracle"}));
   eval->add_option("--json", ea.json, "write the summary as JSON to this file");
   auto* target_opt = eval->add_option("--target", ea.target,
                                       "roundup: who flies the target: own (the models' target) | flee (scripted)")
+                          ->capture_default_str()
                           ->check(CLI::IsMember({"own", "flee"}));
   eval->add_option("--target-models", ea.target_models,
                    "roundup: fly the target with DIR's target actor (cross-play with another run)")
@@ -424,8 +430,12 @@ int main(int argc, char** argv) {
 
   swarm::trainer::BenchOptions bo;
   CLI::App* bench = app.add_subcommand("bench", "speed: env steps/s, learning-round time, projected run time");
-  bench->add_option("--threads", bo.threads, "learner threads")->check(CLI::Range(1, 64));
-  bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")->check(CLI::Range(1, 100000));
+  bench->add_option("--threads", bo.threads, "learner threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
 
   SWARM_CLI_PARSE(app, argc, argv);
   try {

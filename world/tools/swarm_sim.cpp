@@ -277,13 +277,15 @@ int main(int argc, char** argv) {
 
   auto* bench = app.add_subcommand("bench", "Env steps per second, one core");
   double seconds = 1.0;
-  bench->add_option("--seconds", seconds, "time per case, s")->check(CLI::Range(0.05, 60.0));
+  bench->add_option("--seconds", seconds, "time per case, s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 60.0));
 
   auto* rollout = app.add_subcommand("rollout", "One seeded episode of a mission with random actions");
   std::string mission;
   std::uint64_t seed = 1;
   rollout->add_option("--mission", mission, "mission YAML file")->required();
-  rollout->add_option("--seed", seed, "reset and action seed");
+  rollout->add_option("--seed", seed, "reset and action seed")->capture_default_str();
 
   SWARM_CLI_PARSE(app, argc, argv);
   try {
