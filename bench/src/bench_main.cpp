@@ -299,6 +299,22 @@ std::string kernel_and_damon() {
          " kdamonds on";
 }
 
+// A progress line on stderr as each section starts (stdout keeps the key=value figures):
+// "swarm-bench: [3/8] ... (12.0 s so far)". The whole run takes tens of seconds.
+class Progress {
+ public:
+  explicit Progress(int sections) : sections_(sections), t0_(std::chrono::steady_clock::now()) {}
+  void section(const std::string& what) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    std::fprintf(stderr, "swarm-bench: [%d/%d] %s (%.1f s so far)\n", ++done_, sections_,
+                 what.c_str(), s);
+  }
+
+ private:
+  int sections_, done_ = 0;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 // --scale: the realtime missions of docs/scale.md, one key=value line per figure.
 int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, int per_process,
           int rt_priority, const std::string& shared) {
@@ -317,9 +333,13 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
     for (double rate : {100.0, 10.0}) cases.push_back({n, rate, per_process});
   }
   cases.push_back({100, 10.0, std::max(per_process, 10)});
+  Progress progress(static_cast<int>(cases.size()) + 6);
   for (const Case& c : cases) {
     const std::string key = "scale" + std::to_string(c.n) + "_" +
                             std::to_string(static_cast<int>(c.rate)) + "hz";
+    progress.section("realtime mission, " + std::to_string(c.n) + " UAVs at " +
+                     std::to_string(static_cast<int>(c.rate)) + " Hz, " + std::to_string(steps) +
+                     " steps");
     const double load = load1();
     Launch launch;
     launch.rate_hz = c.rate;
@@ -355,6 +375,8 @@ int scale(const fs::path& tmp, const swarm::dds::Options& options, int steps, in
       launch.uavs_per_process = per_process;
       launch.discovery_server = server;
       launch.rt_priority = rt_priority;
+      progress.section("ready time, " + std::to_string(n) + " UAVs, " +
+                       (server ? "Discovery Server" : "simple discovery"));
       auto r = mission(tmp, n, "lockstep", 10, domain++, options.qos_file, "", launch);
       std::printf("ready%d_%s_s=%s\n", n, server ? "server" : "simple",
                   r["ready_s"].empty() ? "error" : r["ready_s"].c_str());
@@ -510,18 +532,26 @@ int main(int argc, char** argv) {
       fs::remove_all(tmp);
       return rc;
     }
+    if (given_keystore.empty()) {
+      std::fprintf(stderr, "swarm-bench: making a DDS Security keystore for the secure figures "
+                           "(scripts/swarm-keys init)\n");
+    }
+    const std::string keystore = bench_keystore(given_keystore, tmp);
+    Progress progress(keystore.empty() ? 6 : 8);
+    progress.section("DDS round trip, " + std::to_string(count) + " samples");
     const std::vector<double> rtt = raw_rtt(options, count);
     std::printf("raw_rtt_median_us=%.1f\nraw_rtt_p99_us=%.1f\nraw_rtt_samples=%zu\n",
                 percentile(rtt, 0.5), percentile(rtt, 0.99), rtt.size());
     std::fflush(stdout);
+    progress.section("closed loop, 3 UAVs, lockstep, " + std::to_string(steps) + " steps");
     auto s3 = mission(tmp, 3, "lockstep", steps, options.domain + 1, options.qos_file);
     std::printf("step3_median_us=%s\nstep3_p99_us=%s\n", s3["step_median_us"].c_str(),
                 s3["step_p99_us"].c_str());
     std::fflush(stdout);
-    const std::string keystore = bench_keystore(given_keystore, tmp);
     if (keystore.empty()) {
       std::printf("step3_secure=skipped (no --security DIR and no scripts/swarm-keys)\n");
     } else {
+      progress.section("closed loop, 3 UAVs, lockstep, with DDS Security");
       auto sec = mission(tmp, 3, "lockstep", steps, options.domain + 4, options.qos_file,
                          keystore);
       std::printf("step3_secure_median_us=%s\nstep3_secure_p99_us=%s\n",
@@ -531,19 +561,24 @@ int main(int argc, char** argv) {
       if (plain > 0.0 && secure > 0.0) std::printf("step3_secure_ratio=%.2f\n", secure / plain);
     }
     std::fflush(stdout);
+    progress.section("deploy of 3 models over the air");
     const std::string deployed = deploy3(tmp, options.domain + 1, options.qos_file, "");
     std::printf("deploy3_seconds=%s\n", deployed.empty() ? "failed" : deployed.c_str());
     if (!keystore.empty()) {
+      progress.section("deploy of 3 models over the air, with DDS Security");
       const std::string sec = deploy3(tmp, options.domain + 4, options.qos_file, keystore);
       std::printf("deploy3_secure_seconds=%s\n", sec.empty() ? "failed" : sec.c_str());
     }
     std::fflush(stdout);
+    progress.section("closed loop, 10 UAVs, lockstep, " + std::to_string(steps) + " steps");
     auto s10 = mission(tmp, 10, "lockstep", steps, options.domain + 2, options.qos_file);
     std::printf("step10_median_us=%s\nstep10_p99_us=%s\n", s10["step_median_us"].c_str(),
                 s10["step_p99_us"].c_str());
     std::fflush(stdout);
+    progress.section("actor inference time");
     std::printf("inference_us=%.3f\n", inference_us(tmp));
     std::fflush(stdout);
+    progress.section("realtime mission, 10 UAVs at 100 Hz, " + std::to_string(steps) + " steps");
     auto rt = mission(tmp, 10, "realtime", steps, options.domain + 3, options.qos_file);
     std::printf("realtime10_100hz_steps=%s\nrealtime10_100hz_missed=%s\n", rt["steps"].c_str(),
                 rt["missed_deadlines"].c_str());

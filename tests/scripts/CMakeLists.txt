@@ -59,3 +59,20 @@ if(TARGET swarm_bench AND TARGET swarm-report)
     PASS_REGULAR_EXPRESSION "PASS")
 endif()
 
+# swarm-bench says on stderr what it measures as each section starts (it was silent for
+# 20 s); stdout keeps only the key=value figures. Short counts; domains D..D+4 of its own.
+if(TARGET swarm_bench)
+  add_test(NAME functional_bench_progress
+    COMMAND sh -c "set -e; o=\"$2/functional_bench_progress\"; \
+      d=$(( (\${SWARM_TEST_DOMAIN_BASE:-0} + 150 + ($$ % 10) * 5) % 224 )); \
+      \"$1\" --count 50 --steps 20 --domain $d > \"$o.out\" 2> \"$o.err\"; \
+      n=$(sed -n 's|^swarm-bench: \\[1/\\([0-9]*\\)\\] DDS round trip, 50 samples .*|\\1|p' \"$o.err\"); \
+      test -n \"$n\"; test $(grep -c '^swarm-bench: \\[[0-9]*/'$n'\\] ' \"$o.err\") -eq $n; \
+      grep -q \"^swarm-bench: \\[$n/$n\\] realtime mission, 10 UAVs at 100 Hz, 20 steps\" \"$o.err\"; \
+      grep -q '^raw_rtt_samples=50$' \"$o.out\"; grep -q '^realtime10_100hz_steps=20$' \"$o.out\"; \
+      if grep -v '=' \"$o.out\"; then exit 1; fi; rm -f \"$o.out\" \"$o.err\"; echo PASS"
+    sh $<TARGET_FILE:swarm_bench> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(functional_bench_progress PROPERTIES TIMEOUT 120 LABELS dds
+    ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/config/qos/swarm_profiles.xml"
+    PASS_REGULAR_EXPRESSION "PASS")
+endif()
