@@ -120,12 +120,15 @@ int main(int argc, char** argv) {
                  "directory holding agent<i>.actor for every UAV; a shared actor (shared.actor, "
                  "given as its file or its directory) flies every UAV")
       ->required();
-  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", options.domain, "DDS domain id")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
   app.add_option("--qos", options.qos_file, "QoS profile XML (default: see config/qos)");
   app.add_option("--topic-prefix", options.topic_prefix, "topic name prefix (tests)");
   app.add_option("--discovery", discovery,
                  "simple | client: simple discovery, or a client of the ground station's "
                  "Discovery Server (swarm-groundstation --discovery server)")
+      ->capture_default_str()
       ->check(CLI::IsMember({"simple", "client"}));
   app.add_option("--security", options.keystore,
                  "DDS Security keystore (scripts/swarm-keys; docs/security.md); one UAV only");
@@ -137,9 +140,9 @@ int main(int argc, char** argv) {
                  "signed with it (docs/deploy.md)")
       ->check(CLI::ExistingFile);
   app.add_option("--model-store", store,
-                 "directory where deployed models are stored (agent<ID>.actor); a model "
-                 "stored there is flown instead of --model when the process starts")
-      ->check(CLI::ExistingDirectory);
+                 "directory where deployed models are stored (agent<ID>.actor), created when "
+                 "missing; a model stored there is flown instead of --model when the process "
+                 "starts");
   int rt_priority = 0;
   app.add_option("--rt-priority", rt_priority,
                  "run under SCHED_FIFO at this priority (1-99; needs root or CAP_SYS_NICE; "
@@ -175,6 +178,15 @@ int main(int argc, char** argv) {
     }
     if (operator_key.empty() != store.empty()) {
       throw CLI::ValidationError("--operator-key and --model-store go together");
+    }
+    if (!store.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(store, ec);
+      std::error_code is_dir_ec;
+      if (ec || !std::filesystem::is_directory(store, is_dir_ec)) {
+        throw CLI::ValidationError("--model-store", store + ": cannot create the directory: " +
+                                                        (ec ? ec.message() : "not a directory"));
+      }
     }
   });
   SWARM_CLI_PARSE(app, argc, argv);

@@ -33,6 +33,9 @@ namespace {
 
 using namespace swarm;
 
+// Episodes of the random and no-op baselines printed before a training run (about 0.2 s).
+constexpr int kBaselineEpisodes = 300;
+
 struct TrainArgs {
   std::string config;
   long long seed = -1;
@@ -121,6 +124,24 @@ int cmd_train(const TrainArgs& a) {
   std::fprintf(stderr, "training %s on %s: %d episodes, seed %llu, output %s\n", trainer::to_string(c.algorithm),
                world::to_string(c.params.mission), c.episodes, static_cast<unsigned long long>(c.seed),
                o.out_dir.c_str());
+  // What the curve is to be read against, and why it does not rise at first (issue 23).
+  const trainer::TrainBaselines b = trainer::train_baselines(c, kBaselineEpisodes);
+  std::fprintf(stderr,
+               "baselines on episodes 0-%d of seed %llu%s: random R %.2f, no-op R %.2f (swarm-trainer eval "
+               "--policy random|noop)\n",
+               b.episodes - 1, static_cast<unsigned long long>(c.seed), c.shield.enabled ? ", with the shield" : "",
+               b.random_R, b.noop_R);
+  if (b.first_learning_episode <= c.episodes) {
+    std::fprintf(stderr,
+                 "learning starts after the warm-up of %d transitions: at env step %lld, in episode %d of %d "
+                 "(until then the actors fly untrained, with exploration noise)\n",
+                 c.warmup, b.first_learning_step, b.first_learning_episode, c.episodes);
+  } else {
+    std::fprintf(stderr,
+                 "learning never starts: the warm-up of %d transitions (first learning round at env step %lld, "
+                 "episode %d) is longer than the %d episodes; lower train.warmup or give more --episodes\n",
+                 c.warmup, b.first_learning_step, b.first_learning_episode, c.episodes);
+  }
   const trainer::TrainResult r = trainer::train(c, o);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
@@ -410,13 +431,19 @@ int main(int argc, char** argv) {
   CLI::App* eval = app.add_subcommand("eval", "evaluate deterministic actors (or a reference policy)");
   eval->add_option("--models", ea.models, "directory with agent<i>.actor files, or one shared.actor that every UAV flies");
   eval->add_option("--mission", ea.mission, "mission file (default: the one stored in the models)");
-  eval->add_option("--episodes", ea.episodes, "episodes")->check(CLI::Range(1, 100000000));
-  eval->add_option("--seed", ea.seed, "seed: episode e resets with Rng((seed << 32) + e)")->check(CLI::Range(0LL, 4294967295LL));
+  eval->add_option("--episodes", ea.episodes, "episodes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
+  eval->add_option("--seed", ea.seed, "seed: episode e resets with Rng((seed << 32) + e)")
+      ->capture_default_str()
+      ->check(CLI::Range(0LL, 4294967295LL));
   eval->add_option("--policy", ea.policy, "actor | random | noop | oracle")
+      ->capture_default_str()
       ->check(CLI::IsMember({"actor", "random", "noop", "oracle"}));
   eval->add_option("--json", ea.json, "write the summary as JSON to this file");
   auto* target_opt = eval->add_option("--target", ea.target,
                                       "roundup: who flies the target: own (the models' target) | flee (scripted)")
+                          ->capture_default_str()
                           ->check(CLI::IsMember({"own", "flee"}));
   eval->add_option("--target-models", ea.target_models,
                    "roundup: fly the target with DIR's target actor (cross-play with another run)")
@@ -433,8 +460,12 @@ int main(int argc, char** argv) {
 
   swarm::trainer::BenchOptions bo;
   CLI::App* bench = app.add_subcommand("bench", "speed: env steps/s, learning-round time, projected run time");
-  bench->add_option("--threads", bo.threads, "learner threads")->check(CLI::Range(1, 64));
-  bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")->check(CLI::Range(1, 100000));
+  bench->add_option("--threads", bo.threads, "learner threads")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  bench->add_option("--rounds", bo.rounds, "learning rounds timed per size")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
 
   std::vector<std::string> rx_dirs;
   int rx_episodes = 20;
