@@ -18,7 +18,7 @@ set_tests_properties(report_missing_run_is_an_error PROPERTIES
 add_test(NAME functional_report_trial
   COMMAND sh -c "set -e; r=\"$1\"; s=\"$2\"; o=\"$3/functional_report_trial\"; rm -rf \"$o\"; \
     cd \"$s\"; set -- --runs docs/results/runs --experiment-configs config/train/experiments \
-      --experiments docs/results/experiments --notes docs/results-notes.md; \
+      --experiments docs/results/experiments --scaling docs/results/scaling --notes docs/results-notes.md; \
     rc=0; \"$r\" \"$@\" --out \"$o/strict\" --seeds 1 2> \"$o.err\" || rc=$?; test $rc -eq 1; \
     grep -q 'docs/results-notes.md:[0-9]*: unknown figure {{navigate.alloc.s2.R}}' \"$o.err\"; \
     \"$r\" \"$@\" --out \"$o/trial\" --seeds 1 --trial 2> \"$o.err\"; \
