@@ -326,6 +326,17 @@ void Report::scaling() {
     if (line.rfind("done:", 0) == 0) done = line;
   }
   if (!done.empty()) md_ << "\nTraining (`train/train.log`): " << done.substr(6) << "\n";
+  // Which stage's actor ships (scripts/scaling.sh's choice on validation episodes).
+  std::ifstream val(dir / "train" / "validation.txt");
+  std::string chosen;
+  while (std::getline(val, line)) {
+    if (line.rfind("chosen ", 0) == 0) chosen = line.substr(7);
+  }
+  if (!chosen.empty()) {
+    md_ << "\nThe shipped actor (`models/navigate_shared/shared.actor`) is the run's " << chosen
+        << "/shared.actor, the stage end with the highest mean gain on validation episodes (seed 200000, "
+           "`train/validation.txt`), not the last stage's.\n";
+  }
   if (!gain_off.x.empty()) {
     plot::write_line_plot_svg((opt_.out / "results" / "scaling_gain.svg").string(),
                               "shared actor: gain over no-op towards the oracle", "UAVs (N)", "gain", {gain_off, gain_on});

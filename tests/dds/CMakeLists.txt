@@ -35,8 +35,8 @@ foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_ac
 endforeach()
 
 # One shared actor for any swarm size (tests/dds/shared_test.py, issue 19): lockstep equals
-# swarm-trainer eval at N = 3 and 12; another observation refused naming both.
-foreach(name navigate3 navigate12 refused)
+# swarm-trainer eval at N = 3, 12 and 30 (the shipped actor); another observation refused naming both.
+foreach(name navigate3 navigate12 navigate30 refused)
   add_test(NAME shared_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/shared_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Loopback DDS tests of one shared actor for any swarm size (issue 19): DIR/shared.actor, a
 random one from `swarm-model random --shared`, flies every UAV of navigate_local.yaml (3
-UAVs) and navigate12.yaml (12 UAVs, 4 per onboard process) in lockstep, with every UAV's
+UAVs) and navigate12.yaml (12 UAVs, 4 per onboard process), and the shipped trained one
+navigate30.yaml (30 UAVs, 10 per process), in lockstep, with every UAV's
 checksum required, and the trajectory equals `swarm-trainer eval --models DIR` byte for
 byte; a mission observing otherwise is refused naming both observations, by the ground
 station before anything flies and by the onboard processes when nobody checked before.
@@ -16,8 +17,8 @@ import sys
 from case_runner import Case, domain_base, random_models  # noqa: E402
 
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
-OFFSETS = {"navigate3": 0, "navigate12": 1, "refused": 2}
-DOMAIN = (domain_base() + 40 + (os.getpid() % 23) * 3 + OFFSETS[NAME]) % 233
+OFFSETS = {"navigate3": 0, "navigate12": 1, "refused": 2, "navigate30": 3}
+DOMAIN = (domain_base() + 40 + (os.getpid() % 23) * 4 + OFFSETS[NAME]) % 233
 PREFIX = f"shared_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_shared_{NAME}_")
 TMP = CASE.tmp
@@ -57,11 +58,11 @@ def observing(mission, neighbours):
     return path
 
 
-def fly(mission, n, seed, extra):
-    """Flies `mission` with DIR/shared.actor launched for every UAV and required of each;
-    checks that every UAV flew every step with that file and that the lockstep trajectory
-    equals swarm-trainer eval's."""
-    models = shared_actor(mission)
+def fly(mission, n, seed, extra, models=None):
+    """Flies `mission` with DIR/shared.actor (default: a random one) launched for every UAV
+    and required of each; checks that every UAV flew every step with that file and that the
+    lockstep trajectory equals swarm-trainer eval's."""
+    models = models or shared_actor(mission)
     rc, log = groundstation(mission, ["--seed", str(seed), "--mode", "lockstep", "--launch-onboard",
                                       "--models", str(models), "--require-models", str(models),
                                       "--timeout", "40"] + extra, 120)
@@ -100,6 +101,13 @@ def test_navigate12():
         fail("not packed 4 per process:\n" + CASE.text("gs.log"))
 
 
+def test_navigate30():
+    """The shipped, trained shared actor: 30 UAVs, 10 per process."""
+    fly(MISSIONS / "navigate30.yaml", 30, 1, ["--uavs-per-process", "10"], SRC / "models" / "navigate_shared")
+    if "launched 30 UAVs in 3 swarm-onboard processes" not in CASE.text("gs.log"):
+        fail("not packed 10 per process:\n" + CASE.text("gs.log"))
+
+
 def test_refused():
     trained = "local neighbours=5 landmarks=6 range=3"
     other = "local neighbours=4 landmarks=6 range=3"
@@ -135,7 +143,8 @@ def test_refused():
 
 
 def main():
-    cases = {"navigate3": test_navigate3, "navigate12": test_navigate12, "refused": test_refused}
+    cases = {"navigate3": test_navigate3, "navigate12": test_navigate12, "refused": test_refused,
+             "navigate30": test_navigate30}
     CASE.run(f"shared {NAME} (domain {DOMAIN})", cases[NAME])
 
 
