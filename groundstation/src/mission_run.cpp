@@ -223,10 +223,11 @@ std::string MissionRun::check_places(const std::vector<world::Vec2>& places) con
   for (std::size_t i = 0; i < places.size(); ++i) {
     const world::Vec2& f = places[i];
     if (!world::finite(f)) return "place " + std::to_string(i + 1) + " is not finite";
-    if (std::fabs(f.x) > kPlaceLimit || std::fabs(f.y) > kPlaceLimit) {
+    const double limit = place_limit(params_);
+    if (std::fabs(f.x) > limit || std::fabs(f.y) > limit) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "place %zu (%g, %g) is outside the arena [-%g, %g] m", i + 1,
-                    f.x, f.y, kPlaceLimit, kPlaceLimit);
+                    f.x, f.y, limit, limit);
       return buf;
     }
   }

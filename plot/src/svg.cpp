@@ -119,10 +119,16 @@ std::string trajectory_svg(const world::MissionParams& params,
                            const std::vector<std::vector<world::Vec2>>& paths,
                            const std::vector<world::Role>& roles, const std::string& title,
                            const std::vector<Mark>& marks, const Coverage* coverage) {
-  const double scale = kArenaPx / (2.0 * kArenaHalf);  // px per m
+  // The arena: 1.5 times the spawn square's half-width, at least 1.5 m (MPE's 1 m square);
+  // a larger world (navigate30.yaml, navigate100.yaml) is drawn whole at a smaller scale.
+  const double spawn = std::max({1.0, params.agent_spawn,
+                                 params.mission == world::Mission::kNavigate ? params.landmark_spawn
+                                                                             : params.obstacle_spawn});
+  const double half = kArenaHalf * spawn;
+  const double scale = kArenaPx / (2.0 * half);  // px per m
   const double top = title.empty() ? kMargin : kMargin + 10.0;
-  auto px = [&](world::Vec2 p) { return kMargin + (p.x + kArenaHalf) * scale; };
-  auto py = [&](world::Vec2 p) { return top + (kArenaHalf - p.y) * scale; };  // y up
+  auto px = [&](world::Vec2 p) { return kMargin + (p.x + half) * scale; };
+  auto py = [&](world::Vec2 p) { return top + (half - p.y) * scale; };  // y up
   auto colour = [&](std::size_t i) {
     const world::Role r = i < roles.size() ? roles[i] : world::Role::kUav;
     return r == world::Role::kTarget ? kTargetColour : kPalette[i % kPaletteSize];
@@ -132,10 +138,13 @@ std::string trajectory_svg(const world::MissionParams& params,
   std::ostringstream os;
   open_svg(os, 2 * kMargin + kArenaPx + kLegendPx, top + kArenaPx + kMargin);
   if (!title.empty()) text(os, kMargin + kArenaPx / 2, 28, title, "middle", " font-size=\"16\"");
-  // Arena frame, a 0.5 m grid, and the spawn square [-1, 1]^2 dashed.
+  // Arena frame, a grid (0.5 m for MPE's square, coarser for a larger one), and the spawn
+  // square dashed.
   os << "<rect x=\"" << num(kMargin) << "\" y=\"" << num(top) << "\" width=\"" << num(kArenaPx)
      << "\" height=\"" << num(kArenaPx) << "\" fill=\"none\" stroke=\"#444\"/>\n";
-  for (double g = -1.0; g <= 1.0 + 1e-9; g += 0.5) {
+  const double grid = 0.5 * std::ceil(spawn);
+  const double grid_end = grid * std::floor(spawn / grid + 1e-9);
+  for (double g = -grid_end; g <= grid_end + 1e-9; g += grid) {
     const double gx = px({g, 0}), gy = py({0, g});
     os << "<line x1=\"" << num(gx) << "\" y1=\"" << num(top) << "\" x2=\"" << num(gx) << "\" y2=\""
        << num(top + kArenaPx) << "\" stroke=\"#eee\"/>\n";
@@ -144,8 +153,8 @@ std::string trajectory_svg(const world::MissionParams& params,
     text(os, gx, top + kArenaPx + 16, tick_label(g), "middle", " font-size=\"11\"");
     text(os, kMargin - 6, gy + 4, tick_label(g), "end", " font-size=\"11\"");
   }
-  os << "<rect x=\"" << num(px({-1, 1})) << "\" y=\"" << num(py({-1, 1})) << "\" width=\""
-     << num(2 * scale) << "\" height=\"" << num(2 * scale)
+  os << "<rect x=\"" << num(px({-spawn, spawn})) << "\" y=\"" << num(py({-spawn, spawn})) << "\" width=\""
+     << num(2 * spawn * scale) << "\" height=\"" << num(2 * spawn * scale)
      << "\" fill=\"none\" stroke=\"#bbb\" stroke-dasharray=\"4 4\"/>\n";
 
   if (coverage != nullptr) {

@@ -226,6 +226,19 @@ TEST(MissionRun, CheckPlacesGivesTheReason) {
   EXPECT_EQ(run.check_places({{0.0, 0.0}, {1.5, -1.5}, {0.0, 0.0}}), "");
 }
 
+// A larger world (navigate12.yaml: spawn half-width 2 m) has an arena 1.5 times its spawn
+// square: the planned points of reconnaissance12_shared.yaml and a replace out to 3 m fit.
+TEST(MissionRun, TheArenaGrowsWithTheSpawnSquare) {
+  world::MissionParams p = world::default_params(world::Mission::kNavigate);
+  p.num_uavs = p.num_landmarks = 2;
+  p.agent_spawn = p.landmark_spawn = 2.0;
+  EXPECT_DOUBLE_EQ(gs::place_limit(p), 3.0);
+  EXPECT_DOUBLE_EQ(gs::place_limit(world::default_params(world::Mission::kNavigate)), 1.5);
+  gs::MissionRun run(p, 9, kMission, 5);
+  EXPECT_EQ(run.check_places({{2.9, -2.9}, {-1.6, 0.0}}), "");
+  EXPECT_NE(run.check_places({{3.1, 0.0}, {0.0, 0.0}}).find("outside the arena [-3, 3] m"), std::string::npos);
+}
+
 TEST(Outputs, SummaryAndSvgRecordEveryReplaceAndTheAbort) {
   gs::MissionRun run = navigate_run(3);
   run.advance();

@@ -70,8 +70,13 @@ struct ReplaceRecord {
 };
 
 // Places a replace may use: within this many m of the origin on each axis (the arena the
-// SVG and the live map draw).
+// SVG and the live map draw) for MPE's 1 m spawn square, and 1.5 times the spawn half-width
+// of a larger world (navigate12.yaml to navigate100.yaml: issue 19), see place_limit().
 constexpr double kPlaceLimit = 1.5;
+inline double place_limit(const world::MissionParams& p) {
+  const double spawn = p.agent_spawn > p.landmark_spawn ? p.agent_spawn : p.landmark_spawn;
+  return spawn * kPlaceLimit > kPlaceLimit ? spawn * kPlaceLimit : kPlaceLimit;
+}
 
 class MissionRun {
  public:
@@ -122,7 +127,7 @@ class MissionRun {
   int alive_count() const;
 
   // Why `places` cannot replace this mission's landmarks/obstacles ("" = they can): the
-  // count must match, every coordinate be finite and within kPlaceLimit.
+  // count must match, every coordinate be finite and within place_limit(params).
   std::string check_places(const std::vector<world::Vec2>& places) const;
   // Replaces the landmarks/obstacles from the current step on (check_places must pass;
   // throws std::invalid_argument with its reason). Call it between steps (before
