@@ -107,8 +107,9 @@ set_tests_properties(browser_live_map_recon PROPERTIES TIMEOUT 200 LABELS "dds;b
 
 # Reconnaissance missions (tests/dds/recon_test.py): flown with the shipped navigate actors
 # and equal to swarm-trainer eval; a UAV lost and the points planned again for the others;
-# 6 UAVs: 3-UAV models refused, models/navigate6 flown as eval flies them.
-foreach(name fly lost six)
+# 6 UAVs: 3-UAV models refused, models/navigate6 flown as eval flies them; 6 and 12 UAVs
+# flown by the one shared actor (models/navigate_shared), as eval flies them.
+foreach(name fly lost six shared)
   add_test(NAME recon_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/recon_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

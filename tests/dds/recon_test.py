@@ -23,8 +23,8 @@ from case_runner import Case, domain_base  # noqa: E402  (tests/dds/case_runner.
 BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3]
 MODELS = SRC / "models" / "navigate"
 MISSION = SRC / "config" / "missions" / "reconnaissance.yaml"
-OFFSETS = {"fly": 0, "lost": 1, "six": 2}
-DOMAIN = (domain_base() + (os.getpid() % 10) * 3 + OFFSETS[NAME]) % 233
+OFFSETS = {"fly": 0, "lost": 1, "six": 2, "shared": 3}
+DOMAIN = (domain_base() + (os.getpid() % 10) * 4 + OFFSETS[NAME]) % 233
 PREFIX = f"recon_{NAME}_{os.getpid()}"
 CASE = Case(f"recon_{NAME}", SRC, DOMAIN, PREFIX, f"swarm_recon_{NAME}_")
 TMP = CASE.tmp
@@ -206,5 +206,30 @@ def test_six():
           f"covered {s['covered_fraction']:.4f}, collisions {s['collisions']}, as offline")
 
 
+def test_shared():
+    """6 and 12 UAVs, every one flying the shipped shared actor to the planned points
+    (no groups, no one-UAV actors: issue 19), each mission equal to swarm-trainer eval."""
+    shared = SRC / "models" / "navigate_shared"
+    for n, seed in ((6, 3), (12, 4)):
+        mf = SRC / "config" / "missions" / f"reconnaissance{n}_shared.yaml"
+        out = TMP / f"out{n}"
+        gs = spawn([str(BIN / "swarm-groundstation"), "--mission", str(mf), "--out", str(out), "--seed", str(seed),
+                    "--launch-onboard", "--models", str(shared), "--uavs-per-process", "6", "--timeout", "40"]
+                   + dds_args(), f"gs{n}.log")
+        finish(gs, 150, f"gs{n}.log")
+        s = summary(f"out{n}")
+        if s["mission"] != "reconnaissance" or len(s["uavs"]) != n or s["steps"] != s["step_limit"]:
+            fail(f"{n} UAVs not flown to the end: {s['mission']}, {s['steps']} steps, {len(s['uavs'])} UAVs")
+        if any(u["failsafe_steps"] or not u["alive"] for u in s["uavs"]):
+            fail(f"a UAV was lost or flown with failsafe: {s['uavs']}")
+        e = offline(mf, seed, models=shared)
+        if abs(e["covered_fraction"]["mean"] - s["covered_fraction"]) > 1e-12 or \
+                e["collisions"]["mean"] != s["collisions"]:
+            fail(f"{n} UAVs over DDS differ from eval: covered {s['covered_fraction']} vs "
+                 f"{e['covered_fraction']['mean']}, collisions {s['collisions']} vs {e['collisions']['mean']}")
+        print(f"{n} UAVs (one shared actor): planned {s['planned_fraction']:.4f}, covered "
+              f"{s['covered_fraction']:.4f}, collisions {s['collisions']}, as offline")
+
+
 if __name__ == "__main__":
-    CASE.run(f"recon_{NAME}", {"fly": test_fly, "lost": test_lost, "six": test_six}[NAME])
+    CASE.run(f"recon_{NAME}", {"fly": test_fly, "lost": test_lost, "six": test_six, "shared": test_shared}[NAME])
