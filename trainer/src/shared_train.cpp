@@ -11,7 +11,6 @@
 #include <memory>
 #include <stdexcept>
 
-#include "swarm/plot/svg.hpp"
 #include "swarm/trainer/shared.hpp"
 #include "swarm/trainer/train.hpp"
 #include "swarm/world/config.hpp"
@@ -289,27 +288,6 @@ void read_checkpoint_rest(Checkpoint& ck, const std::string& path, SharedLearner
   ck.bytes.shrink_to_fit();
 }
 
-void write_curve(const std::string& path, const std::vector<double>& R) {
-  if (R.empty()) return;
-  const std::size_t bin = std::max<std::size_t>(1, R.size() / 200);
-  plot::Series s;
-  s.name = "R per UAV (mean of " + std::to_string(bin) + " episodes)";
-  for (std::size_t k = 0; k < R.size(); k += bin) {
-    const std::size_t end = std::min(R.size(), k + bin);
-    double sum = 0.0, lo = R[k], hi = R[k];
-    for (std::size_t i = k; i < end; ++i) {
-      sum += R[i];
-      lo = std::min(lo, R[i]);
-      hi = std::max(hi, R[i]);
-    }
-    s.x.push_back(static_cast<double>(end));
-    s.mean.push_back(sum / static_cast<double>(end - k));
-    s.lo.push_back(lo);
-    s.hi.push_back(hi);
-  }
-  plot::write_line_plot_svg(path, "training reward per UAV, shared actor (all stages)", "episode", "R / N", {s});
-}
-
 // A rolling window of the last 100 episodes for the progress line.
 struct Window {
   std::deque<double> R, occ, coll;
@@ -524,7 +502,8 @@ SharedTrainResult train_shared(const SharedConfig& c, const SharedTrainOptions& 
     }
   }
   if (std::fflush(csv) != 0) throw std::runtime_error(csv_path + ": write failed");
-  write_curve((fs::path(o.out_dir) / "train.svg").string(), pr.curve_R);
+  write_reward_curve((fs::path(o.out_dir) / "train.svg").string(), pr.curve_R, "R per UAV",
+                     "training reward per UAV, shared actor (all stages)", "R / N");
   res.episodes = pr.episodes_done;
   res.learning_rounds = pr.learning_rounds;
   res.wall_s = wall();

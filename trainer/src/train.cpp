@@ -257,14 +257,14 @@ class EpisodePlayer {
   std::unique_ptr<shield::TeamShield> shield_;
 };
 
-// train.svg: the literature-scale return R per episode, as the mean over bins of about
-// 1/200 of the run with a min-max band, so a 60,000-episode curve stays readable.
-void write_reward_curve(const std::string& path, const std::vector<double>& R,
-                        const std::string& title) {
+}  // namespace
+
+void write_reward_curve(const std::string& path, const std::vector<double>& R, const std::string& name,
+                        const std::string& title, const std::string& ylabel) {
   if (R.empty()) return;
   const std::size_t bin = std::max<std::size_t>(1, R.size() / 200);
   plot::Series s;
-  s.name = "R (mean of " + std::to_string(bin) + " episodes)";
+  s.name = name + " (mean of " + std::to_string(bin) + " episodes)";
   for (std::size_t k = 0; k < R.size(); k += bin) {
     const std::size_t end = std::min(R.size(), k + bin);
     double sum = 0.0, lo = R[k], hi = R[k];
@@ -278,10 +278,8 @@ void write_reward_curve(const std::string& path, const std::vector<double>& R,
     s.lo.push_back(lo);
     s.hi.push_back(hi);
   }
-  plot::write_line_plot_svg(path, "training reward, " + title, "episode", "return R", {s});
+  plot::write_line_plot_svg(path, title, "episode", ylabel, {s});
 }
-
-}  // namespace
 
 void mix_team_rewards(const world::MissionParams& p, double w, const double* r, float* out) {
   const int n = world::num_agents(p);
@@ -386,9 +384,10 @@ TrainResult train(const TrainConfig& config, const TrainOptions& options) {
   }
   progress.finish();
   csv.close();
-  write_reward_curve((std::filesystem::path(options.out_dir) / "train.svg").string(), curve_R,
-                     world::to_string(config.params.mission) + std::string(", ") +
-                         to_string(config.algorithm));
+  write_reward_curve((std::filesystem::path(options.out_dir) / "train.svg").string(), curve_R, "R",
+                     "training reward, " + std::string(world::to_string(config.params.mission)) + ", " +
+                         to_string(config.algorithm),
+                     "return R");
   save_models(config, learner, player.first_obs(), options.out_dir, options.git_commit);
   res.episodes = config.episodes;
   res.wall_s = seconds_since(t0);

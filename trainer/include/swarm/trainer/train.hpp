@@ -55,6 +55,12 @@ policy::Actor make_model(const TrainConfig& config, const Learner& learner, int 
 void save_models(const TrainConfig& config, const Learner& learner, const std::vector<float>& example_obs_all,
                  const std::string& dir, const std::string& git_commit);
 
+// train.svg: `values` per episode (e.g. the return R) as the mean over bins of about 1/200 of
+// the run with a min-max band, so a 60,000-episode curve stays readable; `name` labels the
+// series. Nothing is written for no values.
+void write_reward_curve(const std::string& path, const std::vector<double>& values, const std::string& name,
+                        const std::string& title, const std::string& ylabel);
+
 // Training rewards from the world's per-agent rewards r: out_i = (1 - w) r_i + w * (sum of
 // r_j over agent i's team), where the teams are the UAVs or pursuers, and the targets.
 void mix_team_rewards(const world::MissionParams& p, double w, const double* r, float* out);
