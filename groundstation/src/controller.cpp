@@ -234,7 +234,10 @@ class Loop {
       run_.replace_fixed(pending_fixed_);
     } catch (const std::exception& e) {
       // Checked on receipt; the mission cannot change its count, so this is a bug guard.
-      if (!replan) run_.answer_command(false, e.what());
+      if (!replan) {
+        run_.answer_command(false, e.what());
+        run_.note_refused_replace(e.what());
+      }
       std::fprintf(stderr, "swarm-groundstation: replace refused: %s\n", e.what());
       return;
     }
@@ -482,6 +485,7 @@ class Loop {
         if (!why.empty()) {
           std::fprintf(stderr, "swarm-groundstation: replace refused: %s\n", why.c_str());
           run_.answer_command(false, "replace refused: " + why);
+          run_.note_refused_replace(why);  // summary.json: refused_replaces
           answered = true;
           continue;
         }

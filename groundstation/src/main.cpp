@@ -384,8 +384,9 @@ sg::Hooks make_hooks(const Options& o, const sg::MissionRun& run, const Map& m,
 // The result on stdout (key=value lines, docs/runtime.md) and the files in --out.
 void report(const Options& o, const Mission& m, const sg::MissionRun& run,
             const sg::GsNode& node, const sg::RunResult& result, const sg::ReconTracker* recon) {
+  // People first (stderr), then the key=value lines scripts and tests read (stdout).
+  std::fputs(sg::operator_summary(run, result).c_str(), stderr);
   if (!result.error.empty()) {
-    std::fprintf(stderr, "swarm-groundstation: error: %s\n", result.error.c_str());
     // Nothing was flown: no metrics, which would read as a flown mission's zeros.
     std::printf("outcome=error\nerror=%s\n", result.error.c_str());
   } else {
@@ -443,7 +444,7 @@ void report(const Options& o, const Mission& m, const sg::MissionRun& run,
       std::printf("uav%d=%s%s failsafe_steps=%u missed=%u rejected=%u rejoins=%d lost_steps=%u\n",
                   u.flags.uav_id, u.flags.alive ? "alive" : "lost", u.seen ? "" : " (never seen)",
                   u.flags.failsafe_steps, u.flags.missed_deadlines, u.flags.rejected_actions,
-                  u.rejoins, u.lost_steps);
+                  u.rejoins, run.lost_steps(u.flags.uav_id));
     }
   }
   if (!o.out_dir.empty()) {

@@ -149,6 +149,12 @@ bool MissionRun::answer_rejoins(int uav) {
   return true;
 }
 
+std::uint32_t MissionRun::lost_steps(int uav) const {
+  const UavRecord& u = uavs_.at(static_cast<std::size_t>(uav));
+  if (u.flags.alive || u.lost_at_step < 0) return u.lost_steps;
+  return u.lost_steps + static_cast<std::uint32_t>(std::max(0, state_.t - u.lost_at_step));
+}
+
 int MissionRun::alive_count() const {
   int n = 0;
   for (const UavRecord& u : uavs_) n += u.flags.alive && !u.scripted ? 1 : 0;
@@ -353,7 +359,10 @@ std::string count_phrase(int n, int unavoidable, int limit, bool avoidable_only,
 }  // namespace
 
 std::string MissionRun::verdict() const {
-  std::string s = goal_met() ? "goal met" : "goal not met";
+  // An aborted mission did not run to its end: its goal is not judged, whatever it shows.
+  std::string s = aborted_at_ >= 0 ? "aborted at step " + std::to_string(aborted_at_)
+                  : goal_met()     ? "goal met"
+                                   : "goal not met";
   const int unavoidable = std::min(metrics_.collisions, spawn_floor_.uav_steps);
   s += ", " + count_phrase(metrics_.collisions, unavoidable, success_.max_collisions,
                            success_.avoidable_only, "collision");

@@ -31,6 +31,34 @@ StepTimes step_times(const std::vector<double>& step_us) {
   return t;
 }
 
+std::string operator_summary(const MissionRun& run, const RunResult& result) {
+  const std::string tag = "swarm-groundstation: ";
+  std::string s = tag + "mission " + std::to_string(run.mission_id()) + " (" +
+                  world::to_string(run.params().mission) + ", seed " + std::to_string(run.seed()) + "): ";
+  if (!result.error.empty()) return s + "error: " + result.error + "\n";
+  s += std::string(link::to_string(result.outcome)) + ", " + std::to_string(run.step()) + " of " +
+       std::to_string(run.steps()) + " steps\n";
+  s += tag + "  " + run.verdict() + "\n";
+  std::string lost;
+  int n_lost = 0;
+  for (const UavRecord& u : run.uavs()) {
+    if (u.scripted || (u.flags.alive && u.rejoins == 0)) continue;
+    const std::uint32_t steps = run.lost_steps(u.flags.uav_id);
+    lost += (lost.empty() ? "" : ", ") + std::string("uav ") + std::to_string(u.flags.uav_id) +
+            (u.flags.alive ? " back" : " lost") + " (" + std::to_string(steps) + " steps lost)";
+    n_lost += u.flags.alive ? 0 : 1;
+  }
+  s += tag + "  UAVs lost at the end: " + std::to_string(n_lost) + " of " +
+       std::to_string(run.flown_count()) + (lost.empty() ? "" : ": " + lost) + "\n";
+  if (!run.replaces().empty() || !run.refused_replaces().empty()) {
+    s += tag + "  replaces: " + std::to_string(run.replaces().size()) + " done, " +
+         std::to_string(run.refused_replaces().size()) + " refused";
+    if (!run.refused_replaces().empty()) s += " (last: " + run.refused_replaces().back().reason + ")";
+    s += "\n";
+  }
+  return s;
+}
+
 std::string trajectory_csv(const MissionRun& run) {
   std::string out = world::kTrajectoryCsvHeader;
   out.reserve(out.size() + run.trajectory().size() * 120);
@@ -145,7 +173,8 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
   j["step_limit"] = run.steps();
   j["success"] = result.outcome == link::Outcome::kSucceeded && result.error.empty();
   // Why: the goal alone is not success when UAVs collided (mission file `success:`).
-  j["goal_met"] = run.goal_met();
+  // An aborted mission's goal is not judged (verdict "aborted at step N").
+  j["goal_met"] = run.aborted_at() < 0 && run.goal_met();
   j["verdict"] = run.verdict();
   j["collisions"] = m.collisions;
   j["obstacle_contacts"] = m.obstacle_contacts;
@@ -199,6 +228,11 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     replaces.push_back({{"step", r.step}, {"revision", r.revision}, {"places", places}});
   }
   j["replaces"] = replaces;
+  json refused_replaces = json::array();
+  for (const RefusedReplaceRecord& r : run.refused_replaces()) {
+    refused_replaces.push_back({{"step", r.step}, {"reason", r.reason}});
+  }
+  j["refused_replaces"] = refused_replaces;
   if (run.params().mission == world::Mission::kRoundup) {
     // Several targets (docs/world.md "Strikes and groups"), named as in eval --json.
     j["targets_struck"] = m.targets_struck;
@@ -280,7 +314,7 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     // Restarts (docs/runtime.md): rejoins, steps missed while lost, return -> flying again.
     x["rejoins"] = u.rejoins;
     x["rejoined_at_step"] = u.rejoined_at_step;
-    x["lost_steps"] = u.lost_steps;
+    x["lost_steps"] = run.lost_steps(u.flags.uav_id);  // with a loss that lasts to the end
     x["back_flying_s"] = u.back_flying_s;
     if (!u.report.empty()) x["report"] = u.report;
     uavs.push_back(x);

@@ -7,12 +7,15 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
 
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 #include "alloc_counter.hpp"
 #include "swarm/groundstation/controller.hpp"
@@ -144,6 +147,31 @@ TEST(Controller, ARefusedReplaceIsAnsweredAtOnceWithTheReason) {
   EXPECT_EQ(fake.last_commands_handled_, 1u);
   EXPECT_FALSE(fake.last_command_ok_);
   EXPECT_EQ(run.step(), 6);  // the mission goes on
+}
+
+// Issue 23: a refused replace left no trace in summary.json; it is recorded with its step
+// and reason, and the operator summary counts it.
+TEST(Controller, ARefusedReplaceIsInTheSummaryWithItsReason) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 14, 6);
+  link::MissionInfo c;
+  c.command = link::Command::kReplace;
+  c.fixed = {{0.4, 0.4}, {-0.4, 0.4}};  // the mission has 3 landmarks
+  Commanding fake(run.num_agents(), 2, c);
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  ASSERT_EQ(run.refused_replaces().size(), 1u);
+  EXPECT_EQ(run.refused_replaces()[0].step, 2);
+  const std::string path = ::testing::TempDir() + "unit_refused_replace.json";
+  gs::write_summary_json(path, run, config, r);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.at("refused_replaces").size(), 1u);
+  EXPECT_EQ(j.at("refused_replaces")[0].at("step"), 2);
+  EXPECT_EQ(j.at("refused_replaces")[0].at("reason"), "2 places given, the mission has 3 landmarks");
+  EXPECT_EQ(j.at("replaces").size(), 0u);
+  const std::string text = gs::operator_summary(run, r);
+  EXPECT_NE(text.find("replaces: 0 done, 1 refused (last: 2 places given"), std::string::npos) << text;
 }
 
 TEST(Controller, AnAcceptedReplaceIsAnsweredWithItsStepAndRevision) {

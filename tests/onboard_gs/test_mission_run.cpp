@@ -258,6 +258,53 @@ TEST(Outputs, SummaryAndSvgRecordEveryReplaceAndTheAbort) {
   EXPECT_NE(svg.find("replaced place"), std::string::npos);  // legend
 }
 
+// Issue 23: an aborted mission printed `verdict=goal met` (the goal test of a mission cut
+// short); it says where it was aborted and summary.json has goal_met false.
+TEST(Outputs, AnAbortedMissionHasNoGoalMetVerdict) {
+  gs::MissionRun run = navigate_run(5);
+  run.set_goal([] { return true; });  // the goal would read as met
+  run.advance();
+  run.advance();
+  ASSERT_TRUE(run.goal_met());
+  run.mark_aborted();
+  EXPECT_EQ(run.verdict().rfind("aborted at step 2, ", 0), 0u) << run.verdict();
+  EXPECT_EQ(run.verdict().find("goal met"), std::string::npos) << run.verdict();
+  gs::RunResult result;
+  result.outcome = swarm::link::Outcome::kAborted;
+  const std::string path = ::testing::TempDir() + "unit_aborted_verdict.json";
+  gs::write_summary_json(path, run, gs::RunConfig{}, result);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("goal_met"), false);
+  EXPECT_EQ(j.at("success"), false);
+  EXPECT_EQ(j.at("verdict").get<std::string>().rfind("aborted at step 2", 0), 0u);
+  const std::string text = gs::operator_summary(run, result);
+  EXPECT_NE(text.find("mission 42 (navigate, seed 9): aborted, 2 of 5 steps"), std::string::npos) << text;
+}
+
+// Issue 23: a UAV lost for good showed lost_steps=0 (only a rejoin added its loss); the
+// steps since its loss count, in summary.json and the operator summary.
+TEST(Outputs, AUavLostToTheEndCountsItsLostSteps) {
+  gs::MissionRun run = navigate_run(5);
+  run.advance();
+  run.mark_lost(2);  // at step 1
+  for (int k = 0; k < 4; ++k) run.advance();
+  ASSERT_EQ(run.step(), 5);
+  EXPECT_EQ(run.lost_steps(2), 4u);
+  EXPECT_EQ(run.lost_steps(0), 0u);
+  gs::RunResult result;
+  result.outcome = swarm::link::Outcome::kFailed;
+  const std::string path = ::testing::TempDir() + "unit_lost_steps.json";
+  gs::write_summary_json(path, run, gs::RunConfig{}, result);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("uavs")[2].at("lost_steps"), 4);
+  EXPECT_EQ(j.at("uavs")[0].at("lost_steps"), 0);
+  const std::string text = gs::operator_summary(run, result);
+  EXPECT_NE(text.find("UAVs lost at the end: 1 of 3: uav 2 lost (4 steps lost)"), std::string::npos)
+      << text;
+}
+
 TEST(Outputs, AnErrorHasNoMetrics) {
   gs::MissionRun run = navigate_run();
   gs::RunConfig config;

@@ -38,7 +38,8 @@ struct UavRecord {
   bool rejoin_pending = false;
   int rejoins = 0;
   int rejoined_at_step = -1;       // last rejoin (-1 = never)
-  std::uint32_t lost_steps = 0;    // steps missed while lost, summed over its losses
+  std::uint32_t lost_steps = 0;    // steps missed while lost, summed over its past losses
+                                   // (MissionRun::lost_steps adds the current one)
   std::string report;              // the UAV's report of a lost ground station ("" = none)
   double back_flying_s = -1.0;     // s, last rejoin: its return to its first actor action
   std::uint32_t shield_interventions = 0;  // accepted actions flagged `shielded`
@@ -67,6 +68,13 @@ struct ReplaceRecord {
   int step = 0;
   std::uint32_t revision = 0;
   std::vector<world::Vec2> places;  // m
+};
+
+// A replace the ground station refused (wrong count, outside the arena, one already
+// pending): the step it arrived at and why; the mission flew on with its places.
+struct RefusedReplaceRecord {
+  int step = 0;
+  std::string reason;
 };
 
 // Places a replace may use: within this many m of the origin on each axis (the arena the
@@ -120,6 +128,9 @@ class MissionRun {
   void note_flying_again(int uav, double seconds) { uavs_[uav].back_flying_s = seconds; }
   bool alive(int uav) const { return uavs_[uav].flags.alive; }
   int alive_count() const;
+  // Steps UAV `uav` was lost: its past losses and, while it is still lost, the steps since
+  // it was lost (a UAV lost for good counts every step it missed).
+  std::uint32_t lost_steps(int uav) const;
 
   // Why `places` cannot replace this mission's landmarks/obstacles ("" = they can): the
   // count must match, every coordinate be finite and within kPlaceLimit.
@@ -131,6 +142,9 @@ class MissionRun {
   void replace_fixed(const std::vector<world::Vec2>& fixed);
   std::uint32_t revision() const { return revision_; }
   const std::vector<ReplaceRecord>& replaces() const { return replaces_; }
+  // A replace refused with `reason` at the current step: recorded in refused_replaces().
+  void note_refused_replace(const std::string& reason) { refused_replaces_.push_back({state_.t, reason}); }
+  const std::vector<RefusedReplaceRecord>& refused_replaces() const { return refused_replaces_; }
 
   // Roundup in groups (params.group_size > 0): the groups assigned at the reset state
   // (world::assign_groups, as swarm-trainer eval), sent in every mission sample.
@@ -189,7 +203,8 @@ class MissionRun {
   bool goal_met() const;
   // The goal met and the collisions within the success rule: the mission succeeded.
   bool succeeded() const;
-  // One line for people: goal met or not, collisions and contacts against the rule.
+  // One line for people: goal met or not (an aborted mission: "aborted at step N", no goal
+  // verdict), collisions and contacts against the rule.
   std::string verdict() const;
   std::uint32_t total_shield_interventions() const;
 
@@ -232,6 +247,7 @@ class MissionRun {
   world::SpawnFloor spawn_floor_;
   shield::Params shield_;
   std::vector<ReplaceRecord> replaces_;
+  std::vector<RefusedReplaceRecord> refused_replaces_;
   std::vector<world::Vec2> initial_fixed_;
   std::uint32_t commands_handled_ = 0;
   bool last_command_ok_ = true;

@@ -19,6 +19,11 @@ struct StepTimes {
 };
 StepTimes step_times(const std::vector<double>& step_us);
 
+// The few lines an operator reads first (on stderr, before the key=value lines): the
+// outcome, steps flown of the limit, the verdict (collisions against the rule), the UAVs
+// lost (with their lost steps) and the replaces done and refused. Ends with a newline.
+std::string operator_summary(const MissionRun& run, const RunResult& result);
+
 // trajectory.csv's text: episode,step,uav,x,y,vx,vy,ax,ay (ax, ay: the applied action,
 // normalised to [-1, 1]; see docs/runtime.md).
 std::string trajectory_csv(const MissionRun& run);
