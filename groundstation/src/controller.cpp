@@ -306,6 +306,12 @@ class Loop {
                        "tell which one is the UAV (docs/security.md); stop the other process";
         return false;
       }
+      if (!other_mission_.empty()) {
+        // Its UAVs answer its mission: waiting for them here only ends in a timeout.
+        result.error = other_mission_ + "; refusing to start a second mission on this domain: "
+                       "stop the other ground station, or use another --domain";
+        return false;
+      }
       const bool settled =
           claims_pending_ == 0 && Clock::now() - last_binding_change_ >= kSettle;
       int ready = 0;
@@ -372,6 +378,24 @@ class Loop {
   bool handle_inbox() {
     if (inbox_.bindings_changed) last_binding_change_ = Clock::now();
     claims_pending_ = inbox_.claims_pending;
+    if (inbox_.other_ground_station && other_mission_.empty() &&
+        inbox_.other_mission_id != run_.mission_id()) {
+      char what[200];
+      std::snprintf(what, sizeof what,
+                    "another ground station (participant %s) %s mission %u on this domain",
+                    inbox_.other_writer.participant_hex().c_str(),
+                    inbox_.other_outcome == link::Outcome::kRunning   ? "flies"
+                    : inbox_.other_outcome == link::Outcome::kWaiting ? "waits to fly"
+                                                                      : "has ended",
+                    inbox_.other_mission_id);
+      if (!started_ && inbox_.other_outcome == link::Outcome::kRunning) {
+        other_mission_ = what;  // wait_ready refuses to start
+      } else if (!other_noted_) {
+        // Flying already, or the other one is not flying: said once, this mission goes on.
+        other_noted_ = true;
+        std::fprintf(stderr, "swarm-groundstation: warning: %s\n", what);
+      }
+    }
     for (const Conflict& c : inbox_.conflicts) {
       if (!started_) {
         if (start_conflict_.empty()) start_conflict_ = conflict_text(c);
@@ -530,6 +554,8 @@ class Loop {
   int claims_pending_ = 0;
   Clock::time_point last_binding_change_{};
   std::string start_conflict_;
+  std::string other_mission_;  // before the start: another ground station flies here
+  bool other_noted_ = false;   // another ground station's status was reported once
   std::vector<Conflict> conflicts_;  // declared while flying
   bool aborted_ = false;   // an operator aborted while the UAVs were awaited
   bool started_ = false;   // every UAV was ready; the steps run

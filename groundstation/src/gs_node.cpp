@@ -49,12 +49,21 @@ GsNode::GsNode(const dds::Options& options)
                                          << fdds::StatusMask::subscription_matched());
   command_reader_ = participant_.reader(TopicId::kCommand, dds::kCommandReaderProfile, &listener_,
                                         fdds::StatusMask::data_available());
+  const eprosima::fastrtps::rtps::GUID_t own = status_writer_->guid();
+  std::copy(own.guidPrefix.value, own.guidPrefix.value + 12, own_status_writer_.guid.begin());
+  std::copy(own.entityId.value, own.entityId.value + 4, own_status_writer_.guid.begin() + 12);
+  // Transient-local (config/qos): a ground station that starts late hears the last status
+  // of one already on the domain as soon as they match.
+  other_status_sample_.uavs().reserve(128);  // MissionStatus.idl bound: taking never allocates
+  gs_status_reader_ = participant_.reader(TopicId::kMissionStatus, dds::kMissionStatusReaderProfile,
+                                          &listener_, fdds::StatusMask::data_available());
 }
 
 GsNode::~GsNode() {
   action_reader_->set_listener(nullptr);
   agent_reader_->set_listener(nullptr);
   command_reader_->set_listener(nullptr);
+  gs_status_reader_->set_listener(nullptr);
   // Let the UAVs get the final mission (abort) and status before the entities go.
   const eprosima::fastrtps::Duration_t ack(0, 300000000);
   mission_writer_->wait_for_acknowledgments(ack);
@@ -328,6 +337,18 @@ void GsNode::drain(Inbox& inbox) {
       inbox.commands.pop_back();
       refuse("operator command", why);
     }
+  });
+  more |= take_some(gs_status_reader_, other_status_sample_, 8, [&](const fdds::SampleInfo& info) {
+    const WriterId w = writer_id(info.publication_handle);
+    if (w.same_participant(own_status_writer_)) return;
+    const auto outcome = static_cast<std::uint32_t>(other_status_sample_.outcome());
+    inbox.other_ground_station = true;
+    inbox.other_mission_id = other_status_sample_.mission_id();
+    // Another process's enum: an unknown value reads as running (it may well fly).
+    inbox.other_outcome = outcome <= static_cast<std::uint32_t>(link::Outcome::kAborted)
+                              ? static_cast<link::Outcome>(outcome)
+                              : link::Outcome::kRunning;
+    inbox.other_writer = w;
   });
   for (const Conflict& c : senders_.settle(now_ns)) inbox.add_conflict(c);
   inbox.claims_pending = senders_.claims_pending() + static_cast<int>(unheard_.size());

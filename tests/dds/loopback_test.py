@@ -11,6 +11,7 @@ import csv
 import json
 import os
 import pathlib
+import re
 import signal
 import subprocess
 import sys
@@ -22,7 +23,7 @@ BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
            "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
            "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10,  # browser_map_test.py: 11
-           "two_targets": 12, "two_targets_trained": 13, "bad_out": 14}
+           "two_targets": 12, "two_targets_trained": 13, "bad_out": 14, "second_gs": 15}
 DOMAIN = (domain_base() + (os.getpid() % 17) * 13 + OFFSETS[NAME]) % 233  # distinct per PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
@@ -355,6 +356,45 @@ def test_no_onboard():
         fail("an error printed metrics:\n" + log)
 
 
+def test_second_gs():
+    """A second ground station on a domain where a mission flies says within 3 s that
+    another ground station flies there, naming its mission id, and exits 2 with that reason
+    (issue 23: it waited 20 s among "refused a status" lines); the first mission flies on
+    and says once that another ground station showed up."""
+    models = make_models("navigate")
+    mf = mission_copy("navigate", "  mode: realtime\n  rate_hz: 50\n  steps: 2000\n")
+    gs = groundstation(mf, ["--seed", "10", "--timeout", "20", "--launch-onboard", "--models",
+                            str(models)])
+    if not wait_for_line("gs.log", "step 400/2000", 30):
+        fail("the first mission did not start:\n" + CASE.text("gs.log"))
+    m = re.search(r"mission navigate \(id (\d+)\)", CASE.text("gs.log"))
+    if not m:
+        fail("the first ground station did not print its mission id:\n" + CASE.text("gs.log"))
+    first_id = m.group(1)
+    t0 = time.monotonic()
+    gs2 = spawn([str(BIN / "swarm-groundstation"), "--mission",
+                 str(SRC / "config" / "missions" / "navigate.yaml"), "--timeout", "20",
+                 "--out", str(TMP / "out2")] + dds_args(), "gs2.log")
+    rc = finish(gs2, 15, "gs2.log")
+    took = time.monotonic() - t0
+    log2 = CASE.text("gs2.log")
+    want = f"flies mission {first_id} on this domain; refusing to start"
+    if want not in log2:
+        fail(f"the second ground station did not name mission {first_id}:\n{log2}")
+    if took > 3.0:
+        fail(f"the second ground station took {took:.1f} s to refuse (at most 3 s):\n{log2}")
+    if rc != 2 or "outcome=error" not in log2 or "refused a status" in log2:
+        fail(f"second ground station: exit {rc}, expected 2 with outcome=error and no refused "
+             f"statuses:\n{log2}")
+    if gs.poll() is not None:
+        fail("the first ground station ended:\n" + CASE.text("gs.log"))
+    if CASE.text("gs.log").count("warning: another ground station") != 1:
+        fail("the first ground station did not warn once of the second:\n" + CASE.text("gs.log"))
+    gs.send_signal(signal.SIGINT)
+    finish(gs, 30)
+    print(f"second ground station refused in {took:.2f} s naming mission {first_id}")
+
+
 def test_bad_out():
     """An --out that cannot be written (under a regular file) is an error naming it before
     anything flies: exit 2, one outcome=error on stdout, no UAV launched, no step flown
@@ -463,7 +503,8 @@ def main():
          "no_onboard": test_no_onboard,
          "two_targets": test_two_targets,
          "two_targets_trained": test_two_targets_trained,
-         "bad_out": test_bad_out}
+         "bad_out": test_bad_out,
+         "second_gs": test_second_gs}
     CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 

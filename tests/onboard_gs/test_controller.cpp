@@ -174,6 +174,48 @@ TEST(Controller, ARefusedReplaceIsInTheSummaryWithItsReason) {
   EXPECT_NE(text.find("replaces: 0 done, 1 refused (last: 2 places given"), std::string::npos) << text;
 }
 
+// Another ground station's mission status on the domain, in every poll (issue 23).
+class WithAnotherGroundStation : public FakeLink {
+ public:
+  WithAnotherGroundStation(int n, link::Outcome outcome) : FakeLink(n), outcome_(outcome) {}
+  void poll(Clock::time_point until, gs::Inbox& inbox) override {
+    inbox.other_ground_station = true;
+    inbox.other_mission_id = 77;
+    inbox.other_outcome = outcome_;
+    inbox.other_writer.guid[0] = 0xab;
+    FakeLink::poll(until, inbox);
+  }
+  link::Outcome outcome_;
+};
+
+// A second ground station where a mission flies waited 20 s for UAVs that answer the other
+// mission; it refuses at once, naming the other mission.
+TEST(Controller, AnotherGroundStationFlyingHereRefusesTheStartNamingItsMission) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 20, 6);
+  WithAnotherGroundStation fake(run.num_agents(), link::Outcome::kRunning);
+  gs::RunConfig config;
+  config.ready_timeout = 20.0;
+  std::atomic<bool> stop{false};
+  const auto t0 = Clock::now();
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 3.0);
+  EXPECT_EQ(run.step(), 0);
+  EXPECT_EQ(r.error.rfind("another ground station (participant ab", 0), 0u) << r.error;
+  EXPECT_NE(r.error.find("flies mission 77 on this domain; refusing to start"), std::string::npos)
+      << r.error;
+}
+
+// One that only waits (it has not started) does not stop this mission: both would refuse.
+TEST(Controller, AnotherGroundStationOnlyWaitingLetsTheMissionFly) {
+  gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 21, 6);
+  WithAnotherGroundStation fake(run.num_agents(), link::Outcome::kWaiting);
+  gs::RunConfig config;
+  std::atomic<bool> stop{false};
+  const gs::RunResult r = gs::run_mission(run, fake, config, stop);
+  EXPECT_EQ(r.error, "");
+  EXPECT_EQ(run.step(), 6);
+}
+
 TEST(Controller, AnAcceptedReplaceIsAnsweredWithItsStepAndRevision) {
   gs::MissionRun run(world::default_params(world::Mission::kNavigate), 3, 15, 6);
   link::MissionInfo c;

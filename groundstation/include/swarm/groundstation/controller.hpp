@@ -37,6 +37,12 @@ struct Inbox {
   int claims_pending = 0;
   bool bindings_changed = false;
   std::uint64_t dropped = 0;               // messages that found no room, since reserve()
+  // Another ground station's mission status on this domain (not this process's own writer):
+  // its mission id, outcome and participant, the latest one heard in this poll.
+  bool other_ground_station = false;
+  std::uint32_t other_mission_id = 0;
+  link::Outcome other_outcome = link::Outcome::kWaiting;
+  WriterId other_writer;
 
   // A slot for one more action claiming `uav_id` (the caller fills it in); nullptr (and
   // counted) when that sender's room is full. Each of the mission's UAVs has its own room
@@ -99,6 +105,7 @@ struct Inbox {
     conflicts.clear();
     claims_pending = 0;
     bindings_changed = false;
+    other_ground_station = false;
   }
 
  private:

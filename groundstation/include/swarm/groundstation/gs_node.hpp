@@ -121,6 +121,10 @@ class GsNode : public GsLink {
   eprosima::fastdds::dds::DataReader* action_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* agent_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* command_reader_ = nullptr;
+  // Mission statuses of every ground station on the domain: another one's tells this one
+  // that a mission flies here already (issue 23); its own writer's are skipped.
+  eprosima::fastdds::dds::DataReader* gs_status_reader_ = nullptr;
+  WriterId own_status_writer_;
 
   std::uint64_t refused_ = 0;  // poll()'s thread only
   link::LogLimit refusal_log_;
@@ -130,6 +134,7 @@ class GsNode : public GsLink {
   msg::AgentStatus agent_sample_;
   msg::Mission mission_sample_;
   msg::MissionStatus status_sample_;
+  msg::MissionStatus other_status_sample_;
 };
 
 }  // namespace swarm::groundstation
