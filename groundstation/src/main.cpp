@@ -573,6 +573,9 @@ int main(int argc, char** argv) {
                  run.steps(), sg::to_string(mission.config.mode),
                  static_cast<unsigned long long>(mission.config.seed), o.dds.domain,
                  mission.shield.enabled ? "on" : "off");
+    // The settings in the words of `swarm-trainer eval --mission FILE` (issue 23).
+    std::fprintf(stderr, "swarm-groundstation: settings from %s: %s\n", o.mission_file.c_str(),
+                 swarm::shield::describe(run.shield_params(), run.success_rule()).c_str());
     sg::RunResult result = sg::run_mission(run, node, mission.config, stop.flag(),
                                            make_hooks(o, run, map, launcher.get(), recon.get()));
     result.foreign_statuses = node.senders().refused_statuses();

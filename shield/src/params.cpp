@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <stdexcept>
 
 #include "swarm/shield/shield.hpp"
@@ -16,6 +17,23 @@ Params parse_params(const YAML::Node& node, const std::string& file) {
   r.finish();
   validate(p);
   return p;
+}
+
+std::string describe(const Params& shield, const world::SuccessRule& success) {
+  char text[256];
+  if (shield.enabled) {
+    std::snprintf(text, sizeof text, "shield on (margin %g m, horizon %d steps, contacts %s, crowd %s)",
+                  shield.margin, shield.horizon, shield.contacts ? "on" : "off",
+                  shield.crowd ? "on" : "off");
+  } else {
+    std::snprintf(text, sizeof text, "shield off");
+  }
+  std::string s = text;
+  std::snprintf(text, sizeof text,
+                "; success: the goal with at most %d %scollisions, %d obstacle contacts",
+                success.max_collisions, success.avoidable_only ? "avoidable " : "",
+                success.max_obstacle_contacts);
+  return s + text;
 }
 
 }  // namespace swarm::shield

@@ -27,7 +27,7 @@ endforeach()
 
 foreach(name navigate3 roundup4 late_onboard killed_onboard corrupt_model bad_actions replace
     interrupt bad_mission ctl_answers no_onboard two_targets two_targets_trained bad_out
-    second_gs)
+    second_gs settings)
   add_test(NAME loopback_${name}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/loopback_test.py
             ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${name})

@@ -23,7 +23,7 @@ BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
            "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
            "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10,  # browser_map_test.py: 11
-           "two_targets": 12, "two_targets_trained": 13, "bad_out": 14, "second_gs": 15}
+           "two_targets": 12, "two_targets_trained": 13, "bad_out": 14, "second_gs": 15, "settings": 16}
 DOMAIN = (domain_base() + (os.getpid() % 17) * 13 + OFFSETS[NAME]) % 233  # distinct per PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
@@ -395,6 +395,50 @@ def test_second_gs():
     print(f"second ground station refused in {took:.2f} s naming mission {first_id}")
 
 
+def settings_of(text, program, source):
+    """The settings line `program` printed for `source` (shield, success rule), or FAIL."""
+    head = f"{program}: settings from {source}: "
+    lines = [line[len(head):] for line in text.splitlines() if line.startswith(head)]
+    if len(lines) != 1:
+        fail(f"expected one line starting {head!r}:\n{text}")
+    return lines[0]
+
+
+def test_settings():
+    """`swarm-trainer eval --mission F` and `swarm-groundstation --mission F` print the same
+    settings (shield with its parameters, success rule) for the shipped mission, with
+    --shield off too; eval without --mission says it flies the stored world's (shield off,
+    every collision counted), not the ground station's (issue 23, item 2)."""
+    models = make_models("navigate")
+    mf = SRC / "config" / "missions" / "navigate.yaml"
+    for shield, want in ((None, "shield on (margin 0.1 m, horizon 6 steps"), ("off", "shield off;")):
+        extra = ["--shield", shield] if shield else []
+        ev = subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
+                             str(mf), "--episodes", "1", "--seed", "3"] + extra,
+                            capture_output=True, text=True, timeout=60)
+        if ev.returncode != 0:
+            fail(f"eval: exit {ev.returncode}: {ev.stderr}")
+        offline = settings_of(ev.stderr, "swarm-trainer eval", mf)
+        # No UAV: the ground station prints its settings, waits 2 s and exits 2.
+        gs = groundstation(mf, ["--seed", "3", "--timeout", "2"] + extra, log=f"gs_{shield}.log")
+        finish(gs, 30, f"gs_{shield}.log")
+        online = settings_of(CASE.text(f"gs_{shield}.log"), "swarm-groundstation", mf)
+        if offline != online or not offline.startswith(want):
+            fail(f"settings differ (or lack {want!r}):\n  eval: {offline}\n  gs:   {online}")
+        if "(the ground station's rule: at most 0 avoidable collisions)" not in ev.stdout:
+            fail(f"eval's summary does not give the ground station's rule:\n{ev.stdout}")
+    # The shipped models store the world they were trained in (random ones store none).
+    ev = subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(SRC / "models" / "navigate"),
+                         "--episodes", "1", "--seed", "3"], capture_output=True, text=True, timeout=60)
+    stored = [line for line in ev.stderr.splitlines() if "settings from the world stored in" in line]
+    if ev.returncode != 0 or len(stored) != 1 or "shield off; success: the goal with at most 0 collisions" \
+            not in stored[0] or "give --mission FILE" not in stored[0]:
+        fail(f"eval without --mission: exit {ev.returncode}, stderr:\n{ev.stderr}")
+    if "the ground station's rule" in ev.stdout or "the stored world's rule" not in ev.stdout:
+        fail(f"eval without --mission calls its rule the ground station's:\n{ev.stdout}")
+    print(f"same settings: {online}")
+
+
 def test_bad_out():
     """An --out that cannot be written (under a regular file) is an error naming it before
     anything flies: exit 2, one outcome=error on stdout, no UAV launched, no step flown
@@ -504,7 +548,8 @@ def main():
          "two_targets": test_two_targets,
          "two_targets_trained": test_two_targets_trained,
          "bad_out": test_bad_out,
-         "second_gs": test_second_gs}
+         "second_gs": test_second_gs,
+         "settings": test_settings}
     CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 

@@ -333,6 +333,18 @@ int cmd_eval(const EvalArgs& a) {
   // The mission's `shield:` section (off when absent); --shield on|off overrides `enabled`.
   shield::Params shield_params = shield::parse_params(mission.shield, mission.path);
   if (!a.shield.empty()) shield_params.enabled = a.shield == "on";
+  // What is flown, in the words swarm-groundstation prints for its mission file (issue 23):
+  // a model stores its world only, so without --mission the shield is off and every
+  // collision counts, which is not what the ground station flies.
+  const std::string settings = shield::describe(shield_params, mission.success);
+  if (!a.mission.empty()) {
+    std::fprintf(stderr, "swarm-trainer eval: settings from %s: %s\n", a.mission.c_str(), settings.c_str());
+  } else if (kind == trainer::PolicyKind::kActor || !a.models.empty()) {
+    std::fprintf(stderr,
+                 "swarm-trainer eval: settings from the world stored in %s (a model keeps no shield: or success: "
+                 "section): %s; the ground station flies its mission file's: give --mission FILE to fly the same\n",
+                 a.models.c_str(), settings.c_str());
+  }
   trainer::JointPolicy pol = kind == trainer::PolicyKind::kActor ? trainer::JointPolicy(actors)
                                                                   : trainer::JointPolicy(kind);
   apply_target(a, params, pol);
@@ -367,6 +379,7 @@ int cmd_eval(const EvalArgs& a) {
       trainer::evaluate(params, pol, static_cast<std::uint64_t>(a.seed), a.episodes, dump.get(), shield_params,
                         mission.success);
   s.target_models = a.target_models;
+  s.rule_of_mission_file = !a.mission.empty();
   close_dump(std::move(dump), a.dump);
   std::fputs(trainer::summary_table(s).c_str(), stdout);
   if (!a.json.empty()) {

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "swarm/world/config.hpp"
@@ -50,6 +51,10 @@ constexpr int kMaxHorizon = 50;
 Params parse_params(const YAML::Node& node, const std::string& file);
 // Checks ranges; throws std::invalid_argument naming the field.
 void validate(const Params& p);
+// The settings a mission flies, in one line that swarm-trainer eval and swarm-groundstation
+// both print (issue 23): "shield on (margin 0.1 m, horizon 6 steps, contacts off, crowd
+// off); success: the goal with at most 0 avoidable collisions, 0 obstacle contacts".
+std::string describe(const Params& shield, const world::SuccessRule& success);
 
 // Whether the shield acts for this agent: navigate UAVs and roundup pursuers.
 bool shielded(const world::MissionParams& p, int agent);

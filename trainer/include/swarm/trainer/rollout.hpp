@@ -121,6 +121,9 @@ Stat stat_of(const std::vector<double>& xs);
 
 struct EvalSummary {
   std::string mission, policy;
+  // The success rule came from a mission file (the one the ground station flies); false:
+  // from the world stored in the models, which keeps no `success:` section.
+  bool rule_of_mission_file = true;
   std::string target = "own";  // roundup: own | flee | models (eval --target, --target-models)
   std::string target_models;   // the folder of --target-models
   std::uint64_t seed = 0;
