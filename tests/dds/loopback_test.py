@@ -333,6 +333,15 @@ def test_ctl_answers():
     s = summary()
     if rc != 3 or s["outcome"] != "aborted" or s["aborted_at_step"] < 400 or s["replaces"]:
         fail(f"after the abort: exit {rc}, outcome {s['outcome']}, at {s['aborted_at_step']}")
+    # Issue 23: the refused replace is in the summary with its reason; no goal verdict.
+    refused = s["refused_replaces"]
+    if len(refused) != 1 or refused[0]["reason"] != "2 places given, the mission has 3 landmarks":
+        fail(f"refused_replaces: {refused}")
+    if not s["verdict"].startswith(f"aborted at step {s['aborted_at_step']},") or s["goal_met"]:
+        fail(f"aborted mission: verdict {s['verdict']!r}, goal_met {s['goal_met']}")
+    if f"swarm-groundstation: mission " not in (TMP / "gs.log").read_text() or \
+            "replaces: 0 done, 1 refused" not in (TMP / "gs.log").read_text():
+        fail("no operator summary with the refused replace:\n" + (TMP / "gs.log").read_text())
     if not all(wait_for_line(f"onboard{i}.log", "aborted by the operator", 5) for i in range(3)):
         fail("an onboard process did not log the abort")
     print(f"refused replace and abort answered; aborted at step {s['aborted_at_step']}")
