@@ -308,7 +308,8 @@ class Loop {
       }
       if (!other_mission_.empty()) {
         // Its UAVs answer its mission: waiting for them here only ends in a timeout.
-        result.error = other_mission_ + "; refusing to start a second mission on this domain: "
+        result.error = other_mission_ +
+                       "; refusing to start a second mission on this domain: "
                        "stop the other ground station, or use another --domain";
         return false;
       }
@@ -554,8 +555,8 @@ class Loop {
   int claims_pending_ = 0;
   Clock::time_point last_binding_change_{};
   std::string start_conflict_;
-  std::string other_mission_;  // before the start: another ground station flies here
-  bool other_noted_ = false;   // another ground station's status was reported once
+  std::string other_mission_;        // before the start: another ground station flies here
+  bool other_noted_ = false;         // another ground station's status was reported once
   std::vector<Conflict> conflicts_;  // declared while flying
   bool aborted_ = false;   // an operator aborted while the UAVs were awaited
   bool started_ = false;   // every UAV was ready; the steps run

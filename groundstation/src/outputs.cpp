@@ -34,7 +34,8 @@ StepTimes step_times(const std::vector<double>& step_us) {
 std::string operator_summary(const MissionRun& run, const RunResult& result) {
   const std::string tag = "swarm-groundstation: ";
   std::string s = tag + "mission " + std::to_string(run.mission_id()) + " (" +
-                  world::to_string(run.params().mission) + ", seed " + std::to_string(run.seed()) + "): ";
+                  world::to_string(run.params().mission) + ", seed " + std::to_string(run.seed()) +
+                  "): ";
   if (!result.error.empty()) return s + "error: " + result.error + "\n";
   s += std::string(link::to_string(result.outcome)) + ", " + std::to_string(run.step()) + " of " +
        std::to_string(run.steps()) + " steps\n";
@@ -53,7 +54,8 @@ std::string operator_summary(const MissionRun& run, const RunResult& result) {
   if (!run.replaces().empty() || !run.refused_replaces().empty()) {
     s += tag + "  replaces: " + std::to_string(run.replaces().size()) + " done, " +
          std::to_string(run.refused_replaces().size()) + " refused";
-    if (!run.refused_replaces().empty()) s += " (last: " + run.refused_replaces().back().reason + ")";
+    if (!run.refused_replaces().empty())
+      s += " (last: " + run.refused_replaces().back().reason + ")";
     s += "\n";
   }
   return s;

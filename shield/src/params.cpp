@@ -22,9 +22,9 @@ Params parse_params(const YAML::Node& node, const std::string& file) {
 std::string describe(const Params& shield, const world::SuccessRule& success) {
   char text[256];
   if (shield.enabled) {
-    std::snprintf(text, sizeof text, "shield on (margin %g m, horizon %d steps, contacts %s, crowd %s)",
-                  shield.margin, shield.horizon, shield.contacts ? "on" : "off",
-                  shield.crowd ? "on" : "off");
+    std::snprintf(text, sizeof text,
+                  "shield on (margin %g m, horizon %d steps, contacts %s, crowd %s)", shield.margin,
+                  shield.horizon, shield.contacts ? "on" : "off", shield.crowd ? "on" : "off");
   } else {
     std::snprintf(text, sizeof text, "shield off");
   }

@@ -168,10 +168,12 @@ TEST(Controller, ARefusedReplaceIsInTheSummaryWithItsReason) {
   const nlohmann::json j = nlohmann::json::parse(in);
   ASSERT_EQ(j.at("refused_replaces").size(), 1u);
   EXPECT_EQ(j.at("refused_replaces")[0].at("step"), 2);
-  EXPECT_EQ(j.at("refused_replaces")[0].at("reason"), "2 places given, the mission has 3 landmarks");
+  EXPECT_EQ(j.at("refused_replaces")[0].at("reason"),
+            "2 places given, the mission has 3 landmarks");
   EXPECT_EQ(j.at("replaces").size(), 0u);
   const std::string text = gs::operator_summary(run, r);
-  EXPECT_NE(text.find("replaces: 0 done, 1 refused (last: 2 places given"), std::string::npos) << text;
+  EXPECT_NE(text.find("replaces: 0 done, 1 refused (last: 2 places given"), std::string::npos)
+      << text;
 }
 
 // Another ground station's mission status on the domain, in every poll (issue 23).

@@ -279,7 +279,8 @@ TEST(Outputs, AnAbortedMissionHasNoGoalMetVerdict) {
   EXPECT_EQ(j.at("success"), false);
   EXPECT_EQ(j.at("verdict").get<std::string>().rfind("aborted at step 2", 0), 0u);
   const std::string text = gs::operator_summary(run, result);
-  EXPECT_NE(text.find("mission 42 (navigate, seed 9): aborted, 2 of 5 steps"), std::string::npos) << text;
+  EXPECT_NE(text.find("mission 42 (navigate, seed 9): aborted, 2 of 5 steps"), std::string::npos)
+      << text;
 }
 
 // Issue 23: a UAV lost for good showed lost_steps=0 (only a rejoin added its loss); the

@@ -338,11 +338,14 @@ int cmd_eval(const EvalArgs& a) {
   // collision counts, which is not what the ground station flies.
   const std::string settings = shield::describe(shield_params, mission.success);
   if (!a.mission.empty()) {
-    std::fprintf(stderr, "swarm-trainer eval: settings from %s: %s\n", a.mission.c_str(), settings.c_str());
+    std::fprintf(stderr, "swarm-trainer eval: settings from %s: %s\n", a.mission.c_str(),
+                 settings.c_str());
   } else if (kind == trainer::PolicyKind::kActor || !a.models.empty()) {
     std::fprintf(stderr,
-                 "swarm-trainer eval: settings from the world stored in %s (a model keeps no shield: or success: "
-                 "section): %s; the ground station flies its mission file's: give --mission FILE to fly the same\n",
+                 "swarm-trainer eval: settings from the world stored in %s (a model keeps no "
+                 "shield: or success: "
+                 "section): %s; the ground station flies its mission file's: give --mission FILE "
+                 "to fly the same\n",
                  a.models.c_str(), settings.c_str());
   }
   trainer::JointPolicy pol = kind == trainer::PolicyKind::kActor ? trainer::JointPolicy(actors)

@@ -429,15 +429,17 @@ std::string summary_table(const EvalSummary& s) {
   os << line;
   // The ground station's rule (world::mission_success): a mission's outcome over DDS, when
   // the rule is the mission file's; the stored world's default rule is not that one.
-  const char* whose = s.rule_of_mission_file ? "the ground station's rule" : "the stored world's rule";
+  const char* whose =
+      s.rule_of_mission_file ? "the ground station's rule" : "the stored world's rule";
   if (navigate) {
     std::snprintf(line, sizeof line, "  %-28s %12.4f  (%s: at most %d %scollisions)\n",
-                  "success rate (goal + safe)", s.safe_success_rate, whose, s.success.max_collisions,
-                  s.success.avoidable_only ? "avoidable " : "");
+                  "success rate (goal + safe)", s.safe_success_rate, whose,
+                  s.success.max_collisions, s.success.avoidable_only ? "avoidable " : "");
   } else {
-    std::snprintf(line, sizeof line, "  %-28s %12.4f  (%s: at most %d %scollisions, %d obstacle contacts)\n",
-                  "success rate (goal + safe)", s.safe_success_rate, whose, s.success.max_collisions,
-                  s.success.avoidable_only ? "avoidable " : "", s.success.max_obstacle_contacts);
+    std::snprintf(
+        line, sizeof line, "  %-28s %12.4f  (%s: at most %d %scollisions, %d obstacle contacts)\n",
+        "success rate (goal + safe)", s.safe_success_rate, whose, s.success.max_collisions,
+        s.success.avoidable_only ? "avoidable " : "", s.success.max_obstacle_contacts);
   }
   os << line;
   if (navigate) return os.str();

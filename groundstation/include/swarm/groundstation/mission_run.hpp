@@ -143,7 +143,9 @@ class MissionRun {
   std::uint32_t revision() const { return revision_; }
   const std::vector<ReplaceRecord>& replaces() const { return replaces_; }
   // A replace refused with `reason` at the current step: recorded in refused_replaces().
-  void note_refused_replace(const std::string& reason) { refused_replaces_.push_back({state_.t, reason}); }
+  void note_refused_replace(const std::string& reason) {
+    refused_replaces_.push_back({state_.t, reason});
+  }
   const std::vector<RefusedReplaceRecord>& refused_replaces() const { return refused_replaces_; }
 
   // Roundup in groups (params.group_size > 0): the groups assigned at the reset state
