@@ -55,15 +55,25 @@ GsNode::GsNode(const dds::Options& options)
   // Transient-local (config/qos): a ground station that starts late hears the last status
   // of one already on the domain as soon as they match.
   other_status_sample_.uavs().reserve(128);  // MissionStatus.idl bound: taking never allocates
-  gs_status_reader_ = participant_.reader(TopicId::kMissionStatus, dds::kMissionStatusReaderProfile,
-                                          &listener_, fdds::StatusMask::data_available());
+  try {
+    gs_status_reader_ =
+        participant_.reader(TopicId::kMissionStatus, dds::kMissionStatusReaderProfile, &listener_,
+                            fdds::StatusMask::data_available());
+  } catch (const dds::DdsError& e) {
+    // A keystore made before this reader (scripts/swarm-keys): fly, without the check.
+    if (!participant_.secure()) throw;
+    std::fprintf(stderr,
+                 "swarm-groundstation: warning: %s; another ground station on the "
+                 "domain goes unnoticed (make the keys again with scripts/swarm-keys)\n",
+                 e.what());
+  }
 }
 
 GsNode::~GsNode() {
   action_reader_->set_listener(nullptr);
   agent_reader_->set_listener(nullptr);
   command_reader_->set_listener(nullptr);
-  gs_status_reader_->set_listener(nullptr);
+  if (gs_status_reader_) gs_status_reader_->set_listener(nullptr);
   // Let the UAVs get the final mission (abort) and status before the entities go.
   const eprosima::fastrtps::Duration_t ack(0, 300000000);
   mission_writer_->wait_for_acknowledgments(ack);
@@ -338,18 +348,21 @@ void GsNode::drain(Inbox& inbox) {
       refuse("operator command", why);
     }
   });
-  more |= take_some(gs_status_reader_, other_status_sample_, 8, [&](const fdds::SampleInfo& info) {
-    const WriterId w = writer_id(info.publication_handle);
-    if (w.same_participant(own_status_writer_)) return;
-    const auto outcome = static_cast<std::uint32_t>(other_status_sample_.outcome());
-    inbox.other_ground_station = true;
-    inbox.other_mission_id = other_status_sample_.mission_id();
-    // Another process's enum: an unknown value reads as running (it may well fly).
-    inbox.other_outcome = outcome <= static_cast<std::uint32_t>(link::Outcome::kAborted)
-                              ? static_cast<link::Outcome>(outcome)
-                              : link::Outcome::kRunning;
-    inbox.other_writer = w;
-  });
+  if (gs_status_reader_) {  // null: the permissions do not let it read (see the constructor)
+    more |=
+        take_some(gs_status_reader_, other_status_sample_, 8, [&](const fdds::SampleInfo& info) {
+          const WriterId w = writer_id(info.publication_handle);
+          if (w.same_participant(own_status_writer_)) return;
+          const auto outcome = static_cast<std::uint32_t>(other_status_sample_.outcome());
+          inbox.other_ground_station = true;
+          inbox.other_mission_id = other_status_sample_.mission_id();
+          // Another process's enum: an unknown value reads as running (it may well fly).
+          inbox.other_outcome = outcome <= static_cast<std::uint32_t>(link::Outcome::kAborted)
+                                    ? static_cast<link::Outcome>(outcome)
+                                    : link::Outcome::kRunning;
+          inbox.other_writer = w;
+        });
+  }
   for (const Conflict& c : senders_.settle(now_ns)) inbox.add_conflict(c);
   inbox.claims_pending = senders_.claims_pending() + static_cast<int>(unheard_.size());
   inbox.bindings_changed = senders_.changes() != changes_seen_;
