@@ -11,6 +11,7 @@ import csv
 import json
 import os
 import pathlib
+import re
 import signal
 import subprocess
 import sys
@@ -22,7 +23,7 @@ BIN, SRC, NAME = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[
 OFFSETS = {"navigate3": 0, "roundup4": 1, "late_onboard": 2, "killed_onboard": 3,
            "corrupt_model": 4, "bad_actions": 5, "replace": 6, "interrupt": 7,
            "bad_mission": 8, "ctl_answers": 9, "no_onboard": 10,  # browser_map_test.py: 11
-           "two_targets": 12, "two_targets_trained": 13, "bad_out": 14}
+           "two_targets": 12, "two_targets_trained": 13, "bad_out": 14, "second_gs": 15, "settings": 16}
 DOMAIN = (domain_base() + (os.getpid() % 17) * 13 + OFFSETS[NAME]) % 233  # distinct per PID
 PREFIX = f"loopback_{NAME}_{os.getpid()}"
 CASE = Case(NAME, SRC, DOMAIN, PREFIX, f"swarm_{NAME}_")
@@ -332,6 +333,15 @@ def test_ctl_answers():
     s = summary()
     if rc != 3 or s["outcome"] != "aborted" or s["aborted_at_step"] < 400 or s["replaces"]:
         fail(f"after the abort: exit {rc}, outcome {s['outcome']}, at {s['aborted_at_step']}")
+    # Issue 23: the refused replace is in the summary with its reason; no goal verdict.
+    refused = s["refused_replaces"]
+    if len(refused) != 1 or refused[0]["reason"] != "2 places given, the mission has 3 landmarks":
+        fail(f"refused_replaces: {refused}")
+    if not s["verdict"].startswith(f"aborted at step {s['aborted_at_step']},") or s["goal_met"]:
+        fail(f"aborted mission: verdict {s['verdict']!r}, goal_met {s['goal_met']}")
+    if f"swarm-groundstation: mission " not in (TMP / "gs.log").read_text() or \
+            "replaces: 0 done, 1 refused" not in (TMP / "gs.log").read_text():
+        fail("no operator summary with the refused replace:\n" + (TMP / "gs.log").read_text())
     if not all(wait_for_line(f"onboard{i}.log", "aborted by the operator", 5) for i in range(3)):
         fail("an onboard process did not log the abort")
     print(f"refused replace and abort answered; aborted at step {s['aborted_at_step']}")
@@ -353,6 +363,89 @@ def test_no_onboard():
             fail(f"missing {want!r} in:\n{log}")
     if "R=" in log or "collisions=" in log:
         fail("an error printed metrics:\n" + log)
+
+
+def test_second_gs():
+    """A second ground station on a domain where a mission flies says within 3 s that
+    another ground station flies there, naming its mission id, and exits 2 with that reason
+    (issue 23: it waited 20 s among "refused a status" lines); the first mission flies on
+    and says once that another ground station showed up."""
+    models = make_models("navigate")
+    mf = mission_copy("navigate", "  mode: realtime\n  rate_hz: 50\n  steps: 2000\n")
+    gs = groundstation(mf, ["--seed", "10", "--timeout", "20", "--launch-onboard", "--models",
+                            str(models)])
+    if not wait_for_line("gs.log", "step 400/2000", 30):
+        fail("the first mission did not start:\n" + CASE.text("gs.log"))
+    m = re.search(r"mission navigate \(id (\d+)\)", CASE.text("gs.log"))
+    if not m:
+        fail("the first ground station did not print its mission id:\n" + CASE.text("gs.log"))
+    first_id = m.group(1)
+    t0 = time.monotonic()
+    gs2 = spawn([str(BIN / "swarm-groundstation"), "--mission",
+                 str(SRC / "config" / "missions" / "navigate.yaml"), "--timeout", "20",
+                 "--out", str(TMP / "out2")] + dds_args(), "gs2.log")
+    rc = finish(gs2, 15, "gs2.log")
+    took = time.monotonic() - t0
+    log2 = CASE.text("gs2.log")
+    want = f"flies mission {first_id} on this domain; refusing to start"
+    if want not in log2:
+        fail(f"the second ground station did not name mission {first_id}:\n{log2}")
+    if took > 3.0:
+        fail(f"the second ground station took {took:.1f} s to refuse (at most 3 s):\n{log2}")
+    if rc != 2 or "outcome=error" not in log2 or "refused a status" in log2:
+        fail(f"second ground station: exit {rc}, expected 2 with outcome=error and no refused "
+             f"statuses:\n{log2}")
+    if gs.poll() is not None:
+        fail("the first ground station ended:\n" + CASE.text("gs.log"))
+    if CASE.text("gs.log").count("warning: another ground station") != 1:
+        fail("the first ground station did not warn once of the second:\n" + CASE.text("gs.log"))
+    gs.send_signal(signal.SIGINT)
+    finish(gs, 30)
+    print(f"second ground station refused in {took:.2f} s naming mission {first_id}")
+
+
+def settings_of(text, program, source):
+    """The settings line `program` printed for `source` (shield, success rule), or FAIL."""
+    head = f"{program}: settings from {source}: "
+    lines = [line[len(head):] for line in text.splitlines() if line.startswith(head)]
+    if len(lines) != 1:
+        fail(f"expected one line starting {head!r}:\n{text}")
+    return lines[0]
+
+
+def test_settings():
+    """`swarm-trainer eval --mission F` and `swarm-groundstation --mission F` print the same
+    settings (shield with its parameters, success rule) for the shipped mission, with
+    --shield off too; eval without --mission says it flies the stored world's (shield off,
+    every collision counted), not the ground station's (issue 23, item 2)."""
+    models = make_models("navigate")
+    mf = SRC / "config" / "missions" / "navigate.yaml"
+    for shield, want in ((None, "shield on (margin 0.1 m, horizon 6 steps"), ("off", "shield off;")):
+        extra = ["--shield", shield] if shield else []
+        ev = subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(models), "--mission",
+                             str(mf), "--episodes", "1", "--seed", "3"] + extra,
+                            capture_output=True, text=True, timeout=60)
+        if ev.returncode != 0:
+            fail(f"eval: exit {ev.returncode}: {ev.stderr}")
+        offline = settings_of(ev.stderr, "swarm-trainer eval", mf)
+        # No UAV: the ground station prints its settings, waits 2 s and exits 2.
+        gs = groundstation(mf, ["--seed", "3", "--timeout", "2"] + extra, log=f"gs_{shield}.log")
+        finish(gs, 30, f"gs_{shield}.log")
+        online = settings_of(CASE.text(f"gs_{shield}.log"), "swarm-groundstation", mf)
+        if offline != online or not offline.startswith(want):
+            fail(f"settings differ (or lack {want!r}):\n  eval: {offline}\n  gs:   {online}")
+        if "(the ground station's rule: at most 0 avoidable collisions)" not in ev.stdout:
+            fail(f"eval's summary does not give the ground station's rule:\n{ev.stdout}")
+    # The shipped models store the world they were trained in (random ones store none).
+    ev = subprocess.run([str(BIN / "swarm-trainer"), "eval", "--models", str(SRC / "models" / "navigate"),
+                         "--episodes", "1", "--seed", "3"], capture_output=True, text=True, timeout=60)
+    stored = [line for line in ev.stderr.splitlines() if "settings from the world stored in" in line]
+    if ev.returncode != 0 or len(stored) != 1 or "shield off; success: the goal with at most 0 collisions" \
+            not in stored[0] or "give --mission FILE" not in stored[0]:
+        fail(f"eval without --mission: exit {ev.returncode}, stderr:\n{ev.stderr}")
+    if "the ground station's rule" in ev.stdout or "the stored world's rule" not in ev.stdout:
+        fail(f"eval without --mission calls its rule the ground station's:\n{ev.stdout}")
+    print(f"same settings: {online}")
 
 
 def test_bad_out():
@@ -463,7 +556,9 @@ def main():
          "no_onboard": test_no_onboard,
          "two_targets": test_two_targets,
          "two_targets_trained": test_two_targets_trained,
-         "bad_out": test_bad_out}
+         "bad_out": test_bad_out,
+         "second_gs": test_second_gs,
+         "settings": test_settings}
     CASE.run(f"{NAME} (domain {DOMAIN})", cases[NAME])
 
 
