@@ -13,8 +13,11 @@ namespace {
 // Operator commands waiting for the loop; a page cannot flood it.
 constexpr std::size_t kMaxQueuedCommands = 8;
 
-const char* uav_state(const UavRecord& u, bool failsafe_this_step) {
+// After an abort every live UAV holds the failsafe action until the mission ends, whatever
+// its last status said: the page shows "aborted", not the "active" it last reported.
+const char* uav_state(const UavRecord& u, bool failsafe_this_step, bool aborted) {
   if (!u.flags.alive) return "lost";
+  if (aborted) return "aborted";
   if (!u.seen) return "waiting";
   const link::Lifecycle l = u.last_status.state;
   if (l == link::Lifecycle::kActive && failsafe_this_step) return "failsafe";
@@ -99,7 +102,8 @@ void LiveMap::publish(const MissionRun& run, link::Outcome outcome) {
       v.role = u.role;
       v.p = s.p[i];
       v.v = s.v[i];
-      v.state = uav_state(u, u.flags.failsafe_steps > failsafe_seen_[i] && run.step() > 0);
+      v.state = uav_state(u, u.flags.failsafe_steps > failsafe_seen_[i] && run.step() > 0,
+                         run.aborted_at() >= 0);
       failsafe_seen_[i] = u.flags.failsafe_steps;
       v.failsafe_steps = u.flags.failsafe_steps;
       v.missed = u.flags.missed_deadlines;

@@ -40,6 +40,21 @@ function drawArena(s) {
   }
   el("rect", {x: -1, y: -1, width: 2, height: 2, fill: "none", stroke: "#bbb",
               "stroke-width": 0.006, "stroke-dasharray": "0.03 0.03"}, bg);
+  // Axes in m along the bottom and left edges (world y up), and a 0.5 m scale bar.
+  const axes = el("g", {id: "axes", "font-size": 0.06, fill: "#555"}, bg);
+  for (let g = -1.5; g <= 1.501; g += 0.5) {
+    const v = g.toFixed(1);
+    el("line", {x1: g, y1: 1.5, x2: g, y2: 1.53, stroke: "#444", "stroke-width": 0.006}, axes);
+    el("text", {x: g, y: 1.6, "text-anchor": "middle", class: "tick-x"}, axes).textContent = v;
+    el("line", {x1: -1.53, y1: -g, x2: -1.5, y2: -g, stroke: "#444", "stroke-width": 0.006}, axes);
+    el("text", {x: -1.55, y: -g + 0.02, "text-anchor": "end", class: "tick-y"}, axes).textContent = v;
+  }
+  el("text", {x: 1.5, y: 1.68, "text-anchor": "end", class: "axis-label"}, axes).textContent = "x (m)";
+  el("text", {x: -1.5, y: -1.54, "text-anchor": "middle", class: "axis-label"}, axes).textContent = "y (m)";
+  const bar = el("g", {id: "scale-bar"}, bg);
+  el("path", {d: "M0.9,1.42V1.45H1.4V1.42", fill: "none", stroke: "#222", "stroke-width": 0.01}, bar);
+  el("text", {x: 1.15, y: 1.41, "text-anchor": "middle", "font-size": 0.055, fill: "#222"},
+     bar).textContent = "0.5 m";
   // Reconnaissance: the area under everything, the footprints above it.
   const area = el("g", {id: "recon-area"}, svg);
   const footprints = el("g", {id: "footprints"}, svg);
@@ -92,8 +107,9 @@ function drawFixed(s) {
 }
 
 // The view: the arena, grown to keep every UAV in sight (an untrained actor flies far).
+const VIEW_HALF = 1.8;  // m: the arena (1.5) and room for the axes' labels
 function fitView(points) {
-  let half = 1.6;
+  let half = VIEW_HALF;
   for (const p of points) {
     // Room for the marker, its shield ring and its label beyond the point (they grow with
     // the view, by half / 1.6).
@@ -101,7 +117,7 @@ function fitView(points) {
   }
   half = Math.min(half, 50);
   $("arena").setAttribute("viewBox", `${-half} ${-half} ${2 * half} ${2 * half}`);
-  return half / 1.6;  // how much larger than the arena: markers and lines grow with it
+  return half / VIEW_HALF;  // how much larger than the arena: markers and lines grow with it
 }
 
 // Reconnaissance: each live UAV's detection footprint (a disc of the footprint radius).
@@ -220,13 +236,56 @@ function showFigures(s) {
     li.className = "abort";
     rev.appendChild(li);
   }
+  const lost = s.uavs.filter((u) => u.state === "lost").map((u) => u.id);
+  document.querySelector("header").classList.toggle("warning", lost.length > 0);
+  $("warning").hidden = lost.length === 0;
+  setText("warning", lost.length === 0 ? "" : `UAV ${lost.join(", ")} lost`);
   const done = FINAL.includes(s.outcome);
+  if (done) showLink();
   $("abort").disabled = done;
   $("replace").disabled = done;
 }
 
+// The stream's badge: "live" while events arrive, then how the mission ended.
+function showLink(state) {
+  const l = $("link");
+  if (last && FINAL.includes(last.outcome)) {
+    state = last.outcome === "aborted" || last.outcome === "error" ? last.outcome : "ended";
+  }
+  l.textContent = state;
+  l.className = `badge ${state}`;
+}
+
+// The event log: what changed between two snapshots, with the step and the mission time.
+let events = [];
+function logEvent(s, text, cls) {
+  const t = s.mode === "realtime" && s.rate_hz > 0 ? `, t = ${(s.step / s.rate_hz).toFixed(1)} s` : "";
+  const clock = new Date().toLocaleTimeString([], {hour12: false});
+  const li = document.createElement("li");
+  li.textContent = `${clock} step ${s.step}${t}: ${text}`;
+  li.className = cls;
+  li.dataset.event = cls;
+  $("events").appendChild(li);
+  events.push(cls);
+}
+
+function logChanges(prev, s) {
+  const was = prev ? prev.outcome : "waiting";
+  if (was === "waiting" && s.outcome !== "waiting") logEvent(s, `mission ${s.mission_id} started`, "start");
+  const nrep = prev ? prev.replaces.length : 0;
+  for (const r of s.replaces.slice(nrep)) logEvent(s, `places replaced from step ${r.step} (revision ${r.revision})`, "replace");
+  s.uavs.forEach((u, i) => {
+    const before = prev ? prev.uavs[i].state : "waiting";
+    if (u.state === "lost" && before !== "lost") logEvent(s, `UAV ${u.id} lost`, "lost");
+    if (u.state !== "lost" && before === "lost") logEvent(s, `UAV ${u.id} back (${u.state})`, "back");
+  });
+  if (s.aborted_at >= 0 && (!prev || prev.aborted_at < 0)) logEvent(s, `aborted at step ${s.aborted_at}`, "abort");
+  if (FINAL.includes(s.outcome) && !FINAL.includes(was)) logEvent(s, `mission ended: ${s.outcome}`, "end");
+}
+
 function render(s) {
   const first = last === null;
+  logChanges(last, s);
   last = s;
   if (first) layers = drawArena(s);
   // One trail point per step; a stream that skipped steps (the 20 Hz cap) joins the points.
@@ -252,17 +311,15 @@ async function start() {
   } catch (e) {
     setText("mission", `cannot read /api/state: ${e}`);
   }
+  if (last && FINAL.includes(last.outcome)) return;  // nothing more will come
   const es = new EventSource("/api/events");
-  es.onopen = () => { setText("link", "live"); };
-  es.onerror = () => { setText("link", last && FINAL.includes(last.outcome) ? "ended" : "reconnecting"); };
+  es.onopen = () => { showLink("live"); };
+  es.onerror = () => { showLink("reconnecting"); };
   es.onmessage = (ev) => {
     const s = JSON.parse(ev.data);
     if (last && s.seq <= last.seq) return;
     render(s);
-    if (FINAL.includes(s.outcome)) {
-      es.close();
-      setText("link", "ended");
-    }
+    if (FINAL.includes(s.outcome)) es.close();
   };
 }
 
@@ -370,4 +427,7 @@ $("play").addEventListener("click", () => {
   }, 50);
 });
 
-start();
+// After the load event: an event stream opened while the page loads keeps it loading
+// (a headless screenshot with a virtual-time budget would wait for it for ever).
+if (document.readyState === "complete") start();
+else window.addEventListener("load", () => start());

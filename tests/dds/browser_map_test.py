@@ -4,7 +4,12 @@
 page shows: one marker per UAV, the step counter advancing, a UAV marked "shield active"
 while the collision shield changes its actions, a killed UAV turning "lost",
 a refused and an accepted replace from the page, and an abort from the page ending the
-mission; the finished mission's replay. Screenshots are saved in the build tree.
+mission; the finished mission's replay. Also: the axes in m and the scale bar, the legend,
+the header's warning while a UAV is lost, the event log (start, lost, replace, abort, end),
+the stream's badge ending "aborted", the live UAVs "aborted" after the abort, and that the
+page finishes loading while the stream is open (document.readyState, and a headless
+`chromium --screenshot --virtual-time-budget` that returns). Screenshots are saved in the
+build tree.
 With the fourth argument `recon`: a reconnaissance mission (config/missions/reconnaissance.yaml, the
 shipped navigate actors, lockstep) whose page must draw the area polygon, one detection
 footprint of the mission's radius around each UAV (also in the replay) and the covered /
@@ -19,6 +24,7 @@ import pathlib
 import re
 import shutil
 import signal
+import subprocess
 import sys
 import time
 
@@ -85,6 +91,44 @@ def click_and_confirm(d, id_):
     WebDriverWait(d, 5).until(lambda x: x.switch_to.alert).accept()
 
 
+def events(d):
+    return d.execute_script("return [...document.querySelectorAll('#events li')].map((e) => e.dataset.event);")
+
+
+def check_static_parts(d):
+    """The axes, the scale bar and the legend, asserted in the DOM."""
+    ticks = d.execute_script("return [...document.querySelectorAll('#axes text.tick-x')].map((e) => e.textContent);")
+    if ticks != ["-1.5", "-1.0", "-0.5", "0.0", "0.5", "1.0", "1.5"]:
+        fail(f"x axis ticks {ticks}")
+    labels = d.execute_script("return [...document.querySelectorAll('#axes text.axis-label')].map((e) => e.textContent);")
+    if labels != ["x (m)", "y (m)"]:
+        fail(f"axis labels {labels}")
+    if text(d, "scale-bar") != "0.5 m":
+        fail(f"scale bar says {text(d, 'scale-bar')!r}")
+    legend = d.execute_script("return Object.fromEntries([...document.querySelectorAll('#legend li')]"
+                              ".map((e) => [e.dataset.key, e.textContent.trim()]));")
+    for key, words in [("uav", "UAV"), ("landmark", "landmark"), ("old-place", "before a replace"),
+                       ("lost", "lost"), ("shield", "shield"), ("arena", "axes in m")]:
+        if words not in legend.get(key, ""):
+            fail(f"legend entry {key!r} is {legend.get(key)!r}, missing {words!r}")
+
+
+def screenshot_with_budget(url):
+    """A headless screenshot with a virtual-time budget returns only once the page has
+    finished loading: it must not wait for ever on the open event stream."""
+    png = TMP / "budget.png"
+    try:
+        subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                        "--no-first-run", f"--user-data-dir={TMP / 'chromium-budget'}",
+                        "--window-size=1200,1000", "--virtual-time-budget=2000",
+                        f"--screenshot={png}", url], capture_output=True, timeout=60)
+    except subprocess.TimeoutExpired:
+        fail("chromium --screenshot --virtual-time-budget=2000 did not return within 60 s")
+    if not png.exists() or png.stat().st_size == 0:
+        fail("chromium --screenshot --virtual-time-budget wrote no screenshot")
+    shutil.copy(png, ART / "browser_live_map_budget.png")
+
+
 def post_without_token(url):
     req = urllib.request.Request(url + "api/command", data=b'{"command": "abort"}', method="POST")
     try:
@@ -131,6 +175,14 @@ def run():
         s0 = int(text(d, "step"))
         wait.until(lambda x: int(text(x, "step")) >= s0 + 5)
         print(f"page: 3 UAV markers, step {s0} -> {text(d, 'step')}")
+        check_static_parts(d)
+        if d.execute_script("return document.readyState;") != "complete" or text(d, "link") != "live":
+            fail(f"page {d.execute_script('return document.readyState;')}, stream {text(d, 'link')!r} "
+                 "while the mission runs: the stream must open after the load event")
+        if events(d)[:1] != ["start"]:
+            fail(f"event log {events(d)}, expected the mission's start first")
+        screenshot_with_budget(url)
+        print(f"page: loaded with the stream live; axes, scale bar, legend; events {events(d)}")
         # "shield active": a ringed marker and "active (N)" in the same UAV's table row.
         shielded = wait.until(lambda x: x.execute_script(
             "const g = document.querySelector('#arena g.uav[data-shield=\"active\"]');"
@@ -150,6 +202,11 @@ def run():
             fail("uav 1's marker is not drawn as lost")
         if text(d, "uav-state-0") != "active" or text(d, "uav-state-2") != "active":
             fail("a live UAV is not shown active")
+        wait.until(lambda x: x.execute_script("return document.querySelector('header').classList.contains('warning');"))
+        if text(d, "warning") != "UAV 1 lost":
+            fail(f"header warning says {text(d, 'warning')!r}")
+        if "lost" not in events(d):
+            fail(f"event log {events(d)} has no UAV lost")
         print(f"page: uav 1 lost at step {text(d, 'step')}")
 
         # A replace with the wrong count: the ground station's reason reaches the page.
@@ -170,6 +227,15 @@ def run():
         wait.until(lambda x: "aborted at step" in text(x, "answer"))
         wait.until(lambda x: x.execute_script("return !document.getElementById('replay-box').hidden;"))
         print(f"page: {text(d, 'answer')}; replay {text(d, 'replay-step')}")
+        wait.until(lambda x: text(x, "link") == "aborted")
+        states = [text(d, f"uav-state-{i}") for i in range(3)]
+        if states != ["aborted", "lost", "aborted"]:
+            fail(f"UAV states after the abort {states}, expected aborted, lost, aborted")
+        log = events(d)
+        order = [e for e in log if e in ("start", "lost", "replace", "abort", "end")]
+        if order != ["start", "lost", "replace", "abort", "end"]:
+            fail(f"event log {log}, expected start, lost, replace, abort, end in order")
+        print(f"page: stream badge {text(d, 'link')!r}, states {states}, events {log}")
         d.save_screenshot(str(ART / "browser_live_map_ended.png"))
     finally:
         d.quit()

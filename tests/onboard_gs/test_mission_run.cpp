@@ -379,3 +379,21 @@ TEST(MissionRun, LiveMapShowsShieldActiveWhileTheShieldActedRecently) {
   EXPECT_FALSE(map.snapshot().uavs[2].shield_active);
   EXPECT_EQ(map.snapshot().uavs[2].state, "lost");
 }
+
+TEST(MissionRun, LiveMapShowsLiveUavsAbortedAfterAnAbortAndLostOnesLost) {
+  gs::MissionRun run = navigate_run(5);
+  gs::LiveMap map(run, "realtime", 10.0);
+  run.advance();
+  run.mark_lost(2);
+  map.publish(run, swarm::link::Outcome::kRunning);
+  EXPECT_NE(map.snapshot().uavs[0].state, "aborted") << "no abort yet";
+  run.mark_aborted();
+  map.publish(run, swarm::link::Outcome::kAborted);
+  const gs::MapSnapshot s = map.snapshot();
+  EXPECT_EQ(s.uavs[0].state, "aborted");
+  EXPECT_EQ(s.uavs[1].state, "aborted");
+  EXPECT_EQ(s.uavs[2].state, "lost");
+  const nlohmann::json j = nlohmann::json::parse(gs::LiveMap::to_json(s));
+  EXPECT_EQ(j.at("uavs").at(0).at("state"), "aborted");
+  EXPECT_EQ(j.at("aborted_at"), 1);
+}

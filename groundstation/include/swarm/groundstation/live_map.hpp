@@ -24,7 +24,7 @@ struct MapUav {
   int id = 0;
   world::Role role = world::Role::kUav;
   world::Vec2 p, v;  // m, m/s
-  std::string state;  // active | failsafe | lost | waiting | ready | configuring | error
+  std::string state;  // active | failsafe | lost | aborted | waiting | ready | configuring | error
   std::uint32_t failsafe_steps = 0;
   std::uint32_t missed = 0;
   std::uint32_t rejected = 0;
