@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <thread>
 
@@ -181,10 +182,26 @@ struct MapServer::Impl {
     server.Get("/map.css", [](const httplib::Request&, httplib::Response& res) {
       res.set_content(web::kMapCss, "text/css; charset=utf-8");
     });
-    server.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
+    // The page polls `?since=SEQ&trails=0` (204 when nothing is newer): short requests let
+    // it finish loading and let a headless virtual-time budget run out, which an open
+    // event stream never does (tests/dds/browser_map_test.py).
+    server.Get("/api/state", [this](const httplib::Request& req, httplib::Response& res) {
       const MapSnapshot s = map.snapshot();
-      const auto trails = map.trails();
       res.set_header("Cache-Control", "no-store");
+      if (req.has_param("since")) {
+        char* end = nullptr;
+        const std::string since = req.get_param_value("since");
+        const unsigned long long seen = std::strtoull(since.c_str(), &end, 10);
+        if (end != nullptr && *end == '\0' && !since.empty() && s.seq <= seen) {
+          res.status = 204;
+          return;
+        }
+      }
+      if (req.get_param_value("trails") == "0") {
+        res.set_content(LiveMap::to_json(s), "application/json");
+        return;
+      }
+      const auto trails = map.trails();
       res.set_content(LiveMap::to_json(s, &trails), "application/json");
     });
     server.Get("/trajectory.csv", [this](const httplib::Request&, httplib::Response& res) {

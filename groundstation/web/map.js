@@ -1,5 +1,5 @@
-// The live map: draws the mission from /api/state, follows /api/events (server-sent
-// events, at most 20 per second), sends the operator's abort/replace with the token, and
+// The live map: draws the mission from /api/state and polls it for newer snapshots
+// (at most 20 per second), sends the operator's abort/replace with the token, and
 // replays /trajectory.csv once the mission has ended. Plain JavaScript, no libraries.
 "use strict";
 
@@ -40,21 +40,7 @@ function drawArena(s) {
   }
   el("rect", {x: -1, y: -1, width: 2, height: 2, fill: "none", stroke: "#bbb",
               "stroke-width": 0.006, "stroke-dasharray": "0.03 0.03"}, bg);
-  // Axes in m along the bottom and left edges (world y up), and a 0.5 m scale bar.
-  const axes = el("g", {id: "axes", "font-size": 0.06, fill: "#555"}, bg);
-  for (let g = -1.5; g <= 1.501; g += 0.5) {
-    const v = g.toFixed(1);
-    el("line", {x1: g, y1: 1.5, x2: g, y2: 1.53, stroke: "#444", "stroke-width": 0.006}, axes);
-    el("text", {x: g, y: 1.6, "text-anchor": "middle", class: "tick-x"}, axes).textContent = v;
-    el("line", {x1: -1.53, y1: -g, x2: -1.5, y2: -g, stroke: "#444", "stroke-width": 0.006}, axes);
-    el("text", {x: -1.55, y: -g + 0.02, "text-anchor": "end", class: "tick-y"}, axes).textContent = v;
-  }
-  el("text", {x: 1.5, y: 1.68, "text-anchor": "end", class: "axis-label"}, axes).textContent = "x (m)";
-  el("text", {x: -1.5, y: -1.54, "text-anchor": "middle", class: "axis-label"}, axes).textContent = "y (m)";
-  const bar = el("g", {id: "scale-bar"}, bg);
-  el("path", {d: "M0.9,1.42V1.45H1.4V1.42", fill: "none", stroke: "#222", "stroke-width": 0.01}, bar);
-  el("text", {x: 1.15, y: 1.41, "text-anchor": "middle", "font-size": 0.055, fill: "#222"},
-     bar).textContent = "0.5 m";
+  el("g", {id: "axes"}, svg);  // drawn by fitView: the view grows with the UAVs
   // Reconnaissance: the area under everything, the footprints above it.
   const area = el("g", {id: "recon-area"}, svg);
   const footprints = el("g", {id: "footprints"}, svg);
@@ -117,7 +103,42 @@ function fitView(points) {
   }
   half = Math.min(half, 50);
   $("arena").setAttribute("viewBox", `${-half} ${-half} ${2 * half} ${2 * half}`);
-  return half / VIEW_HALF;  // how much larger than the arena: markers and lines grow with it
+  const k = half / VIEW_HALF;  // how much larger than the arena: markers and lines grow with it
+  drawAxes(half, k);
+  return k;
+}
+
+// Axes in m along the view's bottom and left edges (world y up), ticks at 0.5, 1, 2 or 5 m
+// (a handful across the view), and a scale bar of one tick step in the bottom right corner.
+let axesHalf = -1;
+function drawAxes(half, k) {
+  if (half === axesHalf) return;
+  axesHalf = half;
+  const axes = $("axes");
+  axes.textContent = "";
+  const step = [0.5, 1, 2, 5, 10, 20].find((d) => half / d <= 4) || 50;
+  const edge = half - 0.2 * k;  // where the axes run: inside the view, room for the labels
+  const font = 0.06 * k;
+  const g = el("g", {"font-size": font, fill: "#555"}, axes);
+  el("line", {x1: -edge, y1: edge, x2: edge, y2: edge, stroke: "#999", "stroke-width": 0.005 * k}, g);
+  el("line", {x1: -edge, y1: -edge, x2: -edge, y2: edge, stroke: "#999", "stroke-width": 0.005 * k}, g);
+  const n = Math.floor(edge / step);
+  for (let i = -n; i <= n; ++i) {
+    const v = i * step;
+    const label = (step < 1 ? v.toFixed(1) : `${v}`).replace(/^-0(\.0)?$/, "0$1");
+    el("line", {x1: v, y1: edge, x2: v, y2: edge + 0.03 * k, stroke: "#555", "stroke-width": 0.006 * k}, g);
+    el("text", {x: v, y: edge + 0.1 * k, "text-anchor": "middle", class: "tick-x"}, g).textContent = label;
+    el("line", {x1: -edge - 0.03 * k, y1: -v, x2: -edge, y2: -v, stroke: "#555", "stroke-width": 0.006 * k}, g);
+    el("text", {x: -edge - 0.05 * k, y: -v + 0.02 * k, "text-anchor": "end", class: "tick-y"}, g).textContent = label;
+  }
+  el("text", {x: edge, y: edge + 0.17 * k, "text-anchor": "end", class: "axis-label"}, g).textContent = "x (m)";
+  el("text", {x: -edge, y: -edge - 0.04 * k, "text-anchor": "middle", class: "axis-label"}, g).textContent = "y (m)";
+  const bar = el("g", {id: "scale-bar"}, axes);
+  const x1 = edge - 0.05 * k, y = edge - 0.06 * k;
+  el("path", {d: `M${x1 - step},${y - 0.03 * k}V${y}H${x1}V${y - 0.03 * k}`, fill: "none",
+              stroke: "#222", "stroke-width": 0.01 * k}, bar);
+  el("text", {x: x1 - step / 2, y: y - 0.02 * k, "text-anchor": "middle", "font-size": 0.055 * k,
+              fill: "#222"}, bar).textContent = `${step} m`;
 }
 
 // Reconnaissance: each live UAV's detection footprint (a disc of the footprint radius).
@@ -311,16 +332,27 @@ async function start() {
   } catch (e) {
     setText("mission", `cannot read /api/state: ${e}`);
   }
-  if (last && FINAL.includes(last.outcome)) return;  // nothing more will come
-  const es = new EventSource("/api/events");
-  es.onopen = () => { showLink("live"); };
-  es.onerror = () => { showLink("reconnecting"); };
-  es.onmessage = (ev) => {
-    const s = JSON.parse(ev.data);
-    if (last && s.seq <= last.seq) return;
-    render(s);
-    if (FINAL.includes(s.outcome)) es.close();
-  };
+  poll();
+}
+
+// Updates: a short request every POLL_MS for a snapshot newer than the last (204: none).
+// Not the event stream /api/events: an open stream keeps a headless browser's virtual
+// time from running out, so a screenshot with --virtual-time-budget never returns.
+const POLL_MS = 50;  // the stream's cap too: at most 20 updates per second
+async function poll() {
+  if (last && FINAL.includes(last.outcome)) { showLink(); return; }  // nothing more will come
+  try {
+    const r = await fetch(`/api/state?trails=0&since=${last ? last.seq : 0}`, {cache: "no-store"});
+    if (r.status === 200) {
+      const s = await r.json();
+      if (!last || s.seq > last.seq) render(s);
+    }
+    if (r.ok) showLink("live");
+    else showLink("reconnecting");
+  } catch (e) {
+    showLink("reconnecting");
+  }
+  setTimeout(poll, POLL_MS);
 }
 
 // Operator actions: the same checks as swarm-ctl's places file, a confirmation, then the
@@ -427,7 +459,6 @@ $("play").addEventListener("click", () => {
   }, 50);
 });
 
-// After the load event: an event stream opened while the page loads keeps it loading
-// (a headless screenshot with a virtual-time budget would wait for it for ever).
+// After the load event, so nothing the page asks for keeps it loading.
 if (document.readyState === "complete") start();
 else window.addEventListener("load", () => start());

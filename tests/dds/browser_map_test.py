@@ -6,8 +6,8 @@ while the collision shield changes its actions, a killed UAV turning "lost",
 a refused and an accepted replace from the page, and an abort from the page ending the
 mission; the finished mission's replay. Also: the axes in m and the scale bar, the legend,
 the header's warning while a UAV is lost, the event log (start, lost, replace, abort, end),
-the stream's badge ending "aborted", the live UAVs "aborted" after the abort, and that the
-page finishes loading while the stream is open (document.readyState, and a headless
+the updates' badge ending "aborted", the live UAVs "aborted" after the abort, and that the
+page finishes loading while updates go on (document.readyState, and a headless
 `chromium --screenshot --virtual-time-budget` that returns). Screenshots are saved in the
 build tree.
 With the fourth argument `recon`: a reconnaissance mission (config/missions/reconnaissance.yaml, the
@@ -97,14 +97,19 @@ def events(d):
 
 def check_static_parts(d):
     """The axes, the scale bar and the legend, asserted in the DOM."""
-    ticks = d.execute_script("return [...document.querySelectorAll('#axes text.tick-x')].map((e) => e.textContent);")
-    if ticks != ["-1.5", "-1.0", "-0.5", "0.0", "0.5", "1.0", "1.5"]:
+    ticks = d.execute_script("return [...document.querySelectorAll('#axes text.tick-x')]"
+                             ".map((e) => [e.textContent, +e.getAttribute('x')]);")
+    # Evenly spaced, symmetric about 0, each label its position in m, the bar one step long.
+    xs = [x for _, x in ticks]
+    steps = {round(b - a, 6) for a, b in zip(xs, xs[1:])}
+    if len(ticks) < 5 or len(steps) != 1 or any(abs(float(t) - x) > 1e-9 for t, x in ticks) \
+            or abs(xs[0] + xs[-1]) > 1e-9:
         fail(f"x axis ticks {ticks}")
     labels = d.execute_script("return [...document.querySelectorAll('#axes text.axis-label')].map((e) => e.textContent);")
     if labels != ["x (m)", "y (m)"]:
         fail(f"axis labels {labels}")
-    if text(d, "scale-bar") != "0.5 m":
-        fail(f"scale bar says {text(d, 'scale-bar')!r}")
+    if text(d, "scale-bar") != f"{steps.pop():g} m":
+        fail(f"scale bar says {text(d, 'scale-bar')!r}, the ticks' step is {xs[1] - xs[0]} m")
     legend = d.execute_script("return Object.fromEntries([...document.querySelectorAll('#legend li')]"
                               ".map((e) => [e.dataset.key, e.textContent.trim()]));")
     for key, words in [("uav", "UAV"), ("landmark", "landmark"), ("old-place", "before a replace"),
@@ -177,12 +182,11 @@ def run():
         print(f"page: 3 UAV markers, step {s0} -> {text(d, 'step')}")
         check_static_parts(d)
         if d.execute_script("return document.readyState;") != "complete" or text(d, "link") != "live":
-            fail(f"page {d.execute_script('return document.readyState;')}, stream {text(d, 'link')!r} "
-                 "while the mission runs: the stream must open after the load event")
+            fail(f"page {d.execute_script('return document.readyState;')}, updates {text(d, 'link')!r} "
+                 "while the mission runs: the page must finish loading with updates live")
         if events(d)[:1] != ["start"]:
             fail(f"event log {events(d)}, expected the mission's start first")
-        screenshot_with_budget(url)
-        print(f"page: loaded with the stream live; axes, scale bar, legend; events {events(d)}")
+        print(f"page: loaded with updates live; axes, scale bar, legend; events {events(d)}")
         # "shield active": a ringed marker and "active (N)" in the same UAV's table row.
         shielded = wait.until(lambda x: x.execute_script(
             "const g = document.querySelector('#arena g.uav[data-shield=\"active\"]');"
@@ -221,6 +225,10 @@ def run():
         if len(d.find_elements(By.CSS_SELECTOR, "#revisions li")) != 2:
             fail("the revision history does not list the replace")
         d.save_screenshot(str(ART / "browser_live_map.png"))
+        # While the mission still runs (the page's updates going on).
+        t0 = time.monotonic()
+        screenshot_with_budget(url)
+        print(f"chromium --screenshot --virtual-time-budget=2000 returned in {time.monotonic() - t0:.1f} s")
 
         click_and_confirm(d, "abort")
         wait.until(lambda x: text(x, "outcome") == "aborted")
