@@ -267,7 +267,7 @@ function showFigures(s) {
   $("replace").disabled = done;
 }
 
-// The stream's badge: "live" while events arrive, then how the mission ended.
+// The updates' badge: "live" while polls answer, then how the mission ended.
 function showLink(state) {
   const l = $("link");
   if (last && FINAL.includes(last.outcome)) {
