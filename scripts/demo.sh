@@ -113,7 +113,7 @@ swarm_log "  $out/trajectory.csv  episode,step,uav,x,y,vx,vy,ax,ay (ax, ay: norm
 swarm_log "  $out/trajectory.svg  the arena and each UAV's path"
 swarm_log "  $out/steps.csv       per step: when it began, its step time, UAVs that missed its deadline"
 if [ "$outcome" != succeeded ]; then
-  # How often each mission succeeds with its shipped models: README ("The two commands").
+  # How often each mission succeeds with its shipped models: docs/reference.md.
   swarm_log "mission FAILED (outcome=$outcome, seed $seed): $verdict; the shield changed $shielded actions"
   exit 1
 fi
