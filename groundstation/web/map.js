@@ -108,16 +108,17 @@ function fitView(points) {
   return k;
 }
 
-// Axes in m along the view's bottom and left edges (world y up), ticks at 0.5, 1, 2 or 5 m
-// (a handful across the view), and a scale bar of one tick step in the bottom right corner.
+// Axes in m along the view's bottom and left edges (world y up), ticks at 0.5, 1, 2, 5, ... m
+// (5 to 11 across the view), and a scale bar of one tick step above the top right corner.
 let axesHalf = -1;
 function drawAxes(half, k) {
   if (half === axesHalf) return;
   axesHalf = half;
   const axes = $("axes");
   axes.textContent = "";
-  const step = [0.5, 1, 2, 5, 10, 20].find((d) => half / d <= 4) || 50;
   const edge = half - 0.2 * k;  // where the axes run: inside the view, room for the labels
+  // The largest step that still gives two ticks or more each side of 0 (at most 5).
+  const step = [50, 20, 10, 5, 2, 1, 0.5].find((d) => Math.floor(edge / d) >= 2) || 0.5;
   const font = 0.06 * k;
   const g = el("g", {"font-size": font, fill: "#555"}, axes);
   el("line", {x1: -edge, y1: edge, x2: edge, y2: edge, stroke: "#999", "stroke-width": 0.005 * k}, g);
@@ -134,7 +135,7 @@ function drawAxes(half, k) {
   el("text", {x: edge, y: edge + 0.17 * k, "text-anchor": "end", class: "axis-label"}, g).textContent = "x (m)";
   el("text", {x: -edge, y: -edge - 0.04 * k, "text-anchor": "middle", class: "axis-label"}, g).textContent = "y (m)";
   const bar = el("g", {id: "scale-bar"}, axes);
-  const x1 = edge - 0.05 * k, y = edge - 0.06 * k;
+  const x1 = edge, y = -edge - 0.03 * k;  // above the arena, clear of its lines
   el("path", {d: `M${x1 - step},${y - 0.03 * k}V${y}H${x1}V${y - 0.03 * k}`, fill: "none",
               stroke: "#222", "stroke-width": 0.01 * k}, bar);
   el("text", {x: x1 - step / 2, y: y - 0.02 * k, "text-anchor": "middle", "font-size": 0.055 * k,
