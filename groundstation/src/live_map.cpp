@@ -103,7 +103,7 @@ void LiveMap::publish(const MissionRun& run, link::Outcome outcome) {
       v.p = s.p[i];
       v.v = s.v[i];
       v.state = uav_state(u, u.flags.failsafe_steps > failsafe_seen_[i] && run.step() > 0,
-                         run.aborted_at() >= 0);
+                          run.aborted_at() >= 0);
       failsafe_seen_[i] = u.flags.failsafe_steps;
       v.failsafe_steps = u.flags.failsafe_steps;
       v.missed = u.flags.missed_deadlines;
