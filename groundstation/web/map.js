@@ -1,5 +1,5 @@
-// The live map: draws the mission from /api/state, follows /api/events (server-sent
-// events, at most 20 per second), sends the operator's abort/replace with the token, and
+// The live map: draws the mission from /api/state and polls it for newer snapshots
+// (at most 20 per second), sends the operator's abort/replace with the token, and
 // replays /trajectory.csv once the mission has ended. Plain JavaScript, no libraries.
 "use strict";
 
@@ -40,6 +40,7 @@ function drawArena(s) {
   }
   el("rect", {x: -1, y: -1, width: 2, height: 2, fill: "none", stroke: "#bbb",
               "stroke-width": 0.006, "stroke-dasharray": "0.03 0.03"}, bg);
+  el("g", {id: "axes"}, svg);  // drawn by fitView: the view grows with the UAVs
   // Reconnaissance: the area under everything, the footprints above it.
   const area = el("g", {id: "recon-area"}, svg);
   const footprints = el("g", {id: "footprints"}, svg);
@@ -92,8 +93,9 @@ function drawFixed(s) {
 }
 
 // The view: the arena, grown to keep every UAV in sight (an untrained actor flies far).
+const VIEW_HALF = 1.8;  // m: the arena (1.5) and room for the axes' labels
 function fitView(points) {
-  let half = 1.6;
+  let half = VIEW_HALF;
   for (const p of points) {
     // Room for the marker, its shield ring and its label beyond the point (they grow with
     // the view, by half / 1.6).
@@ -101,7 +103,43 @@ function fitView(points) {
   }
   half = Math.min(half, 50);
   $("arena").setAttribute("viewBox", `${-half} ${-half} ${2 * half} ${2 * half}`);
-  return half / 1.6;  // how much larger than the arena: markers and lines grow with it
+  const k = half / VIEW_HALF;  // how much larger than the arena: markers and lines grow with it
+  drawAxes(half, k);
+  return k;
+}
+
+// Axes in m along the view's bottom and left edges (world y up), ticks at 0.5, 1, 2, 5, ... m
+// (5 to 11 across the view), and a scale bar of one tick step above the top right corner.
+let axesHalf = -1;
+function drawAxes(half, k) {
+  if (half === axesHalf) return;
+  axesHalf = half;
+  const axes = $("axes");
+  axes.textContent = "";
+  const edge = half - 0.2 * k;  // where the axes run: inside the view, room for the labels
+  // The largest step that still gives two ticks or more each side of 0 (at most 5).
+  const step = [50, 20, 10, 5, 2, 1, 0.5].find((d) => Math.floor(edge / d) >= 2) || 0.5;
+  const font = 0.06 * k;
+  const g = el("g", {"font-size": font, fill: "#555"}, axes);
+  el("line", {x1: -edge, y1: edge, x2: edge, y2: edge, stroke: "#999", "stroke-width": 0.005 * k}, g);
+  el("line", {x1: -edge, y1: -edge, x2: -edge, y2: edge, stroke: "#999", "stroke-width": 0.005 * k}, g);
+  const n = Math.floor(edge / step);
+  for (let i = -n; i <= n; ++i) {
+    const v = i * step;
+    const label = (step < 1 ? v.toFixed(1) : `${v}`).replace(/^-0(\.0)?$/, "0$1");
+    el("line", {x1: v, y1: edge, x2: v, y2: edge + 0.03 * k, stroke: "#555", "stroke-width": 0.006 * k}, g);
+    el("text", {x: v, y: edge + 0.1 * k, "text-anchor": "middle", class: "tick-x"}, g).textContent = label;
+    el("line", {x1: -edge - 0.03 * k, y1: -v, x2: -edge, y2: -v, stroke: "#555", "stroke-width": 0.006 * k}, g);
+    el("text", {x: -edge - 0.05 * k, y: -v + 0.02 * k, "text-anchor": "end", class: "tick-y"}, g).textContent = label;
+  }
+  el("text", {x: edge, y: edge + 0.17 * k, "text-anchor": "end", class: "axis-label"}, g).textContent = "x (m)";
+  el("text", {x: -edge, y: -edge - 0.04 * k, "text-anchor": "middle", class: "axis-label"}, g).textContent = "y (m)";
+  const bar = el("g", {id: "scale-bar"}, axes);
+  const x1 = edge, y = -edge - 0.03 * k;  // above the arena, clear of its lines
+  el("path", {d: `M${x1 - step},${y - 0.03 * k}V${y}H${x1}V${y - 0.03 * k}`, fill: "none",
+              stroke: "#222", "stroke-width": 0.01 * k}, bar);
+  el("text", {x: x1 - step / 2, y: y - 0.02 * k, "text-anchor": "middle", "font-size": 0.055 * k,
+              fill: "#222"}, bar).textContent = `${step} m`;
 }
 
 // Reconnaissance: each live UAV's detection footprint (a disc of the footprint radius).
@@ -220,13 +258,56 @@ function showFigures(s) {
     li.className = "abort";
     rev.appendChild(li);
   }
+  const lost = s.uavs.filter((u) => u.state === "lost").map((u) => u.id);
+  document.querySelector("header").classList.toggle("warning", lost.length > 0);
+  $("warning").hidden = lost.length === 0;
+  setText("warning", lost.length === 0 ? "" : `UAV ${lost.join(", ")} lost`);
   const done = FINAL.includes(s.outcome);
+  if (done) showLink();
   $("abort").disabled = done;
   $("replace").disabled = done;
 }
 
+// The updates' badge: "live" while polls answer, then how the mission ended.
+function showLink(state) {
+  const l = $("link");
+  if (last && FINAL.includes(last.outcome)) {
+    state = last.outcome === "aborted" || last.outcome === "error" ? last.outcome : "ended";
+  }
+  l.textContent = state;
+  l.className = `badge ${state}`;
+}
+
+// The event log: what changed between two snapshots, with the step and the mission time.
+let events = [];
+function logEvent(s, text, cls) {
+  const t = s.mode === "realtime" && s.rate_hz > 0 ? `, t = ${(s.step / s.rate_hz).toFixed(1)} s` : "";
+  const clock = new Date().toLocaleTimeString([], {hour12: false});
+  const li = document.createElement("li");
+  li.textContent = `${clock} step ${s.step}${t}: ${text}`;
+  li.className = cls;
+  li.dataset.event = cls;
+  $("events").appendChild(li);
+  events.push(cls);
+}
+
+function logChanges(prev, s) {
+  const was = prev ? prev.outcome : "waiting";
+  if (was === "waiting" && s.outcome !== "waiting") logEvent(s, `mission ${s.mission_id} started`, "start");
+  const nrep = prev ? prev.replaces.length : 0;
+  for (const r of s.replaces.slice(nrep)) logEvent(s, `places replaced from step ${r.step} (revision ${r.revision})`, "replace");
+  s.uavs.forEach((u, i) => {
+    const before = prev ? prev.uavs[i].state : "waiting";
+    if (u.state === "lost" && before !== "lost") logEvent(s, `UAV ${u.id} lost`, "lost");
+    if (u.state !== "lost" && before === "lost") logEvent(s, `UAV ${u.id} back (${u.state})`, "back");
+  });
+  if (s.aborted_at >= 0 && (!prev || prev.aborted_at < 0)) logEvent(s, `aborted at step ${s.aborted_at}`, "abort");
+  if (FINAL.includes(s.outcome) && !FINAL.includes(was)) logEvent(s, `mission ended: ${s.outcome}`, "end");
+}
+
 function render(s) {
   const first = last === null;
+  logChanges(last, s);
   last = s;
   if (first) layers = drawArena(s);
   // One trail point per step; a stream that skipped steps (the 20 Hz cap) joins the points.
@@ -252,18 +333,27 @@ async function start() {
   } catch (e) {
     setText("mission", `cannot read /api/state: ${e}`);
   }
-  const es = new EventSource("/api/events");
-  es.onopen = () => { setText("link", "live"); };
-  es.onerror = () => { setText("link", last && FINAL.includes(last.outcome) ? "ended" : "reconnecting"); };
-  es.onmessage = (ev) => {
-    const s = JSON.parse(ev.data);
-    if (last && s.seq <= last.seq) return;
-    render(s);
-    if (FINAL.includes(s.outcome)) {
-      es.close();
-      setText("link", "ended");
+  poll();
+}
+
+// Updates: a short request every POLL_MS for a snapshot newer than the last (204: none).
+// Not the event stream /api/events: an open stream keeps a headless browser's virtual
+// time from running out, so a screenshot with --virtual-time-budget never returns.
+const POLL_MS = 50;  // the stream's cap too: at most 20 updates per second
+async function poll() {
+  if (last && FINAL.includes(last.outcome)) { showLink(); return; }  // nothing more will come
+  try {
+    const r = await fetch(`/api/state?trails=0&since=${last ? last.seq : 0}`, {cache: "no-store"});
+    if (r.status === 200) {
+      const s = await r.json();
+      if (!last || s.seq > last.seq) render(s);
     }
-  };
+    if (r.ok) showLink("live");
+    else showLink("reconnecting");
+  } catch (e) {
+    showLink("reconnecting");
+  }
+  setTimeout(poll, POLL_MS);
 }
 
 // Operator actions: the same checks as swarm-ctl's places file, a confirmation, then the
@@ -370,4 +460,6 @@ $("play").addEventListener("click", () => {
   }, 50);
 });
 
-start();
+// After the load event, so nothing the page asks for keeps it loading.
+if (document.readyState === "complete") start();
+else window.addEventListener("load", () => start());
