@@ -38,6 +38,7 @@
 #include "swarm/policy/model_set.hpp"
 #include "swarm/shield/shield.hpp"
 #include "swarm/world/config.hpp"
+#include "swarm/world/limits.hpp"
 
 namespace sg = swarm::groundstation;
 namespace fs = std::filesystem;
@@ -50,6 +51,7 @@ struct Options {
   std::string discovery = "simple";
   int uavs_per_process = 1;
   int rt_priority = 0;  // 0: the default scheduling; else SCHED_FIFO at this priority
+  int steps = -1;       // -1: run.steps
   std::string target = "own";  // roundup: own (UAV processes fly the targets) | flee
   std::int64_t seed = -1;
   double rate = 0.0, timeout = 0.0, linger = -1.0;
@@ -90,6 +92,8 @@ int parse_options(int argc, char** argv, Options& o) {
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{2147483647}));
   app.add_option("--mode", o.mode, "lockstep | realtime (overrides run.mode)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--steps", o.steps, "steps to fly (overrides run.steps; 0 = world.episode_length)")
+      ->check(CLI::Range(0, swarm::world::kMaxEpisodeLength));
   app.add_option("--rate", o.rate, "realtime step rate, Hz (overrides run.rate_hz)")
       ->check(CLI::Range(0.1, 10000.0));
   app.add_option("--shield", o.shield_mode,
@@ -170,6 +174,14 @@ Mission build_mission(const Options& o) {
   }
   if (o.rate > 0.0) config.rate_hz = o.rate;
   if (o.timeout > 0.0) config.ready_timeout = o.timeout;
+  if (o.steps >= 0) {
+    const int agents = swarm::world::num_agents(m.file.params);
+    if (swarm::world::episode_record_bytes(o.steps, agents) > swarm::world::kMaxEpisodeBytes) {
+      throw std::invalid_argument("--steps " + std::to_string(o.steps) + ": " + std::to_string(agents) +
+                                  " agents need more than the 1 GiB record limit (limits.hpp)");
+    }
+    config.steps = o.steps;
+  }
   // A shared actor (DIR/shared.actor, issue 19) flies every UAV of a navigate mission that
   // observes what it was trained on, whatever N: refused before anything starts otherwise.
   const std::string require_shared =

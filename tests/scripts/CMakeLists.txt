@@ -78,3 +78,21 @@ if(TARGET swarm_bench)
     ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/config/qos/swarm_profiles.xml"
     PASS_REGULAR_EXPRESSION "PASS")
 endif()
+
+# swarm-groundstation --steps N flies N steps whatever run.steps says (issue 23: missions had
+# no --steps), in lockstep with the shipped models (7 steps do not reach the goal: exit 1,
+# the mission's verdict); its own domain and topic prefix.
+if(TARGET swarm_groundstation AND TARGET swarm_onboard)
+  add_test(NAME functional_groundstation_steps
+    COMMAND sh -c "set -e; o=\"$3/functional_gs_steps_$$\"; rm -rf \"$o\"; \
+      d=$(( (\${SWARM_TEST_DOMAIN_BASE:-0} + 201 + ($$ % 10)) % 232 )); \
+      rc=0; \"$1\" --mission \"$2/config/missions/navigate.yaml\" --launch-onboard --models \"$2/models/navigate\" \
+        --steps 7 --domain $d --topic-prefix gs_steps_$$ --out \"$o\" > \"$o.out\" 2> \"$o.err\" || rc=$?; \
+      test $rc -le 1; grep -q '^steps=7$' \"$o.out\"; test $(wc -l < \"$o/trajectory.csv\") -eq $((1 + 8 * 3)); \
+      rc=0; \"$1\" --mission \"$2/config/missions/navigate.yaml\" --steps -1 2> \"$o.err\" || rc=$?; test $rc -ne 0; \
+      rm -rf \"$o\" \"$o.out\" \"$o.err\"; echo PASS"
+    sh $<TARGET_FILE:swarm_groundstation> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(functional_groundstation_steps PROPERTIES TIMEOUT 120 LABELS dds
+    ENVIRONMENT "FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/config/qos/swarm_profiles.xml"
+    PASS_REGULAR_EXPRESSION "PASS")
+endif()
