@@ -22,25 +22,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
-constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;  // "noise"
-constexpr std::uint64_t kInitStream = 0x696e6974ULL;     // "init"
 constexpr char kMagic[8] = {'S', 'W', 'S', 'H', 'C', 'K', 'P', '1'};
 
 volatile std::sig_atomic_t g_stop = 0;
 extern "C" void on_stop_signal(int) { g_stop = 1; }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::string duration_text(double s) {
-  char buf[32];
-  const long long t = static_cast<long long>(s + 0.5);
-  if (t >= 3600) {
-    std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / 3600, (t / 60) % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / 60, t % 60);
-  }
-  return buf;
-}
 
 // Everything a resumed run needs besides the learner and the buffer.
 struct Progress {
@@ -453,7 +440,7 @@ SharedTrainResult train_shared(const SharedConfig& c, const SharedTrainOptions& 
                      "collisions/N(100) %.3f  noise %.3f  rounds %lld  elapsed %s  stage ETA %s\n",
                      k + 1, c.stages.size(), n, pr.stage_done, st.episodes, pr.episodes_done, total,
                      Window::mean(win.R), Window::mean(win.occ), Window::mean(win.coll), pr.noise, pr.learning_rounds,
-                     duration_text(el).c_str(), duration_text(eta_stage).c_str());
+                     format_duration(el).c_str(), format_duration(eta_stage).c_str());
       }
       if (stop && !stage_end) {
         checkpoint(players, st);

@@ -25,20 +25,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::string format_duration(double s) {
-  char buf[32];
-  const long long t = static_cast<long long>(s + 0.5);
-  if (t >= 3600) {
-    std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / 3600, (t / 60) % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / 60, t % 60);
-  }
-  return buf;
-}
-
-// Seed offsets of the trainer's random streams (episode resets use world::episode_seed()).
-constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;  // "noise"
-constexpr std::uint64_t kInitStream = 0x696e6974ULL;     // "init"
 
 // DIR/train.csv: a header, then one row per episode; flushed about once a second so a
 // crash loses little.
@@ -258,6 +244,17 @@ class EpisodePlayer {
 };
 
 }  // namespace
+
+std::string format_duration(double s) {
+  char buf[32];
+  const long long t = static_cast<long long>(s + 0.5);
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / 3600, (t / 60) % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / 60, t % 60);
+  }
+  return buf;
+}
 
 void write_reward_curve(const std::string& path, const std::vector<double>& R, const std::string& name,
                         const std::string& title, const std::string& ylabel) {

@@ -3,6 +3,7 @@
 // and the actor model files.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,14 @@ policy::Actor make_model(const TrainConfig& config, const Learner& learner, int 
 // file and renamed.
 void save_models(const TrainConfig& config, const Learner& learner, const std::vector<float>& example_obs_all,
                  const std::string& dir, const std::string& git_commit);
+
+// Seed offsets of the trainers' random streams (episode resets use world::episode_seed()):
+// the exploration noise and the network initialisation, per-agent and shared alike.
+constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;  // "noise"
+constexpr std::uint64_t kInitStream = 0x696e6974ULL;     // "init"
+
+// A duration for progress lines: "4m07s", "1h12m".
+std::string format_duration(double seconds);
 
 // train.svg: `values` per episode (e.g. the return R) as the mean over bins of about 1/200 of
 // the run with a min-max band, so a 60,000-episode curve stays readable; `name` labels the
