@@ -73,11 +73,21 @@ std::string trajectory_csv(const MissionRun& run) {
 namespace {
 
 // Writes `text` to `path`; throws std::runtime_error naming the file it cannot write.
+// Written to PATH.tmp and renamed over PATH, so a reader (a test, a script watching --out)
+// sees either no file or the whole of it, never a half-written one.
 void write_text_file(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": write failed");
+  if (std::fclose(f) != 0 || !ok) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot rename " + tmp + " over it");
+  }
 }
 
 }  // namespace
@@ -322,10 +332,7 @@ void write_summary_json(const std::string& path, const MissionRun& run, const Ru
     uavs.push_back(x);
   }
   j["uavs"] = uavs;
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error(path + ": write failed");
+  write_text_file(path, j.dump(2) + "\n");
 }
 
 void write_trajectory_svg(const std::string& path, const MissionRun& run,
