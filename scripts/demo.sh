@@ -70,11 +70,14 @@ case "$mission" in
   reconnaissance | reconnaissance6_groups) models=navigate ;;
   reconnaissance6) models=navigate6 ;;
   reconnaissance6_assigned) models=navigate1 ;;
+  # The one shared actor on the local observation (docs/shared.md), at any N.
+  navigate_local | navigate6_local | navigate12 | navigate30 | navigate100 | reconnaissance*_shared)
+    models=navigate_shared ;;
   *) models=$mission ;;
 esac
 models="$SWARM_ROOT/models/$models"
 [ -d "$models" ] || { swarm_log "error: no shipped models in $models"; exit 1; }
-"$SWARM_BUILD/bin/swarm-model" verify "$models"/agent*.actor
+"$SWARM_BUILD/bin/swarm-model" verify "$models"/*.actor
 
 if [ -z "$out" ]; then
   out="$SWARM_ROOT/out/demo-$mission"
