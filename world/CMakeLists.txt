@@ -2,6 +2,7 @@
 # episode contract (seed rule, metric accumulator, success rule, trajectory CSV row). No DDS.
 add_library(swarm_world
   src/world.cpp
+  src/local_observation.cpp
   src/rng.cpp
   src/config.cpp
   src/closest.cpp
